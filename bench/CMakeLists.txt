@@ -1,0 +1,6 @@
+find_package(benchmark REQUIRED)
+foreach(area runtime fit sim)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
+    add_subdirectory(${area})
+  endif()
+endforeach()

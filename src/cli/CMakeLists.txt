@@ -1,0 +1,14 @@
+# The sphereguard command. Each subcommand is one <name>_command.cpp.
+find_package(CLI11 REQUIRED)
+add_executable(sphereguard
+  main.cpp
+  inspect_command.cpp
+  make_demo_robot_command.cpp
+  fit_command.cpp
+  compare_command.cpp
+  export_command.cpp
+  import_command.cpp)
+target_link_libraries(sphereguard PRIVATE CLI11::CLI11 sphereguard::common sphereguard::robot sphereguard::fit
+  sphereguard::config)
+# The executable sits at build/sphereguard, where the README and scripts expect it.
+set_target_properties(sphereguard PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -1,0 +1,7 @@
+# Error vocabulary and atomic file output, shared by every layer (see README "Architecture").
+add_library(sphereguard_common error.cpp atomic_file.cpp)
+add_library(sphereguard::common ALIAS sphereguard_common)
+target_include_directories(sphereguard_common PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/sphereguard>)
+set_target_properties(sphereguard_common PROPERTIES EXPORT_NAME common OUTPUT_NAME sphereguard_common)

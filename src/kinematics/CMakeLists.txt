@@ -1,0 +1,8 @@
+# Serial chains: forward kinematics and Jacobians (Eigen only; used by the runtime).
+add_library(sphereguard_kinematics chain.cpp)
+add_library(sphereguard::kinematics ALIAS sphereguard_kinematics)
+target_link_libraries(sphereguard_kinematics PUBLIC Eigen3::Eigen)
+target_include_directories(sphereguard_kinematics PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/sphereguard>)
+set_target_properties(sphereguard_kinematics PROPERTIES EXPORT_NAME kinematics OUTPUT_NAME sphereguard_kinematics)

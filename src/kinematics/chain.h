@@ -1,0 +1,79 @@
+#pragma once
+// A serial kinematic chain (one arm): forward kinematics of every link, the 6×n
+// end-effector Jacobian and the 3×i linear Jacobian of a point fixed on link i.
+// Everything is expressed in the robot's root frame: `mount` is the fixed transform from
+// the root to the chain's base link. The per-tick calls allocate nothing once a ChainPose
+// has been sized with the chain's dof.
+#include <Eigen/Geometry>
+#include <string>
+#include <vector>
+
+namespace sg::kin {
+
+enum class JointType { Revolute, Continuous, Prismatic };
+
+const char* jointTypeName(JointType type);
+
+struct ChainJoint {
+  std::string name;
+  JointType type = JointType::Revolute;
+  // Transform from the previous moving link's frame (or the base link) to this joint's
+  // frame at q = 0. Fixed joints between two moving joints are folded into it.
+  Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  // unit axis in the joint frame
+  double lower = 0.0;                                // position limits (±inf when continuous)
+  double upper = 0.0;
+  double max_velocity = 0.0;                         // rad/s or m/s
+  std::string link;                                  // the link this joint moves (its child)
+};
+
+// Pose of every frame of a chain at one configuration, in the root frame.
+struct ChainPose {
+  ChainPose() = default;
+  explicit ChainPose(int dof) { resize(dof); }
+  void resize(int dof);
+
+  std::vector<Eigen::Isometry3d> frames;  // dof + 1: [0] base link, [k] link moved by joint k
+  Eigen::Isometry3d tip = Eigen::Isometry3d::Identity();  // tool frame
+  Eigen::Matrix3Xd axes;                  // joint axes (unit), one column per joint
+  Eigen::Matrix3Xd origins;               // points on each joint axis
+};
+
+class Chain {
+ public:
+  Chain() = default;
+  Chain(std::string base_link, Eigen::Isometry3d mount, std::vector<ChainJoint> joints, std::string tip_link,
+        Eigen::Isometry3d tip_offset);
+
+  int dof() const { return static_cast<int>(joints_.size()); }
+  const std::vector<ChainJoint>& joints() const { return joints_; }
+  const std::string& baseLink() const { return base_link_; }
+  const std::string& tipLink() const { return tip_link_; }
+  const Eigen::Isometry3d& mount() const { return mount_; }
+  // Fixed transform from the last moving link's frame to the tool frame.
+  const Eigen::Isometry3d& tipOffset() const { return tip_offset_; }
+
+  // Frame index of a link: 0 for the base link, k for the link moved by joint k, -1 if the
+  // link is not one of the chain's frames.
+  int frameOfLink(const std::string& link) const;
+
+  // Fills `pose` (must be sized with dof()). Allocation-free.
+  void forward(const Eigen::Ref<const Eigen::VectorXd>& q, ChainPose& pose) const;
+
+  // 6 × dof Jacobian of the tool frame origin: rows 0-2 linear, 3-5 angular, root frame.
+  void tipJacobian(const ChainPose& pose, Eigen::Ref<Eigen::MatrixXd> jacobian) const;
+
+  // 3 × frame linear Jacobian of a point rigidly attached to frame `frame` (given in root
+  // coordinates) with respect to joints 1..frame. `jacobian` must have `frame` columns.
+  void pointJacobian(const ChainPose& pose, int frame, const Eigen::Vector3d& point,
+                     Eigen::Ref<Eigen::MatrixXd> jacobian) const;
+
+ private:
+  std::string base_link_;
+  Eigen::Isometry3d mount_ = Eigen::Isometry3d::Identity();
+  std::vector<ChainJoint> joints_;
+  std::string tip_link_;
+  Eigen::Isometry3d tip_offset_ = Eigen::Isometry3d::Identity();
+};
+
+}  // namespace sg::kin
