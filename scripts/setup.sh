@@ -7,7 +7,7 @@ packages=(
   # toolchain
   build-essential cmake pkg-config ninja-build git ca-certificates
   # libraries the tool links
-  libeigen3-dev liburdfdom-dev libassimp-dev libnlopt-cxx-dev libcgal-dev libgmp-dev libmpfr-dev
+  libeigen3-dev liburdfdom-dev libtinyxml2-dev libconsole-bridge-dev libassimp-dev libnlopt-cxx-dev libcgal-dev libgmp-dev libmpfr-dev
   libboost-dev libyaml-cpp-dev libcli11-dev libfcl-dev nlohmann-json3-dev
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev
   # tests and benchmarks only (KDL is the independent kinematics oracle, never a runtime need)

@@ -7,8 +7,13 @@ add_executable(sphereguard
   fit_command.cpp
   compare_command.cpp
   export_command.cpp
-  import_command.cpp)
+  import_command.cpp
+  control_model_builder.cpp
+  control_model_source.cpp
+  sim_command.cpp
+  validate_command.cpp
+  report_command.cpp)
 target_link_libraries(sphereguard PRIVATE CLI11::CLI11 sphereguard::common sphereguard::robot sphereguard::fit
-  sphereguard::config)
+  sphereguard::config sphereguard::sim sphereguard::report)
 # The executable sits at build/sphereguard, where the README and scripts expect it.
 set_target_properties(sphereguard PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -14,6 +14,9 @@ void registerFitCommand(CLI::App& app);
 void registerCompareCommand(CLI::App& app);
 void registerExportCommand(CLI::App& app);
 void registerImportCommand(CLI::App& app);
+void registerSimCommand(CLI::App& app);
+void registerValidateCommand(CLI::App& app);
+void registerReportCommand(CLI::App& app);
 
 // Exit status of the subcommand that ran (callbacks set it; 0 unless they say otherwise).
 int& commandExitStatus();

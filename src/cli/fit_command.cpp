@@ -1,14 +1,259 @@
-// Placeholder until the 'fit' subcommand lands: it says so and fails.
+// `sphereguard fit`: fits spheres to both arms (and the body links) of a robot, prints a
+// metrics table, writes DIR/spheres.yaml and DIR/metrics.json.
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <optional>
+#include <set>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
 #include "cli/commands.h"
+#include "common/atomic_file.h"
 #include "common/error.h"
+#include "fit/robot_fitter.h"
+#include "fit/sphere_set_io.h"
+#include "robot/robot_config.h"
+#include "robot/robot_model.h"
 
 namespace sg::cli {
+namespace {
+
+struct FitCommandOptions {
+  std::string urdf, config, out;
+  std::string method;  // "" = config's, else optimized
+  std::optional<int> spheres_per_arm, spheres_per_link, spheres_total;
+  std::optional<double> tolerance;
+  std::string geometry;
+  std::optional<uint64_t> seed;
+  int threads = 0;
+  bool mirror = false;
+  std::vector<std::string> package_dirs;
+  std::vector<std::string> links;
+};
+
+std::map<std::string, std::filesystem::path> packageDirs(const std::vector<std::string>& entries) {
+  std::map<std::string, std::filesystem::path> dirs;
+  for (const auto& entry : entries) {
+    const auto eq = entry.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == entry.size())
+      throw Error(ErrorKind::Usage, "--package-dir", entry, "expected PKG=DIR");
+    dirs[entry.substr(0, eq)] = entry.substr(eq + 1);
+  }
+  return dirs;
+}
+
+std::string fixed(double value, int digits) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*f", digits, value);
+  return buffer;
+}
+
+std::string padded(const std::string& s, size_t width) { return s.size() >= width ? s : s + std::string(width - s.size(), ' '); }
+std::string rightAligned(const std::string& s, size_t width) {
+  return s.size() >= width ? s : std::string(width - s.size(), ' ') + s;
+}
+
+std::string metricsRow(const std::string& name, const fit::Metrics& m, size_t name_width) {
+  return padded(name, name_width) + rightAligned(std::to_string(m.n), 4) +
+         rightAligned(fixed(100 * m.surface_coverage, 2) + "%", 10) + rightAligned(fixed(1000 * m.gap_max, 3), 9) +
+         rightAligned(fixed(1000 * m.certified_gap_bound, 3), 9) + rightAligned(fixed(m.volume_ratio, 3), 8) +
+         rightAligned(fixed(m.excess_ratio, 3), 8) + rightAligned(fixed(1000 * m.protrusion_max, 1), 9) +
+         rightAligned(fixed(1000 * m.certification_growth, 3), 9) + rightAligned(fixed(m.fit_seconds, 2), 8) + "\n";
+}
+
+std::string metricsTable(const fit::SphereSet& set) {
+  size_t width = 8;
+  for (const auto& l : set.links) width = std::max(width, l.link.size() + 2);
+  std::string out = padded("link", width) + rightAligned("n", 4) + rightAligned("coverage", 10) +
+                    rightAligned("gap[mm]", 9) + rightAligned("cert[mm]", 9) + rightAligned("vol", 8) +
+                    rightAligned("excess", 8) + rightAligned("prot[mm]", 9) + rightAligned("grow[mm]", 9) +
+                    rightAligned("time[s]", 8) + "\n";
+  for (const auto& l : set.links) out += metricsRow(l.link, l.metrics, width);
+  out += metricsRow("total", set.total, width);
+  return out;
+}
+
+// The fit's outputs. The control-point YAML (config::writeControlYaml of
+// cli::buildControlModel) is written by `export`; this is the one place to switch `fit`
+// over to writing it as well.
+void writeFitOutputs(const std::filesystem::path& dir, const fit::SphereSet& set) {
+  writeFileAtomically(dir / "spheres.yaml", fit::sphereSetYaml(set));
+  writeFileAtomically(dir / "metrics.json", fit::metricsJson(set));
+}
+
+fit::RobotFitOptions robotFitOptions(const FitCommandOptions& cmd, const robot::RobotModel& model,
+                                     const std::optional<robot::RobotConfig>& config, std::vector<std::string>& said) {
+  fit::RobotFitOptions options;
+  options.geometry = config ? config->geometry : robot::GeometryKind::Collision;
+  if (!cmd.geometry.empty()) options.geometry = robot::parseGeometryKind(cmd.geometry);
+
+  std::set<std::string> in_arms;
+  if (config) {
+    for (const auto& arm : config->arms) {
+      options.arms.push_back({arm.name, fit::armBodies(model, arm.base, arm.tip)});
+      in_arms.insert(options.arms.back().links.begin(), options.arms.back().links.end());
+    }
+    options.body_links = config->body_links;
+    if (!config->fit.links.empty()) {
+      // An explicit list: those links only, arm budgets still counted per arm.
+      options.body_links.clear();
+      const std::set<std::string> wanted(config->fit.links.begin(), config->fit.links.end());
+      for (auto& arm : options.arms)
+        arm.links.erase(std::remove_if(arm.links.begin(), arm.links.end(), [&](const std::string& l) { return !wanted.count(l); }),
+                        arm.links.end());
+      for (const auto& l : config->fit.links)
+        if (!in_arms.count(l)) options.body_links.push_back(l);
+    }
+  } else {
+    const auto proposals = model.proposeArms();
+    if (proposals.empty())
+      throw Error(ErrorKind::Arm, cmd.urdf, "arms", "no chain of >= 6 movable joints found: give --config naming the arms");
+    for (size_t i = 0; i < proposals.size(); ++i) {
+      std::string name = proposals.size() == 1 ? "arm" : "arm" + std::to_string(i + 1);
+      if (proposals.size() == 2) {
+        const double y0 = model.zeroPose(proposals[0].tip_link).translation().y();
+        const double y1 = model.zeroPose(proposals[1].tip_link).translation().y();
+        name = (i == 0) == (y0 >= y1) ? "left" : "right";
+      }
+      options.arms.push_back({name, fit::armBodies(model, proposals[i].base_link, proposals[i].tip_link)});
+      in_arms.insert(options.arms.back().links.begin(), options.arms.back().links.end());
+      said.push_back("arm " + name + ": " + proposals[i].base_link + " → " + proposals[i].tip_link + " (proposed, no --config)");
+    }
+    // Everything else that has geometry is fitted as a body link.
+    std::set<std::string> bodies;
+    for (const auto& link : model.links()) {
+      const std::string body = model.movingAncestor(link.name).first;
+      if (in_arms.count(body) || bodies.count(body) || model.rigidBodyMesh(body, options.geometry).empty()) continue;
+      bodies.insert(body);
+      options.body_links.push_back(body);
+    }
+    if (!options.body_links.empty()) {
+      std::string names;
+      for (const auto& b : options.body_links) names += (names.empty() ? "" : ", ") + b;
+      said.push_back("body links (not in an arm, with geometry): " + names);
+    }
+  }
+  if (!cmd.links.empty()) {
+    const std::set<std::string> wanted(cmd.links.begin(), cmd.links.end());
+    for (const auto& l : cmd.links) model.link(l);  // throws for an unknown link
+    for (auto& arm : options.arms)
+      arm.links.erase(std::remove_if(arm.links.begin(), arm.links.end(), [&](const std::string& l) { return !wanted.count(l); }),
+                      arm.links.end());
+    std::set<std::string> kept;
+    for (const auto& arm : options.arms) kept.insert(arm.links.begin(), arm.links.end());
+    options.body_links.clear();
+    for (const auto& l : cmd.links)
+      if (!kept.count(l)) options.body_links.push_back(l);
+  }
+
+  std::string method = cmd.method;
+  if (method.empty()) method = config && config->fit.method == robot::FitMethod::Cylinder ? "cylinder" : "optimized";
+  options.method = fit::parseFitMethod(method);
+
+  const int given = (cmd.spheres_per_arm ? 1 : 0) + (cmd.spheres_per_link ? 1 : 0) + (cmd.spheres_total ? 1 : 0) +
+                    (cmd.tolerance ? 1 : 0);
+  if (given > 1)
+    throw Error(ErrorKind::Usage, "fit", "sphere budget",
+                "give at most one of --spheres-per-arm, --spheres-per-link, --spheres-total, --tolerance");
+  std::optional<int> per_arm = cmd.spheres_per_arm, per_link = cmd.spheres_per_link, total = cmd.spheres_total;
+  std::optional<double> tolerance = cmd.tolerance;
+  if (given == 0 && config) {
+    per_arm = config->fit.spheres_per_arm;
+    per_link = config->fit.spheres_per_link;
+    total = config->fit.spheres_total;
+    tolerance = config->fit.tolerance;
+  }
+  if (per_link) {
+    options.budget = fit::SphereBudget::PerLink;
+    options.count = *per_link;
+  } else if (total) {
+    options.budget = fit::SphereBudget::Total;
+    options.count = *total;
+  } else if (tolerance) {
+    options.budget = fit::SphereBudget::Tolerance;
+    options.tolerance = *tolerance;
+  } else {
+    options.budget = fit::SphereBudget::PerArm;
+    options.count = per_arm.value_or(10);
+    if (!per_arm) said.push_back("sphere budget: 10 per arm (the paper's; none given)");
+  }
+  if ((options.budget != fit::SphereBudget::Tolerance && options.count < 1) ||
+      (options.budget == fit::SphereBudget::Tolerance && !(options.tolerance > 0)))
+    throw Error(ErrorKind::Usage, "fit", "sphere budget", "must be positive");
+  if (config) options.link_spheres = config->fit.link_spheres;
+  options.seed = cmd.seed.value_or(config ? static_cast<uint64_t>(config->fit.seed) : 1);
+  options.threads = cmd.threads > 0 ? cmd.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  options.mirror = cmd.mirror || (config && config->fit.mirror);
+  return options;
+}
+
+void runFit(const FitCommandOptions& cmd) {
+  std::optional<robot::RobotConfig> config;
+  if (!cmd.config.empty()) config = robot::loadRobotConfig(cmd.config);
+  robot::LoadOptions load;
+  load.package_dirs = packageDirs(cmd.package_dirs);
+  const robot::RobotModel model = robot::RobotModel::load(cmd.urdf, load);
+  if (config) robot::checkRobotConfigAgainst(*config, model);
+
+  std::vector<std::string> said;
+  const fit::RobotFitOptions options = robotFitOptions(cmd, model, config, said);
+  for (const auto& line : said) std::cout << line << "\n";
+  std::cout << "fitting " << robot::geometryKindName(options.geometry) << " geometry, method "
+            << fit::fitMethodName(options.method) << ", seed " << options.seed << ", " << options.threads
+            << " thread(s)\n";
+  const fit::SphereSet set = fit::fitRobot(model, options, [](const fit::LinkSpheres& link) {
+    std::cout << "  " << padded(link.link, 28) << " n=" << rightAligned(std::to_string(link.metrics.n), 2)
+              << "  excess " << fixed(link.metrics.excess_ratio, 3) << "  coverage "
+              << fixed(100 * link.metrics.surface_coverage, 2) << "%  " << fixed(link.metrics.fit_seconds, 2) << " s"
+              << (link.note.empty() ? "" : "  (" + link.note + ")") << "\n"
+              << std::flush;
+  });
+  std::cout << "\n" << metricsTable(set);
+  if (!set.note.empty()) std::cout << "note: " << set.note << "\n";
+  writeFitOutputs(cmd.out, set);
+  std::cout << "wrote " << (std::filesystem::path(cmd.out) / "spheres.yaml").string() << " and "
+            << (std::filesystem::path(cmd.out) / "metrics.json").string() << "\n";
+}
+
+}  // namespace
 
 void registerFitCommand(CLI::App& app) {
-  auto* cmd = app.add_subcommand("fit", "(not built yet)");
-  cmd->callback([] { throw Error(ErrorKind::Internal, "'fit' is not built yet"); });
+  auto options = std::make_shared<FitCommandOptions>();
+  auto* cmd = app.add_subcommand("fit", "Fit spheres to the links of both arms (and body links) of a robot");
+  cmd->description(
+      "Fit a conservative sphere model to every arm link (and body link) of a robot:\n"
+      "every surface point of the link's geometry is inside a sphere (certified without\n"
+      "sampling), and the volume of the spheres outside the geometry is minimized.\n"
+      "Writes DIR/spheres.yaml (link → spheres, in each link's frame) and DIR/metrics.json.\n\n"
+      "Examples:\n"
+      "  sphereguard fit --urdf panda/franka_panda.urdf --out output/panda --spheres-per-link 8\n"
+      "  sphereguard fit --urdf baxter.urdf --config configs/baxter.yaml --out output/baxter --mirror");
+  cmd->add_option("--urdf", options->urdf, "The robot's URDF")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--config", options->config, "Robot config (configs/*.yaml); without it the arms are proposed")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--out", options->out, "Output folder")->required();
+  cmd->add_option("--method", options->method, "optimized (default) or cylinder (the paper's model)")
+      ->check(CLI::IsMember({"optimized", "cylinder"}));
+  cmd->add_option("--spheres-per-arm", options->spheres_per_arm, "Spheres per arm, spread over its links by need (default 10)");
+  cmd->add_option("--spheres-per-link", options->spheres_per_link, "The same number of spheres on every link");
+  cmd->add_option("--spheres-total", options->spheres_total, "Spheres for the whole robot, spread by need");
+  cmd->add_option("--tolerance", options->tolerance, "Per link the fewest spheres whose excess ratio is at most this");
+  cmd->add_option("--geometry", options->geometry, "collision (default) or visual")
+      ->check(CLI::IsMember({"collision", "visual"}));
+  cmd->add_option("--seed", options->seed, "Seed of every sample set (same seed → same spheres.yaml)");
+  cmd->add_option("--threads", options->threads, "Worker threads (default: all cores); the result does not depend on it");
+  cmd->add_flag("--mirror", options->mirror, "Fit one arm and mirror it onto the other when they are mirror images");
+  cmd->add_option("--package-dir", options->package_dirs, "Where a ROS package lives: PKG=DIR (repeatable)");
+  cmd->add_option("--links", options->links, "Fit only these links (comma-separated)")->delimiter(',');
+  cmd->callback([options] { runFit(*options); });
 }
 
 }  // namespace sg::cli

@@ -1,14 +1,81 @@
-// Placeholder until the 'import' subcommand lands: it says so and fails.
+// `sphereguard import`: another tool's sphere set (cuRobo collision_spheres, a spherized
+// URDF) as our control-point YAML, so it can be compared, simulated and run as ours.
 #include <CLI/CLI.hpp>
 
+#include <iostream>
+#include <memory>
+
 #include "cli/commands.h"
+#include "cli/control_model_source.h"
 #include "common/error.h"
+#include "config/control_yaml.h"
+#include "config/curobo_spheres.h"
+#include "fit/sphere_set_io.h"
 
 namespace sg::cli {
+namespace {
+
+struct ImportOptions {
+  std::string format;
+  std::string file;
+  std::string out;
+  RobotSource robot;
+  int pair_samples = 1000;
+  unsigned seed = 1;
+};
+
+void runImport(const ImportOptions& options) {
+  std::vector<std::string> warnings;
+  BuildOptions build;
+  build.pair_samples = options.pair_samples;
+  build.pair_seed = options.seed;
+  build.warnings = &warnings;
+  fit::SphereSet set;
+  if (options.format == "curobo") {
+    const config::CuroboSpheres curobo = config::readCuroboSpheres(options.file);
+    warnings.insert(warnings.end(), curobo.warnings.begin(), curobo.warnings.end());
+    set = sphereSetFromLinkSpheres(curobo.links, "curobo: " + options.file, "imported curobo");
+    build.extra_ignored_pairs = curobo.self_collision_ignore;
+  } else {
+    set = fit::readUrdfSpheres(options.file);
+  }
+  const LoadedRobot robot = loadRobotSource(options.robot);
+  const config::ControlModel model = buildControlModel(robot.model, robot.config, set, build);
+  config::writeControlYaml(options.out, model);
+  size_t spheres = 0;
+  for (const auto& link : set.links) spheres += link.spheres.size();
+  std::cout << "imported " << spheres << " spheres on " << set.links.size() << " links from " << options.file << " into "
+            << options.out << "\n";
+  printModelSummary(std::cout, model);
+  printWarnings(warnings);
+}
+
+}  // namespace
 
 void registerImportCommand(CLI::App& app) {
-  auto* cmd = app.add_subcommand("import", "(not built yet)");
-  cmd->callback([] { throw Error(ErrorKind::Internal, "'import' is not built yet"); });
+  auto options = std::make_shared<ImportOptions>();
+  auto* cmd = app.add_subcommand("import", "Turn a cuRobo sphere set or a spherized URDF into a control-point YAML");
+  cmd->description(
+      "Read another tool's spheres and write them as our control-point YAML (the same model\n"
+      "`fit` + `export` give: arm chains, spheres on frames, ignored pairs, source hash).\n"
+      "  curobo  a cuRobo robot config (robot_cfg.kinematics.collision_spheres; its\n"
+      "          self_collision_ignore is merged after checking every link name against the URDF;\n"
+      "          negative-radius placeholder spheres are skipped and reported)\n"
+      "  urdf    a URDF whose links carry <sphere> collision elements\n"
+      "The arms come from --config, or are proposed from the URDF when it is absent.\n\n"
+      "Example:\n"
+      "  sphereguard import --format curobo --urdf panda/franka_panda.urdf panda/curobo_franka.yml \\\n"
+      "      --out out/panda-curobo/spheres.yaml");
+  cmd->add_option("--format", options->format, "curobo | urdf")->required()->check(CLI::IsMember({"curobo", "urdf"}));
+  cmd->add_option("file", options->file, "The sphere set to import")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--out", options->out, "Control-point YAML to write (atomically)")->required();
+  cmd->add_option("--urdf", options->robot.urdf, "The robot's URDF (default: the config's urdf)");
+  cmd->add_option("--config", options->robot.config, "Robot config naming the arms, margins and controller parameters")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--package-dir", options->robot.package_dirs, "PKG=DIR for package:// mesh paths (repeatable)");
+  cmd->add_option("--pair-samples", options->pair_samples, "Random poses for the ignored-pair search")->capture_default_str();
+  cmd->add_option("--seed", options->seed, "Seed of the ignored-pair search")->capture_default_str();
+  cmd->callback([options] { runImport(*options); });
 }
 
 }  // namespace sg::cli

@@ -26,6 +26,9 @@ int main(int argc, char** argv) {
   sg::cli::registerCompareCommand(app);
   sg::cli::registerExportCommand(app);
   sg::cli::registerImportCommand(app);
+  sg::cli::registerSimCommand(app);
+  sg::cli::registerValidateCommand(app);
+  sg::cli::registerReportCommand(app);
 
   try {
     app.parse(argc, argv);

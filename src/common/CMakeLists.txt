@@ -1,5 +1,5 @@
 # Error vocabulary and atomic file output, shared by every layer (see README "Architecture").
-add_library(sphereguard_common error.cpp atomic_file.cpp)
+add_library(sphereguard_common error.cpp atomic_file.cpp sha256.cpp)
 add_library(sphereguard::common ALIAS sphereguard_common)
 target_include_directories(sphereguard_common PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>

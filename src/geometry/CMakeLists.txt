@@ -1,6 +1,14 @@
-add_library(sphereguard_geometry placeholder.cpp)
+# Triangle meshes: repair, inside tests, distances, sampling (CGAL, only inside the .cpp files).
+find_package(CGAL REQUIRED)
+add_library(sphereguard_geometry
+  triangle_mesh.cpp
+  mesh_repair.cpp
+  triangle_queries.cpp
+  mesh_shape.cpp
+  sphere_union_volume.cpp)
 add_library(sphereguard::geometry ALIAS sphereguard_geometry)
-target_link_libraries(sphereguard_geometry PUBLIC sphereguard::common)
+target_link_libraries(sphereguard_geometry PUBLIC sphereguard::common Eigen3::Eigen
+  PRIVATE CGAL::CGAL Threads::Threads)
 target_include_directories(sphereguard_geometry PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/sphereguard>)

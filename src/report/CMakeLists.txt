@@ -1,6 +1,38 @@
-add_library(sphereguard_report placeholder.cpp)
+# Report images and the HTML index (OpenCV only inside the .cpp files).
+# Debian ships OpenCVConfig.cmake only with the full libopencv-dev meta package; the three
+# module packages the report needs (libopencv-{core,imgproc,imgcodecs}-dev) carry just the
+# headers and libraries, so fall back to finding those directly.
+find_package(OpenCV QUIET COMPONENTS core imgproc imgcodecs)
+if(OpenCV_FOUND)
+  set(SG_OPENCV_LIBS ${OpenCV_LIBS})
+  set(SG_OPENCV_INCLUDE_DIRS ${SG_OPENCV_INCLUDE_DIRS})
+else()
+  find_path(SG_OPENCV_INCLUDE_DIRS opencv2/core.hpp PATH_SUFFIXES opencv4 REQUIRED)
+  set(SG_OPENCV_LIBS)
+  foreach(module core imgproc imgcodecs)
+    find_library(SG_OPENCV_${module}_LIBRARY opencv_${module} REQUIRED)
+    list(APPEND SG_OPENCV_LIBS ${SG_OPENCV_${module}_LIBRARY})
+  endforeach()
+  message(STATUS "report: OpenCV modules from ${SG_OPENCV_INCLUDE_DIRS}: ${SG_OPENCV_LIBS}")
+endif()
+add_library(sphereguard_report
+  canvas.cpp
+  style.cpp
+  renderer.cpp
+  plot.cpp
+  format.cpp
+  link_findings.cpp
+  link_figure.cpp
+  robot_scene.cpp
+  robot_figure.cpp
+  sim_figures.cpp
+  html.cpp
+  report.cpp)
 add_library(sphereguard::report ALIAS sphereguard_report)
-target_link_libraries(sphereguard_report PUBLIC sphereguard::sim sphereguard::fit sphereguard::robot)
+target_link_libraries(sphereguard_report PUBLIC sphereguard::sim sphereguard::fit sphereguard::robot sphereguard::config
+  sphereguard::common Eigen3::Eigen
+  PRIVATE ${SG_OPENCV_LIBS})
+target_include_directories(sphereguard_report SYSTEM PRIVATE ${SG_OPENCV_INCLUDE_DIRS})
 target_include_directories(sphereguard_report PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/sphereguard>)

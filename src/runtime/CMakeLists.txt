@@ -1,6 +1,16 @@
-add_library(sphereguard_runtime placeholder.cpp)
+# The runtime controller (DESIGN.md 2.3-2.6a): Eigen, the kinematics and the control-point
+# model only, so that it installs without CGAL/OpenCV/NLopt/assimp/urdfdom/FCL.
+add_library(sphereguard_runtime
+  controller.cpp
+  controller_model.cpp
+  controller_model_yaml.cpp
+  formulas.cpp
+  guard.cpp
+  joint_limits.cpp
+  workspace.cpp)
 add_library(sphereguard::runtime ALIAS sphereguard_runtime)
-target_link_libraries(sphereguard_runtime PUBLIC sphereguard::kinematics sphereguard::config)
+target_link_libraries(sphereguard_runtime PUBLIC sphereguard::kinematics sphereguard::config sphereguard::common
+  Eigen3::Eigen)
 target_include_directories(sphereguard_runtime PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/sphereguard>)

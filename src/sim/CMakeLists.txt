@@ -1,6 +1,28 @@
-add_library(sphereguard_sim placeholder.cpp)
+# Kinematic simulation of both arms, scenarios, the APF baseline and the mesh ground truth
+# (FCL, only inside mesh_ground_truth.cpp). FCL is taken through its CMake target, not
+# pkg-config, whose flags would force -std=c++11.
+find_package(fcl REQUIRED)
+find_package(nlohmann_json REQUIRED)
+add_library(sphereguard_sim
+  trace.cpp
+  mesh_ground_truth.cpp
+  sphere_gap.cpp
+  planner.cpp
+  baseline_controllers.cpp
+  runtime_controller.cpp
+  sim_controller.cpp
+  simulation_config.cpp
+  scenario.cpp
+  metrics.cpp
+  simulator.cpp
+  validation.cpp
+  conservativeness_audit.cpp
+  coarse_sphere_model.cpp
+  sim_setup.cpp)
 add_library(sphereguard::sim ALIAS sphereguard_sim)
-target_link_libraries(sphereguard_sim PUBLIC sphereguard::runtime sphereguard::robot)
+target_link_libraries(sphereguard_sim PUBLIC sphereguard::runtime sphereguard::robot sphereguard::config
+  sphereguard::kinematics sphereguard::common Threads::Threads
+  PRIVATE fcl yaml-cpp nlohmann_json::nlohmann_json)
 target_include_directories(sphereguard_sim PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/sphereguard>)

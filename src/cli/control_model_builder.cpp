@@ -1,0 +1,382 @@
+#include "cli/control_model_builder.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <numeric>
+#include <random>
+#include <set>
+
+#include "common/error.h"
+#include "config/control_yaml.h"
+#include "config/source_hash.h"
+
+namespace sg::cli {
+namespace {
+
+// Where a sphere-carrying link ends up in the control model.
+struct Placement {
+  int arm = -1;  // index into model.arms; -1 = body
+  int frame = 0;
+  bool attached = false;                                           // not a chain frame itself
+  Eigen::Isometry3d offset = Eigen::Isometry3d::Identity();       // frame → link (attached)
+};
+
+void warn(const BuildOptions& options, const std::string& text) {
+  if (options.warnings != nullptr) options.warnings->push_back(text);
+}
+
+// Forward kinematics of the whole tree (every link, root frame) for one joint vector.
+class TreeKinematics {
+ public:
+  explicit TreeKinematics(const robot::RobotModel& robot) : robot_(robot) {
+    for (size_t i = 0; i < robot.links().size(); ++i) link_index_[robot.links()[i].name] = i;
+    for (const auto& link : robot.links()) {
+      Step step;
+      if (!link.parent_joint.empty()) {
+        step.joint = robot.findJoint(link.parent_joint);
+        step.parent = static_cast<int>(link_index_.at(step.joint->parent_link));
+        if (step.joint->movable()) step.variable = static_cast<int>(movable_.size()), movable_.push_back(step.joint);
+      }
+      steps_.push_back(step);
+    }
+  }
+  const std::vector<const robot::Joint*>& movableJoints() const { return movable_; }
+  size_t indexOf(const std::string& link) const { return link_index_.at(link); }
+
+  // Links are in tree order (parents first), so one pass suffices.
+  void poses(const std::vector<double>& q, std::vector<Eigen::Isometry3d>& out) const {
+    out.resize(steps_.size());
+    for (size_t i = 0; i < steps_.size(); ++i) {
+      const Step& step = steps_[i];
+      if (step.joint == nullptr) {
+        out[i] = Eigen::Isometry3d::Identity();
+        continue;
+      }
+      Eigen::Isometry3d pose = out[static_cast<size_t>(step.parent)] * step.joint->origin;
+      if (step.variable >= 0) {
+        const double value = q[static_cast<size_t>(step.variable)];
+        if (step.joint->kind == robot::JointKind::Prismatic)
+          pose.translate(step.joint->axis.normalized() * value);
+        else
+          pose.rotate(Eigen::AngleAxisd(value, step.joint->axis.normalized()));
+      }
+      out[i] = pose;
+    }
+  }
+
+ private:
+  struct Step {
+    const robot::Joint* joint = nullptr;
+    int parent = -1;
+    int variable = -1;
+  };
+  const robot::RobotModel& robot_;
+  std::map<std::string, size_t> link_index_;
+  std::vector<Step> steps_;
+  std::vector<const robot::Joint*> movable_;
+};
+
+std::pair<double, double> sampleRange(const robot::Joint& joint) {
+  const bool unlimited = joint.kind == robot::JointKind::Continuous || !std::isfinite(joint.lower) ||
+                         !std::isfinite(joint.upper) || (joint.lower == 0 && joint.upper == 0 && joint.kind != robot::JointKind::Prismatic);
+  if (unlimited) return {-M_PI, M_PI};
+  return {joint.lower, joint.upper};
+}
+
+double homeValue(const robot::Joint& joint) {
+  const auto [lower, upper] = sampleRange(joint);
+  return (0 >= lower && 0 <= upper) ? 0.0 : 0.5 * (lower + upper);
+}
+
+// The robot's spheres per link, in each link's frame, for the pair sampling.
+struct LinkBalls {
+  size_t link_index;
+  std::string link;
+  std::vector<fit::Sphere> spheres;
+  double margin = 0;
+};
+
+// `with_margins`: influence spheres (r + m), the zone where the controller acts.
+bool linksTouch(const LinkBalls& a, const LinkBalls& b, const std::vector<Eigen::Isometry3d>& poses,
+                bool with_margins = false) {
+  const double extra = with_margins ? a.margin + b.margin : 0.0;
+  const Eigen::Isometry3d& pa = poses[a.link_index];
+  const Eigen::Isometry3d& pb = poses[b.link_index];
+  for (const auto& sa : a.spheres) {
+    const Eigen::Vector3d ca = pa * sa.center;
+    for (const auto& sb : b.spheres) {
+      const double reach = sa.radius + sb.radius + extra;
+      if ((ca - pb * sb.center).squaredNorm() < reach * reach) return true;
+    }
+  }
+  return false;
+}
+
+// Links joined by fixed joints form one rigid body: its representative is the top link.
+std::string rigidRoot(const robot::RobotModel& robot, const std::string& link) { return robot.movingAncestor(link).first; }
+
+std::vector<config::IgnoredPair> generateIgnoredPairs(const robot::RobotModel& robot, const std::vector<LinkBalls>& balls,
+                                                      const BuildOptions& options) {
+  const TreeKinematics tree(robot);
+  std::vector<config::IgnoredPair> pairs;
+  const size_t n = balls.size();
+  std::vector<std::vector<bool>> decided(n, std::vector<bool>(n, false));
+  auto add = [&](size_t i, size_t j, const char* reason) {
+    decided[i][j] = decided[j][i] = true;
+    pairs.push_back({balls[i].link, balls[j].link, reason});
+  };
+
+  // Adjacent: same rigid body, or rigid bodies joined by one movable joint.
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = i + 1; j < n; ++j) {
+      const std::string body_i = rigidRoot(robot, balls[i].link);
+      const std::string body_j = rigidRoot(robot, balls[j].link);
+      auto parentBody = [&](const std::string& body) -> std::string {
+        const robot::Link& top = robot.link(body);
+        if (top.parent_joint.empty()) return "";
+        return rigidRoot(robot, robot.findJoint(top.parent_joint)->parent_link);
+      };
+      if (body_i == body_j || parentBody(body_i) == body_j || parentBody(body_j) == body_i) add(i, j, "adjacent");
+    }
+
+  std::vector<Eigen::Isometry3d> poses;
+  std::vector<double> q;
+  for (const auto* joint : tree.movableJoints()) q.push_back(homeValue(*joint));
+  tree.poses(q, poses);
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = i + 1; j < n; ++j)
+      if (!decided[i][j] && linksTouch(balls[i], balls[j], poses)) add(i, j, "default");
+
+  if (options.pair_samples <= 0) return pairs;
+  std::mt19937_64 rng(options.pair_seed);
+  // "always" on the geometric spheres, "never" on the influence spheres: both err towards
+  // comparing a pair, since an ignored pair is one the controller cannot protect.
+  std::vector<std::vector<int>> touches(n, std::vector<int>(n, 0));
+  std::vector<std::vector<int>> near(n, std::vector<int>(n, 0));
+  for (int sample = 0; sample < options.pair_samples; ++sample) {
+    for (size_t k = 0; k < q.size(); ++k) {
+      const auto [lower, upper] = sampleRange(*tree.movableJoints()[k]);
+      q[k] = std::uniform_real_distribution<double>(lower, upper)(rng);
+    }
+    tree.poses(q, poses);
+    for (size_t i = 0; i < n; ++i)
+      for (size_t j = i + 1; j < n; ++j)
+        if (!decided[i][j]) {
+          if (linksTouch(balls[i], balls[j], poses)) ++touches[i][j];
+          if (linksTouch(balls[i], balls[j], poses, true)) ++near[i][j];
+        }
+  }
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = i + 1; j < n; ++j)
+      if (!decided[i][j] && touches[i][j] == options.pair_samples) add(i, j, "always");
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = i + 1; j < n; ++j)
+      if (!decided[i][j] && near[i][j] == 0) add(i, j, "never");
+  return pairs;
+}
+
+config::ControllerMode controllerMode(const robot::RobotConfig& config) {
+  config::ControllerMode mode = config::ControllerMode::Guarded;
+  if (!config::parseControllerMode(config.controller.mode, mode))
+    throw Error(ErrorKind::RobotConfig, config.file.string(), "controller.mode",
+                "unknown controller mode '" + config.controller.mode + "' (expected paper or guarded)");
+  return mode;
+}
+
+}  // namespace
+
+config::ControlModel buildControlModel(const robot::RobotModel& robot, const robot::RobotConfig& config,
+                                       const fit::SphereSet& spheres, const BuildOptions& options) {
+  config::ControlModel model;
+  model.robot_name = config.robot.empty() ? robot.name() : config.robot;
+  model.urdf = robot.urdfPath().string();
+  model.geometry = robot::geometryKindName(config.geometry);
+  if (config.arms.empty()) throw Error(ErrorKind::RobotConfig, config.file.string(), "arms", "no arm to build");
+  for (const auto& spec : config.arms) {
+    config::ArmModel arm;
+    arm.name = spec.name;
+    arm.chain = robot.chain(spec.base, spec.tip, spec.tool);
+    arm.tool_frame = spec.tool;
+    model.arms.push_back(std::move(arm));
+  }
+
+  // Where each link's spheres go: the arm frame it is, or the arm frame it hangs from.
+  const std::set<std::string> body_links(config.body_links.begin(), config.body_links.end());
+  auto place = [&](const std::string& link_name) {
+    Placement placement;
+    if (body_links.count(link_name) > 0) return placement;
+    Eigen::Isometry3d ancestor_to_link = Eigen::Isometry3d::Identity();
+    std::vector<std::string> frozen_joints;
+    for (const robot::Link* current = &robot.link(link_name);;) {
+      for (size_t a = 0; a < model.arms.size(); ++a) {
+        const int frame = model.arms[a].chain.frameOfLink(current->name);
+        if (frame > 0 || (frame == 0 && current->name == link_name)) {
+          placement.arm = static_cast<int>(a);
+          placement.frame = frame;
+          placement.attached = current->name != link_name;
+          placement.offset = ancestor_to_link;
+          if (!frozen_joints.empty())
+            warn(options, "link " + link_name + " moves with joint(s) outside every arm (" + frozen_joints.front() +
+                              (frozen_joints.size() > 1 ? ", ..." : "") + "): its spheres ride on arm " +
+                              model.arms[a].name + " frame " + std::to_string(frame) + " with those joints at 0");
+          return placement;
+        }
+      }
+      if (current->parent_joint.empty()) return placement;  // reached the root: body
+      const robot::Joint& joint = *robot.findJoint(current->parent_joint);
+      if (joint.movable()) frozen_joints.push_back(joint.name);
+      ancestor_to_link = joint.origin * ancestor_to_link;
+      current = &robot.link(joint.parent_link);
+    }
+  };
+
+  std::vector<LinkBalls> balls;
+  std::vector<config::ControlSphere> arm_spheres;
+  std::vector<int> arm_of_sphere;
+  std::set<std::string> attached_done;
+  std::set<std::string> seen_links;
+  for (const auto& link : spheres.links) {
+    if (link.spheres.empty()) continue;
+    if (robot.findLink(link.link) == nullptr)
+      throw Error(ErrorKind::Urdf, spheres.source.empty() ? robot.urdfPath().string() : spheres.source, "link " + link.link,
+                  "has spheres but is not a link of " + robot.urdfPath().string());
+    if (!seen_links.insert(link.link).second)
+      throw Error(ErrorKind::Urdf, spheres.source, "link " + link.link, "appears twice in the sphere set");
+    const double margin = config.marginOf(link.link);
+    balls.push_back({0, link.link, link.spheres, margin});
+    const Placement placement = place(link.link);
+    if (placement.arm < 0) {
+      const Eigen::Isometry3d pose = robot.zeroPose(link.link);
+      model.body_links.push_back({link.link, pose});
+      for (const auto& s : link.spheres) model.body.push_back({link.link, pose * s.center, s.radius, margin});
+      if (body_links.count(link.link) == 0)
+        warn(options, "link " + link.link + " is in no arm: its spheres are static body spheres (zero pose)");
+      continue;
+    }
+    config::ArmModel& arm = model.arms[static_cast<size_t>(placement.arm)];
+    if (placement.attached) arm.attached_links.push_back({link.link, placement.frame, placement.offset});
+    for (const auto& s : link.spheres) {
+      arm_spheres.push_back({link.link, placement.frame, placement.offset * s.center, s.radius, margin});
+      arm_of_sphere.push_back(placement.arm);
+    }
+  }
+  // Control points ordered along each chain (frame by frame), the set's order within a frame.
+  std::vector<size_t> order(arm_spheres.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return arm_spheres[a].frame < arm_spheres[b].frame; });
+  for (size_t i : order) model.arms[static_cast<size_t>(arm_of_sphere[i])].spheres.push_back(arm_spheres[i]);
+  for (const auto& arm : model.arms)
+    if (arm.spheres.empty()) warn(options, "arm " + arm.name + " has no spheres: the controller cannot protect it");
+
+  const auto& c = config.controller;
+  model.controller.rate_hz = c.rate_hz;
+  model.controller.v_max = c.v_max;
+  model.controller.alpha = c.alpha;
+  model.controller.rho = config.repulsion_threshold;
+  model.controller.damping = c.damping;
+  model.controller.mode = controllerMode(config);
+  model.controller.beta_guard = c.beta_guard;
+  model.controller.null_space_repulsion = c.null_space_repulsion;
+  model.controller.all_active_pairs = c.all_active_pairs;
+  model.controller.intra_arm_pairs = c.intra_arm_pairs;
+  model.controller.body_pairs = c.body_pairs;
+
+  for (const auto& link : spheres.links) {
+    if (link.spheres.empty()) continue;
+    const fit::Metrics& m = link.metrics;
+    config::LinkMetrics out;
+    out.link = link.link;
+    out.n = static_cast<int>(link.spheres.size());
+    out.surface_coverage = m.surface_coverage;
+    out.gap_max = m.gap_max;
+    out.gap_p95 = m.gap_p95;
+    out.volume_ratio = m.volume_ratio;
+    out.excess_ratio = m.excess_ratio;
+    out.protrusion_max = m.protrusion_max;
+    out.fit_seconds = m.fit_seconds;
+    out.certified_gap_bound = m.certified_gap_bound;
+    out.certification_growth = m.certification_growth;
+    model.metrics.push_back(out);
+  }
+
+  if (options.hash_sources) {
+    std::vector<std::filesystem::path> meshes;
+    for (const auto& link : robot.links())
+      for (const auto& element : link.geometry(config.geometry).elements)
+        if (element.shape == robot::GeometryElement::Shape::Mesh && !element.source.empty()) {
+          if (std::filesystem::is_regular_file(element.source))
+            meshes.emplace_back(element.source);
+          else
+            warn(options, "mesh " + element.source + " of link " + link.name + " is missing: not in the source hash");
+        }
+    const config::SourceFiles files = config::hashSourceFiles(robot.urdfPath(), meshes);
+    model.source_hash = files.hash;
+    model.source_files = files.relative_paths;
+  }
+
+  for (auto& b : balls) b.link_index = 0;  // filled below by TreeKinematics' index
+  if (options.generate_ignored_pairs) {
+    const TreeKinematics tree(robot);
+    for (auto& b : balls) b.link_index = tree.indexOf(b.link);
+    model.ignored_pairs = generateIgnoredPairs(robot, balls, options);
+  }
+  // Extra pairs: both names must be URDF links, and carry spheres for the pair to matter.
+  std::set<std::pair<std::string, std::string>> present;
+  for (const auto& p : model.ignored_pairs) present.insert(std::minmax(p.link_a, p.link_b));
+  for (const auto& p : options.extra_ignored_pairs) {
+    bool usable = true;
+    for (const std::string* name : {&p.link_a, &p.link_b}) {
+      if (robot.findLink(*name) == nullptr) {
+        warn(options, "ignored pair " + p.link_a + " / " + p.link_b + ": no link '" + *name + "' in the URDF: dropped");
+        usable = false;
+        break;
+      }
+      if (seen_links.count(*name) == 0) {
+        usable = false;  // a link without spheres is never compared anyway
+        break;
+      }
+    }
+    if (!usable || p.link_a == p.link_b) continue;
+    if (present.insert(std::minmax(p.link_a, p.link_b)).second) model.ignored_pairs.push_back({p.link_a, p.link_b, "user"});
+  }
+  return model;
+}
+
+fit::SphereSet sphereSetFromLinkSpheres(const std::vector<config::LinkSphereList>& links, const std::string& source,
+                                        const std::string& method) {
+  fit::SphereSet set;
+  set.source = source;
+  for (const auto& list : links) {
+    fit::LinkSpheres out;
+    out.link = list.link;
+    out.method = method;
+    for (const auto& s : list.spheres) out.spheres.push_back({s.center, s.radius});
+    out.metrics.n = static_cast<int>(out.spheres.size());
+    set.links.push_back(std::move(out));
+  }
+  return set;
+}
+
+robot::RobotConfig proposeRobotConfig(const robot::RobotModel& robot) {
+  robot::RobotConfig config;
+  config.file = robot.urdfPath();
+  config.robot = robot.name();
+  const auto proposals = robot.proposeArms();
+  if (proposals.empty())
+    throw Error(ErrorKind::Arm, robot.urdfPath().string(), "arms",
+                "no chain of >= 6 movable joints found: give a robot config (--config) naming the arms");
+  for (size_t i = 0; i < proposals.size(); ++i)
+    config.arms.push_back({proposals.size() == 1 ? "arm" : "arm" + std::to_string(i + 1), proposals[i].base_link,
+                           proposals[i].tip_link, ""});
+  if (proposals.size() == 2) {
+    const bool first_is_left =
+        robot.zeroPose(proposals[0].tip_link).translation().y() >= robot.zeroPose(proposals[1].tip_link).translation().y();
+    config.arms[0].name = first_is_left ? "left" : "right";
+    config.arms[1].name = first_is_left ? "right" : "left";
+  }
+  return config;
+}
+
+}  // namespace sg::cli

@@ -1,0 +1,50 @@
+#pragma once
+// Turns a fitted (or imported) sphere set into the control-point model the runtime loads:
+// each arm's chain from the robot config, its spheres on the chain's frames, the other
+// links' spheres as static body spheres, margins, controller parameters, metrics, the
+// source hash, and the link pairs the controller never compares.
+//
+// Ignored pairs are generated the way MoveIt's Setup Assistant builds its collision
+// matrix, on the spheres: "adjacent" (parent/child links, links joined by fixed joints
+// counting as one body), "default" (touching at the home pose: every joint at 0, or the
+// middle of its range when 0 is outside it), "always" (touching in every one of N random
+// poses) and "never" (their influence spheres, r + margin, meeting in none of them: the
+// stricter test, since a pair ignored for "never" is one the controller cannot protect).
+// Intra-arm pairs are listed too (the controller's intra_arm_pairs option uses them).
+#include <string>
+#include <vector>
+
+#include "config/control_model.h"
+#include "config/link_spheres.h"
+#include "fit/sphere_set.h"
+#include "robot/robot_config.h"
+#include "robot/robot_model.h"
+
+namespace sg::cli {
+
+struct BuildOptions {
+  int pair_samples = 1000;   // random poses for "always" / "never"
+  unsigned pair_seed = 1;    // the same seed gives the same pairs
+  bool generate_ignored_pairs = true;
+  // Further pairs to ignore (from another tool's config, or the user): every name is
+  // checked against the URDF; unknown names are dropped with a warning (cuRobo's UR10e
+  // config names a "forarm_link" that does not exist).
+  std::vector<config::IgnoredPair> extra_ignored_pairs;
+  bool hash_sources = true;  // hash the URDF and the meshes of the fitted geometry
+  std::vector<std::string>* warnings = nullptr;  // receives one line per thing worth saying
+};
+
+// Throws sg::Error(Arm) when a config arm cannot be built as a chain and sg::Error(Urdf)
+// when the sphere set names a link that is not in the URDF.
+config::ControlModel buildControlModel(const robot::RobotModel& robot, const robot::RobotConfig& config,
+                                       const fit::SphereSet& spheres, const BuildOptions& options = {});
+
+// Another tool's per-link sphere lists (config::readCuroboSpheres) as a sphere set.
+fit::SphereSet sphereSetFromLinkSpheres(const std::vector<config::LinkSphereList>& links, const std::string& source,
+                                        const std::string& method);
+
+// A robot config for a robot without one: the arms RobotModel::proposeArms finds
+// ("arm" for one; "left" / "right" by the tips' y at the zero pose for two; "arm1".. else).
+robot::RobotConfig proposeRobotConfig(const robot::RobotModel& robot);
+
+}  // namespace sg::cli

@@ -1,0 +1,54 @@
+#include "cli/control_model_source.h"
+
+#include <iostream>
+#include <map>
+#include <optional>
+
+#include "common/error.h"
+
+namespace sg::cli {
+
+LoadedRobot loadRobotSource(const RobotSource& source) {
+  std::optional<robot::RobotConfig> config;
+  if (!source.config.empty()) config = robot::loadRobotConfig(source.config);
+  std::filesystem::path urdf = source.urdf;
+  if (urdf.empty() && config && config->urdf) urdf = *config->urdf;
+  if (urdf.empty()) throw Error(ErrorKind::Usage, "--urdf", "", "needed (the robot config names no urdf)");
+  robot::LoadOptions load;
+  for (const auto& entry : source.package_dirs) {
+    const auto eq = entry.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == entry.size())
+      throw Error(ErrorKind::Usage, "--package-dir", entry, "expected PKG=DIR");
+    load.package_dirs[entry.substr(0, eq)] = entry.substr(eq + 1);
+  }
+  robot::RobotModel model = robot::RobotModel::load(urdf, load);
+  if (config) {
+    robot::checkRobotConfigAgainst(*config, model);
+    return {std::move(model), std::move(*config)};
+  }
+  robot::RobotConfig proposed = proposeRobotConfig(model);
+  return {std::move(model), std::move(proposed)};
+}
+
+void printModelSummary(std::ostream& out, const config::ControlModel& model) {
+  for (const auto& arm : model.arms)
+    out << "  arm " << arm.name << ": " << arm.chain.baseLink() << " -> " << arm.chain.tipLink() << ", "
+        << arm.chain.dof() << " joints, " << arm.spheres.size() << " control spheres\n";
+  out << "  body: " << model.body.size() << " static spheres on " << model.body_links.size() << " links\n";
+  std::map<std::string, int> reasons;
+  for (const auto& p : model.ignored_pairs) ++reasons[p.reason];
+  out << "  ignored link pairs: " << model.ignored_pairs.size();
+  std::string sep = " (";
+  for (const auto& [reason, count] : reasons) {
+    out << sep << count << " " << reason;
+    sep = ", ";
+  }
+  out << (reasons.empty() ? "" : ")") << "\n";
+}
+
+void printWarnings(const std::vector<std::string>& warnings) {
+  std::cout.flush();
+  for (const auto& w : warnings) std::cerr << "sphereguard: warning: " << w << "\n";
+}
+
+}  // namespace sg::cli

@@ -1,0 +1,31 @@
+#pragma once
+// Shared by `export` and `import`: loading a robot and its config for buildControlModel,
+// and printing what a built control model holds.
+#include <filesystem>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "cli/control_model_builder.h"
+
+namespace sg::cli {
+
+struct RobotSource {
+  std::string urdf;                        // --urdf ("" = the config's urdf)
+  std::string config;                      // --config ("" = arms proposed from the URDF)
+  std::vector<std::string> package_dirs;   // --package-dir PKG=DIR
+};
+
+struct LoadedRobot {
+  robot::RobotModel model;
+  robot::RobotConfig config;
+};
+
+// Throws sg::Error(Usage) when neither --urdf nor the config names a URDF.
+LoadedRobot loadRobotSource(const RobotSource& source);
+
+// "arm left: 7 joints, 24 spheres; body: 3 spheres; ignored pairs: 12 adjacent, ..."
+void printModelSummary(std::ostream& out, const config::ControlModel& model);
+void printWarnings(const std::vector<std::string>& warnings);
+
+}  // namespace sg::cli

@@ -1,0 +1,156 @@
+// `sphereguard report`: the pictures a user looks at to trust or reject a sphere model —
+// every link in three views with its spheres, the paper's cylinder model beside the fit,
+// the whole robot, and (with --compare) another tool's set on the same geometry.
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cli/commands.h"
+#include "common/error.h"
+#include "fit/sphere_set_io.h"
+#include "report/report.h"
+#include "robot/robot_config.h"
+#include "robot/robot_model.h"
+#include "sim/simulation_config.h"
+
+namespace sg::cli {
+
+namespace {
+
+struct ReportOptions {
+  std::string spheres;
+  std::string urdf;
+  std::string config;
+  std::string out;
+  std::string compare;
+  std::string compare_format = "curobo";
+  std::string compare_label;
+  std::string geometry;
+  std::string pose = "auto";  // auto | zero | home
+  std::vector<std::string> package_dirs;
+  uint64_t seed = 1;
+  int threads = 0;
+};
+
+std::map<std::string, std::filesystem::path> packageDirs(const std::vector<std::string>& entries) {
+  std::map<std::string, std::filesystem::path> dirs;
+  for (const auto& entry : entries) {
+    const auto eq = entry.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == entry.size())
+      throw Error(ErrorKind::Usage, "--package-dir", entry, "expected PKG=DIR");
+    dirs[entry.substr(0, eq)] = entry.substr(eq + 1);
+  }
+  return dirs;
+}
+
+// The configuration of the whole-robot picture: the config's simulation home pose when
+// there is one (and --pose is not zero), else all joints at zero.
+std::map<std::string, double> pictureJoints(const ReportOptions& options, const std::optional<robot::RobotConfig>& config,
+                                            const robot::RobotModel& model, std::string& label) {
+  label = "zero configuration";
+  if (options.pose == "zero" || !config) {
+    if (options.pose == "home" && !config)
+      throw Error(ErrorKind::Usage, "--pose", "home", "needs --config with a simulation.home pose");
+    return {};
+  }
+  const sim::SimulationConfig simulation = sim::parseSimulationConfig(config->simulation_yaml, config->file.string());
+  std::map<std::string, double> joints;
+  for (const auto& arm : config->arms) {
+    const auto home = simulation.home.find(arm.name);
+    if (home == simulation.home.end()) continue;
+    const kin::Chain chain = model.chain(arm.base, arm.tip, arm.tool);
+    if (static_cast<int>(home->second.size()) != chain.dof())
+      throw Error(ErrorKind::RobotConfig, config->file.string(), "simulation.home." + arm.name,
+                  "has " + std::to_string(home->second.size()) + " values, the arm has " + std::to_string(chain.dof()) +
+                      " joints");
+    for (int j = 0; j < chain.dof(); ++j) joints[chain.joints()[j].name] = home->second[j];
+  }
+  if (joints.empty()) {
+    if (options.pose == "home")
+      throw Error(ErrorKind::Usage, "--pose", "home", config->file.string() + " has no simulation.home pose");
+    return {};
+  }
+  label = "home configuration";
+  return joints;
+}
+
+void runReport(const ReportOptions& options) {
+  std::optional<robot::RobotConfig> config;
+  if (!options.config.empty()) config = robot::loadRobotConfig(options.config);
+  std::filesystem::path urdf = options.urdf;
+  if (urdf.empty() && config && config->urdf) urdf = *config->urdf;
+  if (urdf.empty()) throw Error(ErrorKind::Usage, "--urdf", "", "required (or a config with `urdf:`)");
+
+  robot::LoadOptions load;
+  load.package_dirs = packageDirs(options.package_dirs);
+  const robot::RobotModel model = robot::RobotModel::load(urdf, load);
+  robot::GeometryKind geometry = config ? config->geometry : robot::GeometryKind::Collision;
+  if (!options.geometry.empty()) geometry = robot::parseGeometryKind(options.geometry);
+
+  fit::SphereSet ours = fit::readOurSpheres(options.spheres);
+  std::optional<fit::SphereSet> compare;
+  std::string compare_label = options.compare_label;
+  if (!options.compare.empty()) {
+    const fit::SphereSetFormat format = fit::parseSphereSetFormat(options.compare_format);
+    compare = fit::readSphereSet(options.compare, format);
+    if (compare_label.empty()) compare_label = options.compare_format == "curobo" ? "cuRobo" : options.compare_format;
+  }
+
+  std::cout << "report: evaluating the sphere sets on " << model.name() << "'s " << robot::geometryKindName(geometry)
+            << " geometry..." << std::endl;
+  report::FitReportInput input =
+      report::prepareFitReport(model, geometry, std::move(ours), std::move(compare), compare_label, options.seed,
+                               options.threads);
+  input.joint_values = pictureJoints(options, config, model, input.configuration_label);
+  if (config && !config->robot.empty()) input.title = config->robot + " sphere model";
+
+  const std::filesystem::path report_dir = std::filesystem::path(options.out) / "report";
+  const report::ReportFiles files = report::writeFitReport(input, report_dir);
+  std::cout << "report: wrote " << files.images.size() << " images and " << files.index.string() << "\n";
+}
+
+}  // namespace
+
+void registerReportCommand(CLI::App& app) {
+  auto options = std::make_shared<ReportOptions>();
+  auto* cmd = app.add_subcommand("report", "Draw the pictures of a sphere model: links, robot, comparison (HTML + PNG)");
+  cmd->description(
+      "Draw what you look at to trust or reject a sphere model, into OUT/report/:\n"
+      "  index.html            one self-contained page (open it in a browser; no network)\n"
+      "  fit/robot.png         the whole robot with all spheres (home pose from --config, else zero)\n"
+      "  fit/excess_ratio.png  approximation error per link: the fit, the paper's cylinder model, --compare\n"
+      "  fit/link_NAME.png     per link: front/side/top views with the spheres, the cylinder model above\n"
+      "                        the fit, metrics beside them, the worst uncovered point and the sphere that\n"
+      "                        sticks out farthest marked\n"
+      "`fit` writes the same report unless --no-report; `validate` adds the simulation section.\n\n"
+      "Example:\n"
+      "  sphereguard report --spheres output/panda/spheres.yaml --urdf panda/franka_panda.urdf \\\n"
+      "      --out output/panda --compare panda/curobo_franka.yml --compare-format curobo");
+  cmd->add_option("--spheres", options->spheres, "Our spheres.yaml (written by `fit`)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--urdf", options->urdf, "The robot's URDF (default: the config's `urdf:`)")->check(CLI::ExistingFile);
+  cmd->add_option("--config", options->config, "Robot config (configs/*.yaml): robot name, geometry, home pose")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--out", options->out, "Output folder; the report goes to OUT/report/")->required();
+  cmd->add_option("--compare", options->compare, "Another tool's sphere set to draw and measure beside ours")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--compare-format", options->compare_format, "Format of --compare: curobo (default), urdf, ours")
+      ->check(CLI::IsMember({"curobo", "urdf", "ours"}));
+  cmd->add_option("--compare-label", options->compare_label, "Name of the compared set in the pictures (default: cuRobo)");
+  cmd->add_option("--geometry", options->geometry, "Geometry the spheres must cover: collision (default) or visual")
+      ->check(CLI::IsMember({"collision", "visual"}));
+  cmd->add_option("--pose", options->pose, "Whole-robot picture configuration: auto (home if the config has one), zero, home")
+      ->check(CLI::IsMember({"auto", "zero", "home"}));
+  cmd->add_option("--package-dir", options->package_dirs, "Where a ROS package lives: PKG=DIR (repeatable)");
+  cmd->add_option("--seed", options->seed, "Seed of the evaluation samples (default 1)");
+  cmd->add_option("--threads", options->threads, "Worker threads (default: all cores)");
+  cmd->callback([options] { runReport(*options); });
+}
+
+}  // namespace sg::cli

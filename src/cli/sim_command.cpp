@@ -1,0 +1,83 @@
+// `sphereguard sim`: one scenario with one controller in the kinematic simulation of both
+// arms, judged against the real meshes; prints the run's metrics, optionally the per-tick CSV.
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "cli/commands.h"
+#include "common/atomic_file.h"
+#include "common/error.h"
+#include "sim/scenario.h"
+#include "sim/sim_setup.h"
+#include "sim/simulator.h"
+
+namespace sg::cli {
+namespace {
+
+struct SimOptions {
+  sim::SimSetupOptions setup;
+  std::string scenario = "same_target";
+  std::string controller = "guarded";
+  std::string csv;
+  double duration = 0;  // 0 = the config's
+};
+
+void runSim(const SimOptions& options) {
+  const sim::ControllerKind kind = sim::parseControllerKind(options.controller);
+  const sim::SimSetup setup = sim::loadSimSetup(options.setup);
+  const sim::ScenarioSet scenarios(setup.model, setup.simulation);
+  const sim::Scenario scenario = scenarios.parse(options.scenario);
+  sim::SimulationOptions sim_options;
+  sim_options.duration = options.duration > 0 ? options.duration : setup.simulation.duration;
+  sim_options.planner = setup.simulation.planner;
+  sim_options.metrics.tolerance = setup.simulation.planner.tolerance;
+  // A CSV shows the whole requested duration, not just until the arms settle.
+  if (!options.csv.empty()) sim_options.settle_time = 0;
+  const sim::Simulator simulator(setup.model, setup.truth.get());
+  auto controller = sim::makeController(kind, setup.model);
+  const sim::RunResult result = simulator.run(scenario, *controller, sim_options);
+  std::cout << sim::formatRunMetrics(result.metrics);
+  if (!options.csv.empty()) {
+    writeFileAtomically(options.csv, sim::traceCsv(result.trace));
+    std::cout << "per-tick trace: " << options.csv << "\n";
+  }
+}
+
+}  // namespace
+
+void registerSimCommand(CLI::App& app) {
+  auto options = std::make_shared<SimOptions>();
+  auto* cmd = app.add_subcommand("sim", "Simulate both arms on one scenario with one controller");
+  cmd->description(
+      "Simulate both arms kinematically (q <- q + qdot*dt at the control rate) on one scenario with one\n"
+      "controller, and judge the run against the robot's real link meshes (exact distance, FCL):\n"
+      "collisions, minimum distance, minimum beta, whether each arm reached its target, time, path\n"
+      "length, oscillations, stalls, jerk.\n\n"
+      "Scenarios: same_target (both arms to one point between them), crossing[:1-3] (each target on\n"
+      "the other arm's side; 1 left high, 2 left low, 3 level), random[:SEED] (a target pair whose\n"
+      "straight paths conflict). Targets and home poses come from the config's simulation: section,\n"
+      "or are derived from the arms' home end-effector positions.\n"
+      "Controllers: none (nominal tracking), paper, guarded (the runtime's two modes), apf (potential field).\n\n"
+      "Example:\n"
+      "  sphereguard sim --spheres output/demo/spheres.yaml --urdf meshes/demo_dual_arm/demo_dual_arm.urdf \\\n"
+      "    --config configs/demo.yaml --scenario crossing:2 --controller guarded --csv crossing2.csv");
+  cmd->add_option("--spheres", options->setup.spheres, "Control-point YAML (sphereguard export)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--urdf", options->setup.urdf, "The robot's URDF (its meshes are the ground truth)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--config", options->setup.config, "Robot config (configs/*.yaml): home poses, targets")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--scenario", options->scenario, "same_target | crossing[:1-3] | random[:SEED]", true);
+  cmd->add_option("--controller", options->controller, "none | paper | guarded | apf", true);
+  cmd->add_option("--csv", options->csv, "Write the per-tick trace as CSV to this file");
+  cmd->add_option("--duration", options->duration, "Simulated seconds (default: the config's, 20)");
+  cmd->add_option("--geometry", options->setup.geometry, "Ground-truth geometry: collision | visual (default: the model's)");
+  cmd->add_option("--coarse-spheres", options->setup.coarse_spheres,
+                  "Instead of --spheres, use N mesh-slice spheres per link (needs --config; for testing)");
+  cmd->callback([options] { runSim(*options); });
+}
+
+}  // namespace sg::cli

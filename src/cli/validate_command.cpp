@@ -1,0 +1,134 @@
+// `sphereguard validate`: every controller on the standard scenarios and a seeded random
+// batch, judged against the real meshes; fails (exit 12) when `guarded` lets them touch.
+// `sphereguard audit`: is the sphere model conservative against the meshes?
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include "cli/commands.h"
+#include "common/atomic_file.h"
+#include "common/error.h"
+#include "sim/conservativeness_audit.h"
+#include "sim/scenario.h"
+#include "sim/sim_setup.h"
+#include "sim/validation.h"
+
+namespace sg::cli {
+namespace {
+
+struct ValidateOptions {
+  sim::SimSetupOptions setup;
+  int batch = 200;
+  uint64_t seed = 1;
+  int threads = 2;
+  std::string json;
+  double duration = 0;
+};
+
+void addSetupOptions(CLI::App* cmd, sim::SimSetupOptions& setup) {
+  cmd->add_option("--spheres", setup.spheres, "Control-point YAML (sphereguard export)")->check(CLI::ExistingFile);
+  cmd->add_option("--urdf", setup.urdf, "The robot's URDF (its meshes are the ground truth)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--config", setup.config, "Robot config (configs/*.yaml): home poses, targets")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--geometry", setup.geometry, "Ground-truth geometry: collision | visual (default: the model's)");
+  cmd->add_option("--coarse-spheres", setup.coarse_spheres,
+                  "Instead of --spheres, use N mesh-slice spheres per link (needs --config; for testing)");
+}
+
+void runValidate(const ValidateOptions& options) {
+  if (options.batch < 0) throw Error(ErrorKind::Usage, "--batch", std::to_string(options.batch), "must be >= 0");
+  if (options.threads < 1) throw Error(ErrorKind::Usage, "--threads", std::to_string(options.threads), "must be >= 1");
+  const sim::SimSetup setup = sim::loadSimSetup(options.setup);
+  const sim::ScenarioSet set(setup.model, setup.simulation);
+  std::vector<sim::Scenario> scenarios = set.standardSet();
+  for (auto& s : set.randomBatch(options.seed, options.batch)) scenarios.push_back(std::move(s));
+
+  sim::ValidationOptions v;
+  v.batch = options.batch;
+  v.seed = options.seed;
+  v.threads = options.threads;
+  v.simulation.duration = options.duration > 0 ? options.duration : setup.simulation.duration;
+  v.simulation.planner = setup.simulation.planner;
+  v.simulation.metrics.tolerance = setup.simulation.planner.tolerance;
+  v.progress = [](const std::string& line) { std::cerr << line << std::endl; };
+  std::cout << "validate: " << scenarios.size() << " scenarios (" << set.standardSet().size() << " standard, "
+            << options.batch << " random, seed " << options.seed << ") x " << v.controllers.size()
+            << " controllers on " << options.threads << " threads, ground truth: " << setup.truth->pairCount()
+            << " mesh pairs (" << robot::geometryKindName(setup.geometry) << ")" << std::endl;
+  const sim::ValidationResult result = sim::runValidation(setup.model, setup.truth.get(), scenarios, v);
+  std::cout << sim::comparisonTable(result);
+  std::cout << "wall time: " << result.wall_seconds << " s\n";
+  if (!options.json.empty()) {
+    writeFileAtomically(options.json, sim::validationJson(result));
+    std::cout << "results: " << options.json << "\n";
+  }
+  const sim::ControllerSummary* guarded = result.find(sim::ControllerKind::Guarded);
+  if (guarded != nullptr && guarded->collisions > 0) {
+    std::string first;
+    for (const auto& r : result.runs)
+      if (r.controller == "guarded" && r.collision_ticks > 0) {
+        first = r.scenario;
+        break;
+      }
+    throw Error(ErrorKind::Validation, options.setup.spheres.string(), "guarded",
+                "the real meshes touched in " + std::to_string(guarded->collisions) + " of " +
+                    std::to_string(guarded->runs) + " runs (first: " + first + ")");
+  }
+}
+
+struct AuditCommandOptions {
+  sim::SimSetupOptions setup;
+  sim::AuditOptions audit;
+};
+
+void runAudit(const AuditCommandOptions& options) {
+  const sim::SimSetup setup = sim::loadSimSetup(options.setup);
+  const sim::AuditResult result = sim::auditConservativeness(setup.model, *setup.truth, options.audit);
+  std::cout << sim::formatAudit(result);
+  if (result.violations > 0) commandExitStatus() = static_cast<int>(ErrorKind::Validation);
+}
+
+}  // namespace
+
+void registerValidateCommand(CLI::App& app) {
+  auto options = std::make_shared<ValidateOptions>();
+  auto* cmd = app.add_subcommand("validate", "Compare all controllers in simulation against the real meshes");
+  cmd->description(
+      "Run the standard scenarios (same_target, crossing 1-3) and a seeded batch of random conflicting\n"
+      "target pairs for every controller (none, paper, guarded, apf), on a pool of threads with results\n"
+      "independent of the thread count, and judge each run against the robot's real link meshes.\n"
+      "Prints the comparison table (one row per controller) and exits with code 12 when the guarded\n"
+      "controller let the real meshes touch in any run.\n\n"
+      "Example:\n"
+      "  sphereguard validate --spheres output/demo/spheres.yaml --urdf meshes/demo_dual_arm/demo_dual_arm.urdf \\\n"
+      "    --config configs/demo.yaml --batch 200 --json output/demo/validate.json");
+  addSetupOptions(cmd, options->setup);
+  cmd->add_option("--batch", options->batch, "Number of random scenarios", true);
+  cmd->add_option("--seed", options->seed, "Seed of the random batch", true);
+  cmd->add_option("--threads", options->threads, "Worker threads", true);
+  cmd->add_option("--json", options->json, "Write the summary and every run's metrics as JSON");
+  cmd->add_option("--duration", options->duration, "Simulated seconds per run (default: the config's, 20)");
+  cmd->callback([options] { runValidate(*options); });
+
+  auto audit = std::make_shared<AuditCommandOptions>();
+  auto* acmd = app.add_subcommand("audit", "Check that the sphere model never claims more clearance than the meshes");
+  acmd->description(
+      "Over random configurations of both arms (each joint uniform in its limits), compare the sphere\n"
+      "model's gap (min over left x right sphere pairs of |p_i - p_j| - r_i - r_j) with the exact\n"
+      "distance between the arms' real link meshes. A conservative model never exceeds it. Prints the\n"
+      "number of violations (gap > distance + 0.1 mm) and the worst case; exits with code 12 on any.\n\n"
+      "Example:\n"
+      "  sphereguard audit --spheres output/demo/spheres.yaml --urdf meshes/demo_dual_arm/demo_dual_arm.urdf");
+  addSetupOptions(acmd, audit->setup);
+  acmd->add_option("--configurations", audit->audit.configurations, "Random configurations", true);
+  acmd->add_option("--seed", audit->audit.seed, "Seed", true);
+  acmd->add_option("--threads", audit->audit.threads, "Worker threads", true);
+  acmd->callback([audit] { runAudit(*audit); });
+}
+
+}  // namespace sg::cli

@@ -1,0 +1,120 @@
+#pragma once
+// The control-point model: everything the runtime controller needs, as stored in the
+// control-point YAML (format "sphereguard-control-points", see docs/control_points.md).
+// Plain data; reading/writing lives in control_yaml.h.
+#include <Eigen/Geometry>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "kinematics/chain.h"
+
+namespace sg::config {
+
+inline constexpr const char* kFormatName = "sphereguard-control-points";
+inline constexpr int kFormatVersion = 1;
+
+struct ControlSphere {
+  std::string link;                  // link the sphere is fixed to
+  int frame = 0;                     // index of the last joint before it (0 = arm base link)
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();  // in the frame of `frame` (the moving link's frame)
+  double radius = 0;                 // geometric radius r_i
+  double margin = 0;                 // m_i; influence radius R_i = r_i + m_i
+};
+
+// A link that carries spheres but is not one of the chain's frames (a hand fixed to the
+// last link, fingers): it rides on frame `frame`, `offset` being the transform from that
+// frame to the link (joints outside the chain frozen at zero). Its spheres' centers are
+// still given in the frame; the offset is what exporters need to give them in the link.
+struct AttachedLink {
+  std::string link;
+  int frame = 0;
+  Eigen::Isometry3d offset = Eigen::Isometry3d::Identity();
+};
+
+struct ArmModel {
+  std::string name;                  // "left", "right", ...
+  kin::Chain chain;                  // joints, origins, axes, limits, base/tip link, tool frame
+  std::string tool_frame;            // "" when the tip link is the tool
+  std::vector<ControlSphere> spheres;  // ordered control points
+  std::vector<AttachedLink> attached_links;  // sphere links that are not chain frames
+};
+
+// Static spheres of links that do not move with an arm (torso, head), in the root frame.
+struct BodySphere {
+  std::string link;
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();  // root frame
+  double radius = 0;
+  double margin = 0;
+};
+
+// Where a body link sits: root frame → link frame at the zero configuration.
+struct BodyLink {
+  std::string link;
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+};
+
+// A pair of links whose spheres are never compared (adjacent, always touching, never touching).
+struct IgnoredPair {
+  std::string link_a;
+  std::string link_b;
+  std::string reason;                // "adjacent" | "default" | "always" | "never" | "user"
+};
+
+enum class ControllerMode { Paper, Guarded };
+const char* controllerModeName(ControllerMode mode);  // "paper" | "guarded"
+
+struct ControllerParameters {
+  double rate_hz = 50.0;             // control rate (the paper's 50 Hz)
+  double v_max = 0.25;               // V_max [m/s], sigmoid amplitude
+  double alpha = 6.0;                // sigmoid shape factor α
+  double rho = 0.05;                 // repulsion threshold ρ [m] (default margins are ρ/2)
+  double damping = 0.05;             // λ of the damped least-squares pseudo-inverse
+  ControllerMode mode = ControllerMode::Guarded;
+  double beta_guard = 0.3;           // guard acts on pairs with β < β_guard
+  bool null_space_repulsion = false; // DESIGN 2.6 option: add (I − J⁺J) q̇_rep
+  bool all_active_pairs = false;     // DESIGN 2.6 option: sum over all pairs with β < 1
+  bool intra_arm_pairs = false;      // also compare spheres within one arm (non-ignored pairs)
+  bool body_pairs = true;            // also compare arm spheres with body spheres
+};
+
+struct LinkMetrics {
+  std::string link;
+  int n = 0;
+  double surface_coverage = 0, gap_max = 0, gap_p95 = 0, volume_ratio = 0, excess_ratio = 0,
+         protrusion_max = 0, fit_seconds = 0, certified_gap_bound = 0, certification_growth = 0;
+};
+
+// The rpy a file gave for a rotation. Rotations are held as matrices, and rpy → matrix →
+// rpy is not bit-exact in floating point, so the reader keeps what it read and the writer
+// prints it again whenever the matrix is still exactly the one it produced.
+struct RpyAsRead {
+  Eigen::Matrix3d rotation;
+  Eigen::Vector3d rpy;
+};
+
+// A joint axis as a file gave it (kin::Chain keeps axes normalized, which is not
+// idempotent bit for bit); same use as RpyAsRead.
+struct AxisAsRead {
+  Eigen::Vector3d normalized;
+  Eigen::Vector3d as_read;
+};
+
+struct ControlModel {
+  std::string robot_name;
+  std::string urdf;                  // path of the URDF it came from, as given to fit
+  std::string source_hash;           // hash of the URDF and every mesh used ("sha256:...", see source_hash.h)
+  std::vector<std::string> source_files;  // the hashed files, relative to the URDF's folder (URDF first)
+  std::string geometry = "collision";  // collision | visual
+  std::vector<ArmModel> arms;        // one or two (or more) arms
+  std::vector<BodyLink> body_links;  // one per link that body spheres name
+  std::vector<BodySphere> body;
+  std::vector<IgnoredPair> ignored_pairs;
+  ControllerParameters controller;
+  std::vector<LinkMetrics> metrics;  // per link, as the fit measured them (may be empty)
+  std::vector<RpyAsRead> rpy_as_read;    // filled by the reader, used by the writer (exact round trips)
+  std::vector<AxisAsRead> axes_as_read;  // same
+};
+
+}  // namespace sg::config

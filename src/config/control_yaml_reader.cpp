@@ -1,0 +1,368 @@
+// The strict reader of the control-point YAML (see control_yaml.h for what it rejects).
+#include <cmath>
+#include <map>
+#include <set>
+
+#include "common/atomic_file.h"
+#include "common/error.h"
+#include "config/control_yaml.h"
+#include "config/strict_yaml.h"
+
+namespace sg::config {
+namespace {
+
+using strict::fail;
+using strict::indexPath;
+using strict::MapView;
+using strict::Source;
+
+bool parseJointType(const std::string& name, kin::JointType& type) {
+  for (auto candidate : {kin::JointType::Revolute, kin::JointType::Continuous, kin::JointType::Prismatic})
+    if (name == kin::jointTypeName(candidate)) {
+      type = candidate;
+      return true;
+    }
+  return false;
+}
+
+std::string nonEmptyName(const Source& source, const YAML::Node& node, const std::string& path) {
+  std::string name = strict::string(source, node, path);
+  if (name.empty()) fail(source, node.Mark(), path, "must not be empty");
+  return name;
+}
+
+int frameIndex(const Source& source, const YAML::Node& node, const std::string& path, const std::string& arm, int dof) {
+  const long long frame = strict::integer(source, node, path);
+  if (frame < 0 || frame > dof)
+    fail(source, node.Mark(), path,
+         "frame " + std::to_string(frame) + " is out of range: arm '" + arm + "' has frames 0.." + std::to_string(dof));
+  return static_cast<int>(frame);
+}
+
+ArmModel readArm(const Source& source, const std::string& name, const YAML::Node& node, const std::string& path,
+                 std::vector<RpyAsRead>& rpys, std::vector<AxisAsRead>& axes) {
+  const MapView map(source, node, path,
+                    {"base_link", "tip_link", "tool_frame", "mount", "tip_offset", "dof", "joints", "lower", "upper",
+                     "max_velocity", "attached_links", "spheres"});
+  ArmModel arm;
+  arm.name = name;
+  const std::string base_link = nonEmptyName(source, map.required("base_link"), map.child("base_link"));
+  const std::string tip_link = nonEmptyName(source, map.required("tip_link"), map.child("tip_link"));
+  arm.tool_frame = strict::string(source, map.required("tool_frame"), map.child("tool_frame"));
+  const Eigen::Isometry3d mount = strict::pose(source, map.required("mount"), map.child("mount"), &rpys);
+  const Eigen::Isometry3d tip_offset = strict::pose(source, map.required("tip_offset"), map.child("tip_offset"), &rpys);
+
+  const YAML::Node dof_node = map.required("dof");
+  const long long dof_value = strict::integer(source, dof_node, map.child("dof"));
+  if (dof_value < 1 || dof_value > 64) fail(source, dof_node.Mark(), map.child("dof"), "must be between 1 and 64");
+  const int dof = static_cast<int>(dof_value);
+  const std::string dof_text = "dof = " + std::to_string(dof);
+
+  const YAML::Node joints_node = strict::sequence(source, map.required("joints"), map.child("joints"));
+  strict::requireLength(source, joints_node, map.child("joints"), static_cast<size_t>(dof), dof_text);
+  std::vector<kin::ChainJoint> joints;
+  std::set<std::string> joint_names;
+  std::set<std::string> frame_links{base_link};
+  for (size_t i = 0; i < joints_node.size(); ++i) {
+    const std::string joint_path = indexPath(map.child("joints"), i);
+    const MapView joint_map(source, joints_node[i], joint_path, {"name", "type", "link", "origin", "axis"});
+    kin::ChainJoint joint;
+    joint.name = nonEmptyName(source, joint_map.required("name"), joint_map.child("name"));
+    if (!joint_names.insert(joint.name).second)
+      fail(source, joint_map.required("name").Mark(), joint_map.child("name"), "duplicate joint name '" + joint.name + "'");
+    const YAML::Node type_node = joint_map.required("type");
+    const std::string type = strict::string(source, type_node, joint_map.child("type"));
+    if (!parseJointType(type, joint.type))
+      fail(source, type_node.Mark(), joint_map.child("type"),
+           "unknown joint type '" + type + "' (expected revolute, continuous or prismatic)");
+    joint.link = nonEmptyName(source, joint_map.required("link"), joint_map.child("link"));
+    if (!frame_links.insert(joint.link).second)
+      fail(source, joint_map.required("link").Mark(), joint_map.child("link"),
+           "link '" + joint.link + "' is already a frame of arm '" + name + "'");
+    joint.origin = strict::pose(source, joint_map.required("origin"), joint_map.child("origin"), &rpys);
+    const YAML::Node axis_node = joint_map.required("axis");
+    joint.axis = strict::vector3(source, axis_node, joint_map.child("axis"));
+    if (joint.axis.norm() < 1e-9) fail(source, axis_node.Mark(), joint_map.child("axis"), "must not be the zero vector");
+    joints.push_back(joint);
+  }
+
+  auto limitList = [&](const char* key) {
+    const YAML::Node list = strict::sequence(source, map.required(key), map.child(key));
+    strict::requireLength(source, list, map.child(key), static_cast<size_t>(dof), dof_text);
+    return list;
+  };
+  const YAML::Node lower = limitList("lower");
+  const YAML::Node upper = limitList("upper");
+  const YAML::Node max_velocity = limitList("max_velocity");
+  for (size_t i = 0; i < joints.size(); ++i) {
+    kin::ChainJoint& joint = joints[i];
+    const std::string lower_path = indexPath(map.child("lower"), i);
+    const std::string upper_path = indexPath(map.child("upper"), i);
+    if (joint.type == kin::JointType::Continuous) {
+      joint.lower = strict::number(source, lower[i], lower_path);
+      joint.upper = strict::number(source, upper[i], upper_path);
+    } else {
+      joint.lower = strict::finite(source, lower[i], lower_path);
+      joint.upper = strict::finite(source, upper[i], upper_path);
+    }
+    if (joint.upper < joint.lower)
+      fail(source, upper[i].Mark(), upper_path, "must be >= lower[" + std::to_string(i) + "] (" + lower[i].Scalar() + ")");
+    joint.max_velocity = strict::positive(source, max_velocity[i], indexPath(map.child("max_velocity"), i));
+  }
+  std::vector<Eigen::Vector3d> axes_read;
+  for (const auto& joint : joints) axes_read.push_back(joint.axis);
+  arm.chain = kin::Chain(base_link, mount, std::move(joints), tip_link, tip_offset);
+  for (size_t i = 0; i < axes_read.size(); ++i) axes.push_back({arm.chain.joints()[i].axis, axes_read[i]});
+
+  const YAML::Node attached = strict::sequence(source, map.required("attached_links"), map.child("attached_links"));
+  std::map<std::string, int> attached_frames;
+  for (size_t i = 0; i < attached.size(); ++i) {
+    const std::string entry_path = indexPath(map.child("attached_links"), i);
+    const MapView entry(source, attached[i], entry_path, {"link", "frame", "offset"});
+    AttachedLink link;
+    link.link = nonEmptyName(source, entry.required("link"), entry.child("link"));
+    if (frame_links.count(link.link) > 0)
+      fail(source, entry.required("link").Mark(), entry.child("link"),
+           "link '" + link.link + "' is a frame of arm '" + name + "' already, not an attached link");
+    if (attached_frames.count(link.link) > 0)
+      fail(source, entry.required("link").Mark(), entry.child("link"), "duplicate attached link '" + link.link + "'");
+    link.frame = frameIndex(source, entry.required("frame"), entry.child("frame"), name, dof);
+    link.offset = strict::pose(source, entry.required("offset"), entry.child("offset"), &rpys);
+    attached_frames[link.link] = link.frame;
+    arm.attached_links.push_back(link);
+  }
+
+  const YAML::Node spheres = strict::sequence(source, map.required("spheres"), map.child("spheres"));
+  for (size_t i = 0; i < spheres.size(); ++i) {
+    const std::string sphere_path = indexPath(map.child("spheres"), i);
+    const MapView entry(source, spheres[i], sphere_path, {"link", "frame", "center", "radius", "margin"});
+    ControlSphere sphere;
+    const YAML::Node link_node = entry.required("link");
+    sphere.link = nonEmptyName(source, link_node, entry.child("link"));
+    const YAML::Node frame_node = entry.required("frame");
+    sphere.frame = frameIndex(source, frame_node, entry.child("frame"), name, dof);
+    const int chain_frame = arm.chain.frameOfLink(sphere.link);
+    const auto attached_it = attached_frames.find(sphere.link);
+    if (chain_frame < 0 && attached_it == attached_frames.end())
+      fail(source, link_node.Mark(), entry.child("link"),
+           "link '" + sphere.link + "' is not in arm '" + name + "' (neither a frame of its chain nor an attached link)");
+    const int expected_frame = chain_frame >= 0 ? chain_frame : attached_it->second;
+    if (sphere.frame != expected_frame)
+      fail(source, frame_node.Mark(), entry.child("frame"),
+           "link '" + sphere.link + "' is on frame " + std::to_string(expected_frame) + " of arm '" + name + "', not " +
+               std::to_string(sphere.frame));
+    sphere.center = strict::vector3(source, entry.required("center"), entry.child("center"));
+    sphere.radius = strict::positive(source, entry.required("radius"), entry.child("radius"));
+    sphere.margin = strict::nonNegative(source, entry.required("margin"), entry.child("margin"));
+    arm.spheres.push_back(sphere);
+  }
+  return arm;
+}
+
+void readBody(const Source& source, const YAML::Node& node, const std::string& path, ControlModel& model) {
+  const MapView map(source, node, path, {"links", "spheres"});
+  const YAML::Node links = strict::sequence(source, map.required("links"), map.child("links"));
+  std::set<std::string> names;
+  for (size_t i = 0; i < links.size(); ++i) {
+    const MapView entry(source, links[i], indexPath(map.child("links"), i), {"link", "pose"});
+    BodyLink link;
+    link.link = nonEmptyName(source, entry.required("link"), entry.child("link"));
+    if (!names.insert(link.link).second)
+      fail(source, entry.required("link").Mark(), entry.child("link"), "duplicate body link '" + link.link + "'");
+    link.pose = strict::pose(source, entry.required("pose"), entry.child("pose"), &model.rpy_as_read);
+    model.body_links.push_back(link);
+  }
+  const YAML::Node spheres = strict::sequence(source, map.required("spheres"), map.child("spheres"));
+  for (size_t i = 0; i < spheres.size(); ++i) {
+    const MapView entry(source, spheres[i], indexPath(map.child("spheres"), i), {"link", "center", "radius", "margin"});
+    BodySphere sphere;
+    const YAML::Node link_node = entry.required("link");
+    sphere.link = nonEmptyName(source, link_node, entry.child("link"));
+    if (names.count(sphere.link) == 0)
+      fail(source, link_node.Mark(), entry.child("link"), "link '" + sphere.link + "' is not listed in body.links");
+    sphere.center = strict::vector3(source, entry.required("center"), entry.child("center"));
+    sphere.radius = strict::positive(source, entry.required("radius"), entry.child("radius"));
+    sphere.margin = strict::nonNegative(source, entry.required("margin"), entry.child("margin"));
+    model.body.push_back(sphere);
+  }
+}
+
+void readController(const Source& source, const YAML::Node& node, const std::string& path, ControllerParameters& c) {
+  const MapView map(source, node, path,
+                    {"rate_hz", "v_max", "alpha", "rho", "damping", "mode", "beta_guard", "null_space_repulsion",
+                     "all_active_pairs", "intra_arm_pairs", "body_pairs"});
+  auto positiveKey = [&](const char* key, double& value) {
+    if (auto n = map.optional(key)) value = strict::positive(source, *n, map.child(key));
+  };
+  auto boolKey = [&](const char* key, bool& value) {
+    if (auto n = map.optional(key)) value = strict::boolean(source, *n, map.child(key));
+  };
+  positiveKey("rate_hz", c.rate_hz);
+  positiveKey("v_max", c.v_max);
+  positiveKey("alpha", c.alpha);
+  positiveKey("rho", c.rho);
+  if (auto n = map.optional("damping")) c.damping = strict::nonNegative(source, *n, map.child("damping"));
+  if (auto n = map.optional("mode")) {
+    const std::string mode = strict::string(source, *n, map.child("mode"));
+    if (!parseControllerMode(mode, c.mode))
+      fail(source, n->Mark(), map.child("mode"), "unknown controller mode '" + mode + "' (expected paper or guarded)");
+  }
+  if (auto n = map.optional("beta_guard")) {
+    c.beta_guard = strict::finite(source, *n, map.child("beta_guard"));
+    if (c.beta_guard <= 0 || c.beta_guard > 1)
+      fail(source, n->Mark(), map.child("beta_guard"), "must be in (0, 1], got " + n->Scalar());
+  }
+  boolKey("null_space_repulsion", c.null_space_repulsion);
+  boolKey("all_active_pairs", c.all_active_pairs);
+  boolKey("intra_arm_pairs", c.intra_arm_pairs);
+  boolKey("body_pairs", c.body_pairs);
+}
+
+// Every link the model knows: arm frames, tips, tools, attached links and body links.
+std::set<std::string> knownLinks(const ControlModel& model) {
+  std::set<std::string> links;
+  for (const auto& arm : model.arms) {
+    links.insert(arm.chain.baseLink());
+    links.insert(arm.chain.tipLink());
+    if (!arm.tool_frame.empty()) links.insert(arm.tool_frame);
+    for (const auto& joint : arm.chain.joints()) links.insert(joint.link);
+    for (const auto& attached : arm.attached_links) links.insert(attached.link);
+  }
+  for (const auto& body : model.body_links) links.insert(body.link);
+  return links;
+}
+
+void readIgnoredPairs(const Source& source, const YAML::Node& node, const std::string& path, ControlModel& model) {
+  const YAML::Node list = strict::sequence(source, node, path);
+  const std::set<std::string> known = knownLinks(model);
+  std::set<std::pair<std::string, std::string>> seen;
+  for (size_t i = 0; i < list.size(); ++i) {
+    const MapView entry(source, list[i], indexPath(path, i), {"link_a", "link_b", "reason"});
+    IgnoredPair pair;
+    for (auto [key, target] : {std::pair{"link_a", &pair.link_a}, std::pair{"link_b", &pair.link_b}}) {
+      const YAML::Node name_node = entry.required(key);
+      *target = nonEmptyName(source, name_node, entry.child(key));
+      if (known.count(*target) == 0)
+        fail(source, name_node.Mark(), entry.child(key), "unknown link '" + *target + "' (not in any arm or the body)");
+    }
+    if (pair.link_a == pair.link_b)
+      fail(source, entry.required("link_b").Mark(), entry.child("link_b"), "a link cannot be paired with itself");
+    const YAML::Node reason_node = entry.required("reason");
+    pair.reason = strict::string(source, reason_node, entry.child("reason"));
+    if (pair.reason != "adjacent" && pair.reason != "default" && pair.reason != "always" && pair.reason != "never" &&
+        pair.reason != "user")
+      fail(source, reason_node.Mark(), entry.child("reason"),
+           "unknown reason '" + pair.reason + "' (expected adjacent, default, always, never or user)");
+    const auto key = std::minmax(pair.link_a, pair.link_b);
+    if (!seen.insert({key.first, key.second}).second)
+      fail(source, list[i].Mark(), indexPath(path, i), "duplicate pair " + pair.link_a + " / " + pair.link_b);
+    model.ignored_pairs.push_back(pair);
+  }
+}
+
+void readMetrics(const Source& source, const YAML::Node& node, const std::string& path, ControlModel& model) {
+  const YAML::Node list = strict::sequence(source, node, path);
+  for (size_t i = 0; i < list.size(); ++i) {
+    const MapView entry(source, list[i], indexPath(path, i),
+                        {"link", "n", "surface_coverage", "gap_max", "gap_p95", "volume_ratio", "excess_ratio",
+                         "protrusion_max", "fit_seconds", "certified_gap_bound", "certification_growth"});
+    LinkMetrics m;
+    m.link = nonEmptyName(source, entry.required("link"), entry.child("link"));
+    const YAML::Node n_node = entry.required("n");
+    const long long n = strict::integer(source, n_node, entry.child("n"));
+    if (n < 0 || n > 1000000) fail(source, n_node.Mark(), entry.child("n"), "must be a sphere count >= 0");
+    m.n = static_cast<int>(n);
+    for (auto [key, target] :
+         {std::pair{"surface_coverage", &m.surface_coverage}, std::pair{"gap_max", &m.gap_max},
+          std::pair{"gap_p95", &m.gap_p95}, std::pair{"volume_ratio", &m.volume_ratio},
+          std::pair{"excess_ratio", &m.excess_ratio}, std::pair{"protrusion_max", &m.protrusion_max},
+          std::pair{"fit_seconds", &m.fit_seconds}, std::pair{"certified_gap_bound", &m.certified_gap_bound},
+          std::pair{"certification_growth", &m.certification_growth}})
+      *target = strict::nonNegative(source, entry.required(key), entry.child(key));
+    if (m.surface_coverage > 1)
+      fail(source, entry.required("surface_coverage").Mark(), entry.child("surface_coverage"), "must be <= 1 (a fraction)");
+    model.metrics.push_back(m);
+  }
+}
+
+ControlModel readDocument(const Source& source, const YAML::Node& root) {
+  const MapView map(source, root, "",
+                    {"format", "version", "robot", "urdf", "source_hash", "source_files", "geometry", "arms", "body",
+                     "ignored_pairs", "controller", "metrics"});
+  // Format and version first: a file of another format should not be reported as 20 schema errors.
+  const YAML::Node format_node = map.required("format");
+  const std::string format = strict::string(source, format_node, "format");
+  if (format != kFormatName)
+    fail(source, format_node.Mark(), "format", "unsupported format '" + format + "' (expected " + kFormatName + ")");
+  const YAML::Node version_node = map.required("version");
+  const long long version = strict::integer(source, version_node, "version");
+  if (version != kFormatVersion)
+    fail(source, version_node.Mark(), "version",
+         "unsupported version " + std::to_string(version) + " (this sphereguard reads version " +
+             std::to_string(kFormatVersion) + ")");
+
+  ControlModel model;
+  model.robot_name = nonEmptyName(source, map.required("robot"), "robot");
+  model.urdf = strict::string(source, map.required("urdf"), "urdf");
+  const YAML::Node hash_node = map.required("source_hash");
+  model.source_hash = strict::string(source, hash_node, "source_hash");
+  if (!model.source_hash.empty()) {
+    const std::string prefix = "sha256:";
+    const bool well_formed = model.source_hash.size() == prefix.size() + 64 && model.source_hash.starts_with(prefix) &&
+                             model.source_hash.find_first_not_of("0123456789abcdef", prefix.size()) == std::string::npos;
+    if (!well_formed)
+      fail(source, hash_node.Mark(), "source_hash", "must be \"sha256:\" followed by 64 lower-case hex digits, or \"\"");
+  }
+  const YAML::Node files = strict::sequence(source, map.required("source_files"), "source_files");
+  for (size_t i = 0; i < files.size(); ++i)
+    model.source_files.push_back(nonEmptyName(source, files[i], indexPath("source_files", i)));
+  const YAML::Node geometry_node = map.required("geometry");
+  model.geometry = strict::string(source, geometry_node, "geometry");
+  if (model.geometry != "collision" && model.geometry != "visual")
+    fail(source, geometry_node.Mark(), "geometry", "must be collision or visual, got '" + model.geometry + "'");
+
+  const YAML::Node arms_node = map.required("arms");
+  const MapView arms = strict::anyKeyMap(source, arms_node, "arms");
+  if (arms.entries().empty()) fail(source, arms_node.Mark(), "arms", "must name at least one arm");
+  for (const auto& entry : arms.entries())
+    model.arms.push_back(readArm(source, entry.key, entry.value, arms.child(entry.key), model.rpy_as_read,
+                                 model.axes_as_read));
+
+  if (auto body = map.optional("body")) readBody(source, *body, "body", model);
+  if (auto pairs = map.optional("ignored_pairs")) readIgnoredPairs(source, *pairs, "ignored_pairs", model);
+  readController(source, map.required("controller"), "controller", model.controller);
+  if (auto metrics = map.optional("metrics")) readMetrics(source, *metrics, "metrics", model);
+  return model;
+}
+
+}  // namespace
+
+bool parseControllerMode(std::string_view name, ControllerMode& mode) {
+  for (auto candidate : {ControllerMode::Paper, ControllerMode::Guarded})
+    if (name == controllerModeName(candidate)) {
+      mode = candidate;
+      return true;
+    }
+  return false;
+}
+
+ControlModel parseControlYaml(std::string_view text, const std::string& file_label) {
+  const Source source{file_label};
+  std::vector<YAML::Node> documents;
+  try {
+    documents = YAML::LoadAll(std::string(text));
+  } catch (const YAML::Exception& e) {
+    fail(source, e.mark, "(syntax)", "malformed YAML: " + e.msg);
+  }
+  if (documents.empty()) fail(source, YAML::Mark::null_mark(), "", "empty file: not a control-point YAML");
+  if (documents.size() > 1) fail(source, documents[1].Mark(), "", "more than one YAML document");
+  try {
+    return readDocument(source, documents.front());
+  } catch (const YAML::Exception& e) {  // defensive: our accessors should never let one through
+    fail(source, e.mark, "", "unexpected YAML structure: " + e.msg);
+  }
+}
+
+ControlModel readControlYaml(const std::filesystem::path& path) { return parseControlYaml(readFile(path), path.string()); }
+
+}  // namespace sg::config

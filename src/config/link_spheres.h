@@ -1,0 +1,27 @@
+#pragma once
+// A control model's spheres regrouped per link, each in its own link's frame — the shape
+// other tools' formats want (cuRobo collision_spheres, spherized URDF).
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "config/control_model.h"
+
+namespace sg::config {
+
+struct LinkSphere {
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();  // in the link's frame
+  double radius = 0;                                 // geometric radius (no margin)
+};
+
+struct LinkSphereList {
+  std::string link;
+  std::vector<LinkSphere> spheres;
+};
+
+// Arm spheres (frame spheres as they are, attached links' spheres moved back into their
+// link by the inverse offset) then body spheres (by the inverse body-link pose); links in
+// order of first appearance.
+std::vector<LinkSphereList> spheresPerLink(const ControlModel& model);
+
+}  // namespace sg::config

@@ -1,0 +1,32 @@
+#pragma once
+// The points a sphere set must cover, and the gap of a point to a sphere union — shared by
+// the optimizer, the certification and the metrics so that all three measure the same thing.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "fit/sphere_set.h"
+#include "geometry/mesh_shape.h"
+
+namespace sg::fit {
+
+// A surface sample is covered when its gap is at most this (DESIGN.md §2.2: 0.1 mm).
+inline constexpr double kCoverageTolerance = 1e-4;
+
+// Area-uniform samples of shape.surface(), plus every vertex and points along the sharp
+// and boundary edges: rims are where a sphere union leaves gaps first, and area sampling
+// reaches them last.
+std::vector<Eigen::Vector3d> coverageSamples(const geometry::MeshShape& shape, size_t area_samples,
+                                             uint64_t seed);
+
+// min_i(‖p − c_i‖ − r_i): negative inside the union, +inf for an empty set.
+double unionGap(const Eigen::Vector3d& p, const std::vector<Sphere>& spheres);
+// Same, and the index of the sphere that attains it (-1 for an empty set).
+double unionGap(const Eigen::Vector3d& p, const std::vector<Sphere>& spheres, int& nearest);
+
+// A per-link seed that does not depend on the order or the thread the links are fitted in.
+uint64_t linkSeed(uint64_t seed, const std::string& link);
+
+}  // namespace sg::fit

@@ -1,0 +1,395 @@
+#include "fit/robot_fitter.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include "common/error.h"
+#include "fit/coverage_samples.h"
+#include "fit/mirror.h"
+
+namespace sg::fit {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// Everything known about one link while the robot is fitted.
+struct LinkJob {
+  std::string link;
+  std::optional<geometry::MeshShape> shape;
+  std::unique_ptr<LinkFitter> fitter;
+  std::map<int, LinkFit> fits;   // by sphere count; a chain 1, 2, ... when allocated by need
+  int count = 0;                 // allocated
+  bool fixed_count = false;      // set by an override
+  double seconds = 0;            // time spent on this link's fits
+  std::string skip_reason;       // non-empty: no usable geometry
+  int mirror_of = -1;            // index of the job whose spheres are mirrored here
+  MirrorPair mirror_pair;
+  MirrorPlane mirror_plane;
+
+  const LinkFit& fitFor(int n, bool chained) {
+    auto it = fits.find(n);
+    if (it != fits.end()) return it->second;
+    const auto start = Clock::now();
+    const std::vector<Sphere>* warm = nullptr;
+    if (chained && n > 1) warm = &fitFor(n - 1, true).spheres;
+    LinkFit fit = fitter->fit(n, warm);
+    seconds += secondsSince(start);
+    return fits.emplace(n, std::move(fit)).first->second;
+  }
+  double excess(int n) { return fitFor(n, true).excess_volume; }
+};
+
+std::string joinNames(const std::vector<std::string>& names) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
+// By need: each link starts with one sphere; the next spheres go, two at a time to two
+// different links (so both cores work), where they remove the most excess volume.
+void allocateByNeed(std::vector<LinkJob*> group, int budget, int threads) {
+  std::vector<LinkJob*> free;
+  for (auto* job : group) {
+    if (job->fixed_count) continue;
+    job->count = 1;
+    free.push_back(job);
+  }
+  if (free.empty()) return;
+  int left = budget - static_cast<int>(free.size());
+  parallelFor(free.size(), threads, [&](size_t i) { free[i]->excess(2); });
+  while (left > 0) {
+    std::vector<std::pair<double, size_t>> gains;
+    for (size_t i = 0; i < free.size(); ++i) {
+      LinkJob& job = *free[i];
+      gains.emplace_back(job.excess(job.count) - job.excess(job.count + 1), i);
+    }
+    // Largest gain first; ties to the earlier link, so the result does not depend on timing.
+    std::sort(gains.begin(), gains.end(), [](const auto& a, const auto& b) {
+      return a.first != b.first ? a.first > b.first : a.second < b.second;
+    });
+    const size_t take = std::min<size_t>({2, static_cast<size_t>(left), gains.size()});
+    std::vector<LinkJob*> chosen;
+    for (size_t t = 0; t < take; ++t) {
+      free[gains[t].second]->count += 1;
+      chosen.push_back(free[gains[t].second]);
+    }
+    left -= static_cast<int>(take);
+    if (left > 0) parallelFor(chosen.size(), threads, [&](size_t i) { chosen[i]->excess(chosen[i]->count + 1); });
+  }
+}
+
+}  // namespace
+
+void parallelFor(size_t count, int threads, const std::function<void(size_t)>& task) {
+  const size_t workers = std::min<size_t>(
+      count, static_cast<size_t>(threads > 0 ? threads : std::max(1u, std::thread::hardware_concurrency())));
+  if (workers <= 1) {
+    for (size_t i = 0; i < count; ++i) task(i);
+    return;
+  }
+  std::atomic<size_t> next{0};
+  std::exception_ptr failure;
+  std::mutex failure_mutex;
+  std::vector<std::thread> pool;
+  for (size_t w = 0; w < workers; ++w)
+    pool.emplace_back([&] {
+      for (size_t i = next++; i < count; i = next++) {
+        try {
+          task(i);
+        } catch (...) {
+          std::lock_guard<std::mutex> lock(failure_mutex);
+          if (!failure) failure = std::current_exception();
+        }
+      }
+    });
+  for (auto& t : pool) t.join();
+  if (failure) std::rethrow_exception(failure);
+}
+
+std::vector<std::string> armBodies(const robot::RobotModel& model, const std::string& base, const std::string& tip) {
+  std::vector<std::string> bodies;
+  for (const auto& joint : model.chain(base, tip).joints()) bodies.push_back(joint.link);
+  return bodies;
+}
+
+geometry::MeshShape linkShape(const robot::RobotModel& model, const std::string& link, robot::GeometryKind kind) {
+  const robot::Mesh mesh = model.rigidBodyMesh(link, kind);
+  geometry::TriangleMesh triangles;
+  triangles.vertices = mesh.vertices;
+  triangles.triangles = mesh.triangles;
+  if (triangles.empty())
+    throw Error(ErrorKind::Geometry, model.urdfPath().string(), "link " + link,
+                std::string("has no ") + robot::geometryKindName(kind) + " geometry");
+  return geometry::MeshShape::build(triangles, link);
+}
+
+SphereSet fitRobot(const robot::RobotModel& model, const RobotFitOptions& options, const LinkProgress& progress) {
+  const auto start = Clock::now();
+  SphereSet result;
+  result.source = "sphereguard fit";
+
+  // Links in a stable order: arms first (base to tip), then the body links.
+  std::vector<std::string> names;
+  std::vector<int> arm_of;
+  std::set<std::string> seen;
+  auto addLink = [&](const std::string& link, int arm) {
+    const std::string body = model.movingAncestor(link).first;
+    if (!seen.insert(body).second) return;
+    names.push_back(body);
+    arm_of.push_back(arm);
+  };
+  for (size_t a = 0; a < options.arms.size(); ++a)
+    for (const auto& link : options.arms[a].links) addLink(link, static_cast<int>(a));
+  for (const auto& link : options.body_links) addLink(link, -1);
+
+  std::vector<LinkJob> jobs(names.size());
+  for (size_t i = 0; i < names.size(); ++i) jobs[i].link = names[i];
+  std::mutex report_mutex;
+  parallelFor(jobs.size(), options.threads, [&](size_t i) {
+    LinkJob& job = jobs[i];
+    try {
+      job.shape.emplace(linkShape(model, job.link, options.geometry));
+    } catch (const Error& e) {
+      job.skip_reason = e.what();
+    }
+  });
+  std::vector<std::string> skipped;
+  for (auto& job : jobs)
+    if (!job.skip_reason.empty()) skipped.push_back(job.link + " (" + job.skip_reason + ")");
+
+  // Mirroring: fit arms[0], carry it to arms[1] when the plane maps one onto the other.
+  std::ostringstream note;
+  if (options.mirror) {
+    if (options.arms.size() != 2) {
+      note << "mirror: needs exactly two arms, fitted each link instead. ";
+    } else {
+      std::vector<MirrorPair> mirror_pairs;
+      std::vector<int> first, second;
+      for (size_t i = 0; i < jobs.size(); ++i) {
+        if (!jobs[i].shape) continue;
+        if (arm_of[i] == 0) first.push_back(static_cast<int>(i));
+        if (arm_of[i] == 1) second.push_back(static_cast<int>(i));
+      }
+      if (first.size() != second.size() || first.empty()) {
+        note << "mirror: the arms have different link counts, fitted each link instead. ";
+      } else {
+        for (size_t j = 0; j < first.size(); ++j) {
+          MirrorPair p;
+          p.from = &*jobs[static_cast<size_t>(first[j])].shape;
+          p.to = &*jobs[static_cast<size_t>(second[j])].shape;
+          p.from_pose = model.zeroPose(jobs[static_cast<size_t>(first[j])].link);
+          p.to_pose = model.zeroPose(jobs[static_cast<size_t>(second[j])].link);
+          mirror_pairs.push_back(p);
+        }
+        const MirrorPlane plane = detectMirrorPlane(mirror_pairs);
+        note.setf(std::ios::fixed);
+        note.precision(4);
+        note << "mirror plane n=(" << plane.normal.x() << ", " << plane.normal.y() << ", " << plane.normal.z()
+             << ") d=" << plane.offset << " residual " << plane.residual * 1000 << " mm";
+        if (plane.residual <= options.mirror_tolerance) {
+          note << ": " << options.arms[1].name << " mirrored from " << options.arms[0].name << ". ";
+          for (size_t j = 0; j < first.size(); ++j) {
+            LinkJob& to = jobs[static_cast<size_t>(second[j])];
+            to.mirror_of = first[j];
+            to.mirror_pair = mirror_pairs[j];
+            to.mirror_plane = plane;
+          }
+        } else {
+          note << " > " << options.mirror_tolerance * 1000 << " mm: not mirror images, fitted each arm. ";
+        }
+      }
+    }
+  }
+
+  // Fitters for the links that are fitted (not mirrored).
+  std::vector<LinkJob*> fitted;
+  for (auto& job : jobs)
+    if (job.shape && job.mirror_of < 0) fitted.push_back(&job);
+  parallelFor(fitted.size(), options.threads, [&](size_t i) {
+    LinkJob& job = *fitted[i];
+    LinkFitOptions link_options = options.link;
+    link_options.method = options.method;
+    link_options.seed = linkSeed(options.seed, job.link);
+    const auto t0 = Clock::now();
+    job.fitter = std::make_unique<LinkFitter>(*job.shape, link_options);
+    job.seconds += secondsSince(t0);
+  });
+  for (auto* job : fitted) {
+    auto it = options.link_spheres.find(job->link);
+    if (it != options.link_spheres.end()) {
+      job->count = std::max(1, it->second);
+      job->fixed_count = true;
+    }
+  }
+
+  // Sphere counts.
+  bool chained = false;
+  auto fittedOfArm = [&](int arm) {
+    std::vector<LinkJob*> group;
+    for (auto* job : fitted)
+      if (arm_of[static_cast<size_t>(job - jobs.data())] == arm) group.push_back(job);
+    return group;
+  };
+  switch (options.budget) {
+    case SphereBudget::PerLink:
+      for (auto* job : fitted)
+        if (!job->fixed_count) job->count = std::max(1, options.count);
+      break;
+    case SphereBudget::Total: {
+      chained = true;
+      int budget = options.count;
+      for (auto* job : fitted)
+        if (job->fixed_count) budget -= job->count;
+      allocateByNeed(fitted, budget, options.threads);
+      break;
+    }
+    case SphereBudget::PerArm: {
+      chained = true;
+      size_t arm_links = 0;
+      for (size_t a = 0; a < options.arms.size(); ++a) {
+        auto group = fittedOfArm(static_cast<int>(a));
+        arm_links = std::max(arm_links, group.size());
+        int budget = options.count;
+        for (auto* job : group)
+          if (job->fixed_count) budget -= job->count;
+        allocateByNeed(group, budget, options.threads);
+      }
+      // Body links get an arm link's average share.
+      const int share = arm_links > 0 ? std::max(1, static_cast<int>(std::lround(static_cast<double>(options.count) /
+                                                                                 static_cast<double>(arm_links))))
+                                      : std::max(1, options.count);
+      for (auto* job : fittedOfArm(-1))
+        if (!job->fixed_count) job->count = share;
+      break;
+    }
+    case SphereBudget::Tolerance:
+      chained = true;
+      parallelFor(fitted.size(), options.threads, [&](size_t i) {
+        LinkJob& job = *fitted[i];
+        if (job.fixed_count) return;
+        const double volume = std::max(job.shape->volume(), 1e-18);
+        int n = 1;
+        while (n < options.max_spheres_per_link && job.excess(n) / volume > options.tolerance) ++n;
+        job.count = n;
+      });
+      break;
+  }
+
+  // Final fits, certification and metrics, link by link.
+  std::vector<LinkSpheres> finished(jobs.size());
+  std::vector<bool> done(jobs.size(), false);
+  auto finish = [&](LinkJob& job, std::vector<Sphere> spheres, const std::string& method) {
+    const auto t0 = Clock::now();
+    const size_t index = static_cast<size_t>(&job - jobs.data());
+    LinkSpheres out;
+    out.link = job.link;
+    out.method = method;
+    out.geometry_closed = job.shape->closed();
+    if (!job.shape->closed() || job.shape->repair().used_convex_hull)
+      out.note = "surface not closed: inside tests use its convex hull";
+    CertificationOptions certification = options.certification;
+    certification.seed = linkSeed(options.seed ^ 0xC3A5C85C97CB3127ull, job.link);
+    const CertificationReport report = certifyCoverage(*job.shape, spheres, certification);
+    out.spheres = std::move(spheres);
+    out.metrics = evaluate(*job.shape, out.spheres, linkSeed(options.seed ^ 0x9AE16A3B2F90404Full, job.link),
+                           options.evaluation);
+    out.metrics.certified_gap_bound = report.certified_gap_bound;
+    out.metrics.certification_growth = report.growth;
+    out.metrics.fit_seconds = job.seconds + secondsSince(t0);
+    finished[index] = std::move(out);
+    done[index] = true;
+    if (progress) {
+      std::lock_guard<std::mutex> lock(report_mutex);
+      progress(finished[index]);
+    }
+  };
+  parallelFor(fitted.size(), options.threads, [&](size_t i) {
+    LinkJob& job = *fitted[i];
+    const LinkFit& fit = job.fitFor(job.count, chained);
+    finish(job, fit.spheres, fit.method);
+  });
+  std::vector<LinkJob*> mirrored;
+  for (auto& job : jobs)
+    if (job.mirror_of >= 0) mirrored.push_back(&job);
+  parallelFor(mirrored.size(), options.threads, [&](size_t i) {
+    LinkJob& job = *mirrored[i];
+    const LinkSpheres& source = finished[static_cast<size_t>(job.mirror_of)];
+    finish(job, mirrorSpheres(source.spheres, job.mirror_pair, job.mirror_plane), source.method + ", mirrored from " + source.link);
+  });
+
+  for (size_t i = 0; i < jobs.size(); ++i)
+    if (done[i]) result.links.push_back(std::move(finished[i]));
+  if (result.links.empty())
+    throw Error(ErrorKind::Fit, model.urdfPath().string(), "fit",
+                "no link has usable geometry" + (skipped.empty() ? std::string() : ": " + joinNames(skipped)));
+  if (!skipped.empty()) note << "skipped (no usable geometry): " << joinNames(skipped) << ". ";
+  result.note = note.str();
+  result.total = totalMetrics(result.links);
+  result.total.fit_seconds = secondsSince(start);
+  return result;
+}
+
+SphereSet evaluateSphereSet(const robot::RobotModel& model, const SphereSet& set, robot::GeometryKind kind,
+                            uint64_t seed, const EvaluationOptions& options, int threads) {
+  SphereSet result;
+  result.source = set.source;
+  std::vector<std::string> order;
+  std::map<std::string, LinkSpheres> bodies;
+  std::vector<std::string> unknown;
+  for (const auto& link : set.links) {
+    if (model.findLink(link.link) == nullptr) {
+      unknown.push_back(link.link);
+      continue;
+    }
+    const auto [body, body_to_link] = model.movingAncestor(link.link);
+    auto [it, inserted] = bodies.try_emplace(body);
+    if (inserted) {
+      order.push_back(body);
+      it->second.link = body;
+      it->second.method = link.method;
+    }
+    for (Sphere s : link.spheres) {
+      s.center = body_to_link * s.center;
+      it->second.spheres.push_back(s);
+    }
+  }
+  std::vector<LinkSpheres> evaluated(order.size());
+  std::vector<std::string> failed(order.size());
+  parallelFor(order.size(), threads, [&](size_t i) {
+    LinkSpheres out = bodies[order[i]];
+    try {
+      const geometry::MeshShape shape = linkShape(model, out.link, kind);
+      out.geometry_closed = shape.closed();
+      out.metrics = evaluate(shape, out.spheres, linkSeed(seed ^ 0x9AE16A3B2F90404Full, out.link), options);
+    } catch (const Error& e) {
+      failed[i] = e.what();
+    }
+    evaluated[i] = std::move(out);
+  });
+  std::ostringstream note;
+  for (size_t i = 0; i < order.size(); ++i) {
+    if (failed[i].empty())
+      result.links.push_back(std::move(evaluated[i]));
+    else
+      note << "not evaluated: " << order[i] << " (" << failed[i] << "). ";
+  }
+  if (!unknown.empty()) note << "links not in the URDF: " << joinNames(unknown) << ". ";
+  result.note = note.str();
+  result.total = totalMetrics(result.links);
+  return result;
+}
+
+}  // namespace sg::fit

@@ -1,0 +1,54 @@
+#pragma once
+// A robot's spheres, per link, in each link's own frame — what fitting produces, what the
+// importers of other tools' sets produce, and what the metrics and the exporters consume.
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+namespace sg::fit {
+
+struct Sphere {
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();  // in the link's frame
+  double radius = 0;
+};
+
+// The quality metrics of DESIGN.md §2.2 (same definitions everywhere in the project).
+struct Metrics {
+  int n = 0;                       // sphere count
+  double surface_coverage = 0;     // fraction of surface samples within 0.1 mm of the union
+  double gap_max = 0;              // [m] worst sample outside the union
+  double gap_p95 = 0;              // [m]
+  double volume_ratio = 0;         // vol(union) / vol(geometry)
+  double excess_ratio = 0;         // vol(union outside geometry) / vol(geometry)
+  double protrusion_max = 0;       // [m] farthest point of the union outside the geometry
+  double fit_seconds = 0;
+  double certified_gap_bound = 0;  // [m] sample-free upper bound on the worst gap (0 = covered)
+  double certification_growth = 0; // [m] largest radius growth the certification applied
+  double geometry_volume = 0;      // [m³] vol(geometry), for totals
+  double union_volume = 0;         // [m³]
+  double excess_volume = 0;        // [m³]
+  double surface_area = 0;         // [m²] area of the covered surface, weights coverage in totals
+};
+
+struct LinkSpheres {
+  std::string link;                // the moving link whose frame the centers are in
+  std::vector<Sphere> spheres;
+  Metrics metrics;                 // filled by fitting or by evaluation
+  std::string method;              // "optimized (NLopt ...)", "cylinder", "imported curobo", ...
+  bool geometry_closed = true;     // false: inside tests used the convex hull
+  std::string note;                // anything unusual: hull used, mirrored from another link, ...
+};
+
+struct SphereSet {
+  std::string source;              // "sphereguard fit", "curobo: FILE", ...
+  std::vector<LinkSpheres> links;
+  Metrics total;                   // volume-weighted over links (ratios from summed volumes)
+  std::string note;                // robot-level remarks (mirror plane and residual, defaults chosen)
+  const LinkSpheres* find(const std::string& link) const {
+    for (const auto& l : links)
+      if (l.link == link) return &l;
+    return nullptr;
+  }
+};
+
+}  // namespace sg::fit

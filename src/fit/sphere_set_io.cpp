@@ -1,0 +1,232 @@
+#include "fit/sphere_set_io.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+
+#include "common/atomic_file.h"
+#include "common/error.h"
+#include "robot/robot_model.h"
+
+namespace sg::fit {
+namespace {
+
+std::string formatNumber(double value) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.9f", value);
+  std::string s = buffer;
+  // Trailing zeros carry nothing; "-0.000000000" reads back as 0 anyway.
+  while (s.size() > 1 && s.back() == '0') s.pop_back();
+  if (!s.empty() && s.back() == '.') s.pop_back();
+  if (s == "-0") s = "0";
+  return s;
+}
+
+std::string quoted(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+Sphere readSphere(const YAML::Node& node, const std::string& file, const std::string& element) {
+  const YAML::Node center = node["center"];
+  const YAML::Node radius = node["radius"];
+  if (!center || !center.IsSequence() || center.size() != 3 || !radius)
+    throw Error(ErrorKind::Io, file, element, "expected {center: [x, y, z], radius: r}");
+  Sphere s;
+  try {
+    for (int d = 0; d < 3; ++d) s.center[d] = center[d].as<double>();
+    s.radius = radius.as<double>();
+  } catch (const YAML::Exception&) {
+    throw Error(ErrorKind::Io, file, element, "center and radius must be numbers");
+  }
+  if (!std::isfinite(s.radius) || !s.center.allFinite())
+    throw Error(ErrorKind::Io, file, element, "center and radius must be finite");
+  return s;
+}
+
+YAML::Node loadYaml(const std::filesystem::path& path) {
+  const std::string text = readFile(path);
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw Error(ErrorKind::Io, path.string(), "line " + std::to_string(e.mark.line + 1), e.msg);
+  }
+}
+
+// link → [{center, radius}, ...] as used by cuRobo.
+void readSphereMap(const YAML::Node& map, const std::string& file, SphereSet& set, const std::string& method) {
+  if (!map.IsMap()) throw Error(ErrorKind::Io, file, "collision_spheres", "expected a map of link → spheres");
+  for (const auto& entry : map) {
+    LinkSpheres link;
+    link.link = entry.first.as<std::string>();
+    link.method = method;
+    if (entry.second.IsSequence()) {
+      for (size_t i = 0; i < entry.second.size(); ++i) {
+        const Sphere sphere =
+            readSphere(entry.second[i], file, "collision_spheres." + link.link + "[" + std::to_string(i) + "]");
+        // cuRobo marks unused slots with a negative radius: not a sphere.
+        if (sphere.radius < 0) {
+          link.note = "negative-radius placeholder spheres skipped";
+          continue;
+        }
+        link.spheres.push_back(sphere);
+      }
+    } else if (!entry.second.IsNull()) {
+      throw Error(ErrorKind::Io, file, "collision_spheres." + link.link, "expected a list of spheres");
+    }
+    set.links.push_back(std::move(link));
+  }
+}
+
+nlohmann::ordered_json metricsObject(const Metrics& m) {
+  nlohmann::ordered_json j;
+  j["n"] = m.n;
+  j["surface_coverage"] = m.surface_coverage;
+  j["gap_max"] = m.gap_max;
+  j["gap_p95"] = m.gap_p95;
+  j["volume_ratio"] = m.volume_ratio;
+  j["excess_ratio"] = m.excess_ratio;
+  j["protrusion_max"] = m.protrusion_max;
+  j["fit_seconds"] = m.fit_seconds;
+  j["certified_gap_bound"] = m.certified_gap_bound;
+  j["certification_growth"] = m.certification_growth;
+  j["geometry_volume"] = m.geometry_volume;
+  j["union_volume"] = m.union_volume;
+  j["excess_volume"] = m.excess_volume;
+  j["surface_area"] = m.surface_area;
+  return j;
+}
+
+}  // namespace
+
+SphereSetFormat parseSphereSetFormat(const std::string& name) {
+  if (name == "ours") return SphereSetFormat::Ours;
+  if (name == "curobo") return SphereSetFormat::Curobo;
+  if (name == "urdf") return SphereSetFormat::Urdf;
+  throw Error(ErrorKind::Usage, "--format", name, "unknown sphere set format (expected curobo, urdf or ours)");
+}
+
+std::string sphereSetYaml(const SphereSet& set) {
+  std::string out;
+  out += "# Sphere set written by sphereguard fit: centers [m] in each link's frame, geometric radii [m].\n";
+  out += "format: sphereguard-spheres\nversion: 1\n";
+  out += "source: " + quoted(set.source) + "\n";
+  out += "links:\n";
+  for (const auto& link : set.links) {
+    out += "  " + quoted(link.link) + ":\n";
+    out += "    method: " + quoted(link.method) + "\n";
+    out += "    spheres:\n";
+    for (const auto& s : link.spheres) {
+      // Rounded up to the printed precision: the certified cover must survive the round trip.
+      const double radius = std::ceil(s.radius * 1e9) / 1e9 + 1e-9;
+      out += "      - {center: [" + formatNumber(s.center.x()) + ", " + formatNumber(s.center.y()) + ", " +
+             formatNumber(s.center.z()) + "], radius: " + formatNumber(radius) + "}\n";
+    }
+  }
+  return out;
+}
+
+SphereSet readOurSpheres(const std::filesystem::path& path) {
+  const YAML::Node root = loadYaml(path);
+  const std::string file = path.string();
+  if (!root["format"] || root["format"].as<std::string>() != "sphereguard-spheres")
+    throw Error(ErrorKind::Io, file, "format", "not a sphereguard spheres file (expected format: sphereguard-spheres)");
+  SphereSet set;
+  set.source = "ours: " + file;
+  const YAML::Node links = root["links"];
+  if (!links || !links.IsMap()) throw Error(ErrorKind::Io, file, "links", "expected a map of link → {spheres}");
+  for (const auto& entry : links) {
+    LinkSpheres link;
+    link.link = entry.first.as<std::string>();
+    link.method = entry.second["method"] ? entry.second["method"].as<std::string>() : "ours";
+    const YAML::Node spheres = entry.second["spheres"];
+    if (!spheres || !spheres.IsSequence())
+      throw Error(ErrorKind::Io, file, "links." + link.link + ".spheres", "expected a list of spheres");
+    for (size_t i = 0; i < spheres.size(); ++i)
+      link.spheres.push_back(readSphere(spheres[i], file, "links." + link.link + ".spheres[" + std::to_string(i) + "]"));
+    set.links.push_back(std::move(link));
+  }
+  return set;
+}
+
+SphereSet readCuroboSpheres(const std::filesystem::path& path) {
+  const YAML::Node root = loadYaml(path);
+  const std::string file = path.string();
+  SphereSet set;
+  set.source = "curobo: " + file;
+  YAML::Node spheres;
+  if (root["robot_cfg"] && root["robot_cfg"]["kinematics"]) spheres = root["robot_cfg"]["kinematics"]["collision_spheres"];
+  if (!spheres) spheres = root["collision_spheres"];
+  if (!spheres) throw Error(ErrorKind::Io, file, "robot_cfg.kinematics.collision_spheres", "missing");
+  if (spheres.IsScalar()) {
+    // cuRobo may keep the spheres in their own file, named relative to the config.
+    const std::filesystem::path other = path.parent_path() / spheres.as<std::string>();
+    if (!std::filesystem::exists(other))
+      throw Error(ErrorKind::Io, file, "robot_cfg.kinematics.collision_spheres",
+                  "names " + other.string() + ", which does not exist");
+    const YAML::Node inner = loadYaml(other);
+    if (!inner["collision_spheres"]) throw Error(ErrorKind::Io, other.string(), "collision_spheres", "missing");
+    readSphereMap(inner["collision_spheres"], other.string(), set, "imported curobo");
+    return set;
+  }
+  readSphereMap(spheres, file, set, "imported curobo");
+  return set;
+}
+
+SphereSet readUrdfSpheres(const std::filesystem::path& path) {
+  robot::LoadOptions options;
+  options.load_meshes = false;
+  const robot::RobotModel model = robot::RobotModel::load(path, options);
+  SphereSet set;
+  set.source = "urdf: " + path.string();
+  for (const auto& link : model.links()) {
+    LinkSpheres out;
+    out.link = link.name;
+    out.method = "imported urdf";
+    for (const auto& element : link.collision.elements) {
+      if (element.shape != robot::GeometryElement::Shape::Sphere) continue;
+      Sphere s;
+      s.center = element.origin.translation();
+      s.radius = element.radius;
+      out.spheres.push_back(s);
+    }
+    if (!out.spheres.empty()) set.links.push_back(std::move(out));
+  }
+  if (set.links.empty())
+    throw Error(ErrorKind::Io, path.string(), "collision", "no <sphere> collision geometry in any link");
+  return set;
+}
+
+SphereSet readSphereSet(const std::filesystem::path& path, SphereSetFormat format) {
+  switch (format) {
+    case SphereSetFormat::Ours: return readOurSpheres(path);
+    case SphereSetFormat::Curobo: return readCuroboSpheres(path);
+    case SphereSetFormat::Urdf: return readUrdfSpheres(path);
+  }
+  return {};
+}
+
+std::string metricsJson(const SphereSet& set) {
+  nlohmann::ordered_json j;
+  j["source"] = set.source;
+  if (!set.note.empty()) j["note"] = set.note;
+  nlohmann::ordered_json links = nlohmann::ordered_json::object();
+  for (const auto& link : set.links) {
+    nlohmann::ordered_json entry = metricsObject(link.metrics);
+    entry["method"] = link.method;
+    entry["geometry_closed"] = link.geometry_closed;
+    if (!link.note.empty()) entry["note"] = link.note;
+    links[link.link] = entry;
+  }
+  j["links"] = links;
+  j["total"] = metricsObject(set.total);
+  return j.dump(2) + "\n";
+}
+
+}  // namespace sg::fit

@@ -1,0 +1,29 @@
+#pragma once
+// Sphere sets on disk: our own spheres.yaml (link → spheres, what `fit` writes until the
+// control-point YAML takes over), cuRobo's collision_spheres and spherized URDFs (read, for
+// `compare`), and metrics.json.
+#include <filesystem>
+#include <string>
+
+#include "fit/sphere_set.h"
+
+namespace sg::fit {
+
+enum class SphereSetFormat { Ours, Curobo, Urdf };
+SphereSetFormat parseSphereSetFormat(const std::string& name);  // "ours" | "curobo" | "urdf"; throws Usage
+
+// Our spheres.yaml text: deterministic (fixed precision; radii rounded up so that what
+// was covered stays covered).
+std::string sphereSetYaml(const SphereSet& set);
+SphereSet readOurSpheres(const std::filesystem::path& path);
+// cuRobo robot config (robot_cfg.kinematics.collision_spheres, inline or as a path to a
+// spheres file) or a bare spheres file (collision_spheres at the top). Centers in link frames.
+SphereSet readCuroboSpheres(const std::filesystem::path& path);
+// A URDF whose links carry <collision><geometry><sphere/></geometry></collision> elements.
+SphereSet readUrdfSpheres(const std::filesystem::path& path);
+SphereSet readSphereSet(const std::filesystem::path& path, SphereSetFormat format);
+
+// metrics.json: {"links": {LINK: {metric: value, ...}}, "total": {...}}, names as DESIGN.md §2.2.
+std::string metricsJson(const SphereSet& set);
+
+}  // namespace sg::fit

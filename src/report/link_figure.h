@@ -1,0 +1,35 @@
+#pragma once
+// The picture of one link: its geometry in three orthographic views (one scale for all),
+// each candidate sphere set drawn over it in its own row (the paper's cylinder model above
+// the optimized fit), the set's metrics beside it, and the two things to look at marked —
+// the worst uncovered surface point and the sphere that sticks out farthest.
+#include <string>
+#include <vector>
+
+#include "fit/sphere_set.h"
+#include "report/canvas.h"
+#include "report/link_findings.h"
+#include "robot/mesh.h"
+
+namespace sg::report {
+
+struct LinkFigureRow {
+  std::string label;              // "cylinder model", "optimized"
+  Color accent{31, 119, 180};
+  std::vector<fit::Sphere> spheres;  // in the link frame
+  fit::Metrics metrics;
+  bool has_metrics = false;       // metrics were evaluated (else only the findings are shown)
+  LinkFindings findings;
+};
+
+struct LinkFigure {
+  std::string link;
+  std::string subtitle;           // "collision geometry, link frame"
+  const robot::Mesh* mesh = nullptr;  // in the link frame; not owned
+  std::vector<LinkFigureRow> rows;
+};
+
+// About 220 + 3·(view_px + 12) pixels wide.
+Image renderLinkFigure(const LinkFigure& figure, int view_px = 330);
+
+}  // namespace sg::report

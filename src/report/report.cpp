@@ -1,0 +1,324 @@
+#include "report/report.h"
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+#include <mutex>
+
+#include "common/atomic_file.h"
+#include "common/error.h"
+#include "fit/cylinder_model.h"
+#include "fit/metrics.h"
+#include "fit/robot_fitter.h"
+#include "report/canvas.h"
+#include "report/format.h"
+#include "report/html.h"
+#include "report/link_figure.h"
+#include "report/link_findings.h"
+#include "report/plot.h"
+#include "report/robot_figure.h"
+#include "report/robot_scene.h"
+#include "report/sim_figures.h"
+#include "report/style.h"
+#include "sim/metrics.h"
+
+namespace sg::report {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+bool hasMetrics(const fit::LinkSpheres& link) { return link.metrics.n > 0 || link.spheres.empty(); }
+
+fit::Metrics totalOf(const fit::SphereSet& set) {
+  return set.total.n > 0 ? set.total : fit::totalMetrics(set.links);
+}
+
+std::string coverageCell(double coverage) {
+  const std::string text = formatPercent(coverage);
+  return coverage < 1.0 ? badCell(text) : htmlEscape(text);
+}
+
+std::string gapCell(double gap) {
+  const std::string text = formatMillimeters(gap);
+  return gap > LinkFindings::kCoverageTolerance ? badCell(text) : htmlEscape(text);
+}
+
+std::vector<std::string> metricCells(const fit::Metrics& m) {
+  return {std::to_string(m.n),
+          coverageCell(m.surface_coverage),
+          gapCell(m.gap_max),
+          gapCell(m.gap_p95),
+          htmlEscape(formatFixed(m.excess_ratio, 3)),
+          htmlEscape(formatFixed(m.volume_ratio, 3)),
+          htmlEscape(formatMillimeters(m.protrusion_max))};
+}
+
+// Runs `task` for every index on the fit library's pool, collecting the first error so that
+// it is rethrown on the caller's thread.
+void forEachIndex(size_t count, int threads, const std::function<void(size_t)>& task) {
+  std::mutex mutex;
+  std::exception_ptr first_error;
+  fit::parallelFor(count, threads, [&](size_t i) {
+    try {
+      task(i);
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(mutex);
+      if (!first_error) first_error = std::current_exception();
+    }
+  });
+  if (first_error) std::rethrow_exception(first_error);
+}
+
+std::string relativeLink(const std::filesystem::path& file, const std::filesystem::path& dir) {
+  return file.lexically_relative(dir).generic_string();
+}
+
+}  // namespace
+
+FitReportInput prepareFitReport(const robot::RobotModel& robot, robot::GeometryKind geometry, fit::SphereSet ours,
+                                std::optional<fit::SphereSet> compare, const std::string& compare_label,
+                                uint64_t seed, int threads) {
+  FitReportInput input;
+  input.robot = &robot;
+  input.geometry = geometry;
+  input.compare_label = compare_label;
+  input.threads = threads;
+  const bool ours_evaluated = std::all_of(ours.links.begin(), ours.links.end(), hasMetrics);
+  input.spheres = ours_evaluated ? std::move(ours) : fit::evaluateSphereSet(robot, ours, geometry, seed, {}, threads);
+  if (compare) input.compare = fit::evaluateSphereSet(robot, *compare, geometry, seed, {}, threads);
+
+  fit::SphereSet cylinder;
+  cylinder.source = "cylinder model (DESIGN 2.1)";
+  cylinder.links.resize(input.spheres.links.size());
+  forEachIndex(input.spheres.links.size(), threads, [&](size_t i) {
+    const fit::LinkSpheres& link = input.spheres.links[i];
+    fit::LinkSpheres& out = cylinder.links[i];
+    out.link = link.link;
+    out.method = "cylinder";
+    if (link.spheres.empty()) return;
+    const geometry::MeshShape shape = fit::linkShape(robot, link.link, geometry);
+    out.spheres = fit::cylinderModel(shape, static_cast<int>(link.spheres.size()));
+    out.metrics = fit::evaluate(shape, out.spheres, seed);
+    out.geometry_closed = shape.closed();
+  });
+  cylinder.total = fit::totalMetrics(cylinder.links);
+  input.cylinder = std::move(cylinder);
+  return input;
+}
+
+ReportFiles writeFitReport(const FitReportInput& input, const std::filesystem::path& report_dir) {
+  if (input.robot == nullptr) throw Error(ErrorKind::Internal, "writeFitReport: no robot model");
+  const robot::RobotModel& robot = *input.robot;
+  const std::filesystem::path fit_dir = report_dir / "fit";
+  ReportFiles files;
+  const std::string geometry_name = robot::geometryKindName(input.geometry);
+  const std::string robot_name = robot.name().empty() ? "robot" : robot.name();
+
+  // Whole robot.
+  const RobotBodies bodies(robot, input.geometry);
+  const auto poses = linkPoses(robot, input.joint_values);
+  const auto robot_png = fit_dir / "robot.png";
+  writePng(robot_png, renderRobotFigure(bodies, poses, &input.spheres, robot_name + ": all spheres",
+                                        input.configuration_label + ", " + geometry_name +
+                                            " geometry, spheres coloured by link"));
+  files.images.push_back(robot_png);
+
+  // Excess ratio per link, every set side by side.
+  BarChart chart;
+  chart.title = "Approximation error per link (lower is tighter)";
+  chart.value_label = "excess ratio = vol(spheres outside the geometry) / vol(geometry)";
+  BarSeries ours{"sphereguard (optimized)", {}, style::kOurs};
+  BarSeries cylinder{"cylinder model (paper)", {}, style::kCylinder};
+  BarSeries compared{input.compare_label, {}, style::kOther};
+  for (const auto& link : input.spheres.links) {
+    chart.categories.push_back(link.link);
+    ours.values.push_back(hasMetrics(link) ? link.metrics.excess_ratio : kNaN);
+    const fit::LinkSpheres* c = input.cylinder ? input.cylinder->find(link.link) : nullptr;
+    cylinder.values.push_back(c != nullptr && !c->spheres.empty() ? c->metrics.excess_ratio : kNaN);
+    const fit::LinkSpheres* o = input.compare ? input.compare->find(link.link) : nullptr;
+    compared.values.push_back(o != nullptr && !o->spheres.empty() ? o->metrics.excess_ratio : kNaN);
+  }
+  if (input.cylinder) chart.series.push_back(cylinder);
+  chart.series.push_back(ours);
+  if (input.compare) chart.series.push_back(compared);
+  const auto chart_png = fit_dir / "excess_ratio.png";
+  writePng(chart_png, renderBarChart(chart, 1100));
+  files.images.push_back(chart_png);
+
+  // One figure per link.
+  std::vector<std::filesystem::path> link_pngs(input.spheres.links.size());
+  std::vector<LinkFindings> link_findings(input.spheres.links.size());
+  forEachIndex(input.spheres.links.size(), input.threads, [&](size_t i) {
+    const fit::LinkSpheres& link = input.spheres.links[i];
+    const robot::Mesh mesh = robot.rigidBodyMesh(link.link, input.geometry);
+    std::optional<geometry::MeshShape> shape;
+    try {
+      shape.emplace(fit::linkShape(robot, link.link, input.geometry));
+    } catch (const Error&) {
+      // No usable solid: the figure still shows the mesh and spheres, without the marks.
+    }
+    auto makeRow = [&](const fit::LinkSpheres& set, const std::string& label, Color accent) {
+      LinkFigureRow row;
+      row.label = label;
+      row.accent = accent;
+      row.spheres = set.spheres;
+      row.metrics = set.metrics;
+      row.has_metrics = hasMetrics(set) && !set.spheres.empty();
+      if (shape) row.findings = findLinkFindings(*shape, set.spheres);
+      return row;
+    };
+    LinkFigure figure;
+    figure.link = link.link;
+    figure.subtitle = geometry_name + " geometry in the link frame; all views at one scale";
+    figure.mesh = &mesh;
+    const fit::LinkSpheres* c = input.cylinder ? input.cylinder->find(link.link) : nullptr;
+    if (c != nullptr && !c->spheres.empty()) figure.rows.push_back(makeRow(*c, "cylinder model", style::kCylinder));
+    figure.rows.push_back(makeRow(link, "optimized", style::kOurs));
+    link_findings[i] = figure.rows.back().findings;
+    const fit::LinkSpheres* o = input.compare ? input.compare->find(link.link) : nullptr;
+    if (o != nullptr && !o->spheres.empty()) figure.rows.push_back(makeRow(*o, input.compare_label, style::kOther));
+    link_pngs[i] = fit_dir / ("link_" + safeFileName(link.link) + ".png");
+    writePng(link_pngs[i], renderLinkFigure(figure));
+  });
+  files.images.insert(files.images.end(), link_pngs.begin(), link_pngs.end());
+
+  // The section.
+  std::string html = "<section id=\"fit-summary\">\n<h2>Sphere model</h2>\n";
+  html += "<p class=\"note\">Spheres of " + htmlEscape(robot_name) + " (" + htmlEscape(geometry_name) +
+          " geometry, URDF " + htmlEscape(robot.urdfPath().filename().string()) +
+          "). Coverage counts surface samples within 0.1 mm of a sphere; the excess ratio is the volume the "
+          "spheres add outside the geometry, relative to the geometry's volume.</p>\n";
+  HtmlTable summary;
+  summary.caption = "Whole robot (volumes summed over links, worst cases as maxima)";
+  summary.header = {"set", "spheres", "surface coverage", "gap max", "gap p95", "excess ratio", "volume ratio",
+                    "protrusion max"};
+  auto addSummary = [&](const std::string& name, const fit::SphereSet& set) {
+    std::vector<std::string> row{htmlEscape(name)};
+    const auto cells = metricCells(totalOf(set));
+    row.insert(row.end(), cells.begin(), cells.end());
+    summary.rows.push_back(row);
+  };
+  addSummary("sphereguard (" + (input.spheres.source.empty() ? std::string("optimized") : input.spheres.source) + ")",
+             input.spheres);
+  if (input.cylinder) addSummary("cylinder model (paper)", *input.cylinder);
+  if (input.compare) addSummary(input.compare_label, *input.compare);
+  html += summary.html();
+  html += "</section>\n<section id=\"robot\">\n<h2>Robot</h2>\n";
+  html += htmlFigure(relativeLink(robot_png, report_dir), "All spheres at the " + input.configuration_label + ".");
+  html += htmlFigure(relativeLink(chart_png, report_dir), "Excess ratio per link, every set on the same geometry.");
+  html += "</section>\n<section id=\"links\">\n<h2>Links</h2>\n";
+
+  HtmlTable table;
+  table.caption = "Per link (sphereguard's fit); click a link for its figure";
+  table.header = {"link", "spheres", "surface coverage", "gap max", "gap p95", "excess ratio", "volume ratio",
+                  "protrusion max", "worst gap found"};
+  if (input.cylinder) table.header.push_back("cylinder excess");
+  if (input.compare) table.header.push_back(input.compare_label + " excess");
+  for (size_t i = 0; i < input.spheres.links.size(); ++i) {
+    const auto& link = input.spheres.links[i];
+    std::vector<std::string> row{"<a href=\"#link-" + htmlEscape(safeFileName(link.link)) + "\">" +
+                                 htmlEscape(link.link) + "</a>"};
+    const auto cells = metricCells(link.metrics);
+    row.insert(row.end(), cells.begin(), cells.end());
+    row.push_back(gapCell(link_findings[i].worst_gap));
+    if (input.cylinder) {
+      const auto* c = input.cylinder->find(link.link);
+      row.push_back(htmlEscape(c && !c->spheres.empty() ? formatFixed(c->metrics.excess_ratio, 3) : "n/a"));
+    }
+    if (input.compare) {
+      const auto* o = input.compare->find(link.link);
+      row.push_back(htmlEscape(o && !o->spheres.empty() ? formatFixed(o->metrics.excess_ratio, 3) : "n/a"));
+    }
+    table.rows.push_back(row);
+  }
+  html += table.html();
+  html += "<p class=\"note\">In each figure: a magenta cross marks the worst uncovered surface point, a red "
+          "outline the sphere whose cap sticks out of the geometry farthest (the red line runs to the nearest "
+          "surface point).</p>\n";
+  for (size_t i = 0; i < input.spheres.links.size(); ++i) {
+    const auto& link = input.spheres.links[i];
+    html += "<h3>" + htmlEscape(link.link) + "</h3>\n";
+    html += htmlFigure(relativeLink(link_pngs[i], report_dir), link.link + ": " + std::to_string(link.spheres.size()) +
+                                                               " spheres" +
+                                                               (link.method.empty() ? "" : ", " + link.method),
+                       "link-" + safeFileName(link.link));
+  }
+  html += "</section>\n";
+  writeFileAtomically(report_dir / kFitSectionFile, html);
+  files.index = writeIndex(report_dir, input.title.empty() ? robot_name + " sphere model" : input.title);
+  return files;
+}
+
+ReportFiles writeSimReport(const SimReportInput& input, const std::filesystem::path& report_dir) {
+  if (input.model == nullptr) throw Error(ErrorKind::Internal, "writeSimReport: no control model");
+  const std::filesystem::path sim_dir = report_dir / "sim";
+  ReportFiles files;
+  std::optional<RobotBodies> bodies;
+  if (input.robot != nullptr) bodies.emplace(*input.robot, input.geometry);
+
+  std::vector<std::string> scenarios;
+  for (const auto& t : input.traces)
+    if (std::find(scenarios.begin(), scenarios.end(), t.scenario) == scenarios.end()) scenarios.push_back(t.scenario);
+
+  const double beta_guard = input.model->controller.beta_guard;
+  std::string html = "<section id=\"simulation\">\n<h2>Simulation</h2>\n";
+  html += "<p class=\"note\">Both arms driven to conflicting targets, one column per controller. beta is the "
+          "sensitivity index of the closest sphere pair: repulsion acts below 1, the guard below beta_guard = " +
+          htmlEscape(formatFixed(beta_guard, 2)) +
+          ", and at 0 the spheres touch. The true mesh distance is the ground truth on the real link meshes.</p>\n";
+  for (const auto& scenario : scenarios) {
+    std::vector<const sim::Trace*> runs;
+    for (const auto& t : input.traces)
+      if (t.scenario == scenario) runs.push_back(&t);
+    const std::string stem = safeFileName(scenario);
+    html += "<h3>Scenario " + htmlEscape(scenario) + "</h3>\n";
+
+    HtmlTable table;
+    table.header = {"controller", "result", "collision ticks", "min mesh distance", "min sphere gap", "min beta",
+                    "time to target", "oscillations", "stalls"};
+    for (const auto* run : runs) {
+      const sim::RunMetrics m = sim::computeMetrics(*run);
+      const bool collided = m.collision_ticks > 0;
+      table.rows.push_back(
+          {htmlEscape(run->controller),
+           collided ? badCell("collision") : (m.success ? goodCell("reached") : htmlEscape("not reached")),
+           collided ? badCell(std::to_string(m.collision_ticks)) : std::to_string(m.collision_ticks),
+           htmlEscape(formatMillimeters(m.min_distance)), htmlEscape(formatMillimeters(m.min_sphere_gap)),
+           htmlEscape(formatFixed(m.min_beta, 2)),
+           htmlEscape(std::isfinite(m.time_to_target) ? formatSeconds(m.time_to_target) : "n/a"),
+           std::to_string(m.arms[0].oscillations + m.arms[1].oscillations),
+           std::to_string(m.arms[0].stalls + m.arms[1].stalls)});
+    }
+    html += table.html();
+
+    const auto grid_png = sim_dir / (stem + "_grid.png");
+    writePng(grid_png, renderControllerGrid(runs, beta_guard, "Scenario " + scenario + ": index, speed, distance"));
+    files.images.push_back(grid_png);
+    html += htmlFigure(relativeLink(grid_png, report_dir),
+                       "beta_min with its thresholds, planned (dashed) vs commanded (solid) end-effector speed, and "
+                       "true mesh distance vs sphere gap; same axes along each row.");
+    const auto paths_png = sim_dir / (stem + "_paths.png");
+    writePng(paths_png, renderPathGrid(runs, "Scenario " + scenario + ": end-effector paths"));
+    files.images.push_back(paths_png);
+    html += htmlFigure(relativeLink(paths_png, report_dir),
+                       "End-effector paths from start (circle) to target (star); the diamonds mark both end "
+                       "effectors at the closest approach of the arms.");
+    for (const auto* run : runs) {
+      const auto snap_png = sim_dir / (stem + "_" + safeFileName(run->controller) + "_snapshots.png");
+      writePng(snap_png, renderSnapshotStrip(*run, *input.model, bodies ? &*bodies : nullptr, input.snapshots));
+      files.images.push_back(snap_png);
+      html += htmlFigure(relativeLink(snap_png, report_dir), "Snapshots, controller " + run->controller + ".");
+    }
+  }
+  html += "</section>\n";
+  writeFileAtomically(report_dir / kSimSectionFile, html);
+  std::string title = input.title;
+  if (title.empty()) title = (input.model->robot_name.empty() ? "robot" : input.model->robot_name) + " report";
+  // A fit section written before names the page; keep its title then.
+  if (std::filesystem::exists(report_dir / kFitSectionFile) && input.title.empty())
+    title = (input.model->robot_name.empty() ? "robot" : input.model->robot_name) + " sphere model";
+  files.index = writeIndex(report_dir, title);
+  return files;
+}
+
+}  // namespace sg::report

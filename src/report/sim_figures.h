@@ -1,0 +1,41 @@
+#pragma once
+// Pictures of simulated runs (sim::Trace): β_min with its thresholds, planned vs commanded
+// end-effector speed, true mesh distance vs sphere gap, end-effector paths in two planes,
+// each as a grid with one column per controller (same axes along a row, so columns compare
+// at a glance), and a strip of snapshots of both arms with the active sphere pair.
+#include <string>
+#include <vector>
+
+#include "config/control_model.h"
+#include "report/canvas.h"
+#include "report/plot.h"
+#include "report/renderer.h"
+#include "report/robot_scene.h"
+#include "sim/trace.h"
+
+namespace sg::report {
+
+// One panel each; `y_range` (optional) fixes the vertical axis so panels can share it.
+LinePlot betaPlot(const sim::Trace& trace, double beta_guard);
+LinePlot speedPlot(const sim::Trace& trace);
+LinePlot distancePlot(const sim::Trace& trace);
+LinePlot pathPlot(const sim::Trace& trace, View view);  // Top: X-Y, Front: X-Z, Side: Y-Z
+
+// Tick of the closest approach: smallest true mesh distance, or the smallest sphere gap
+// when the run has no ground truth; −1 for an empty trace.
+int closestApproachTick(const sim::Trace& trace);
+
+// Rows β_min / speeds / distances, one column per run (typically one scenario, several controllers).
+Image renderControllerGrid(const std::vector<const sim::Trace*>& runs, double beta_guard, const std::string& title,
+                           int panel_w = 440, int panel_h = 290);
+// Rows top (X-Y) / front (X-Z) paths, one column per run.
+Image renderPathGrid(const std::vector<const sim::Trace*>& runs, const std::string& title, int panel_w = 440,
+                     int panel_h = 330);
+
+// `count` instants (evenly spaced, the closest approach among them) of both arms: meshes
+// when `bodies` is given, the control spheres faint, the pair of the smallest sphere gap
+// highlighted and joined by a line, the end-effector trails so far. Rows: top and front.
+Image renderSnapshotStrip(const sim::Trace& trace, const config::ControlModel& model, const RobotBodies* bodies,
+                          int count = 5, int panel_px = 280);
+
+}  // namespace sg::report

@@ -1,0 +1,47 @@
+#pragma once
+// The project's own demo robot, "demo_dual_arm": a pedestal, a torso with a head and two
+// mirror-image 7-DOF arms at the shoulders, reaching into the same workspace in front of
+// the torso (in the spirit of the paper's robot and Baxter, at human scale). It is generated
+// by code — URDF text plus one binary STL per link — so that every committed byte can be
+// reproduced by `sphereguard make-demo-robot` and checked by the tests.
+//
+// Frames: x forward, y to the robot's left, z up; metres and radians. At the zero pose both
+// arms hang down beside the torso. The right arm is the left one mirrored across the
+// torso's sagittal plane (y -> -y): its joint origins are mirrored, its joint axes are
+// the mirrored axes negated (a reflection flips the sense of rotation), so the same joint
+// values give mirror-image poses, and its meshes are the left meshes mirrored.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "robot/mesh.h"
+
+namespace sg::robot {
+
+struct DemoLinkMesh {
+  std::string link;           // URDF link name
+  std::string relative_path;  // mesh file, relative to the URDF's folder ("meshes/torso.stl")
+  Mesh mesh;                  // closed, outward-oriented, in the link frame
+  // Volume of the smooth solid the mesh approximates (profile of revolution, rounded box
+  // or extruded outline), computed from the design, not from the triangles.
+  double design_volume = 0;
+};
+
+struct DemoRobot {
+  std::string name;       // "demo_dual_arm"
+  std::string urdf_file;  // "demo_dual_arm.urdf"
+  std::string urdf;       // the URDF text
+  std::vector<DemoLinkMesh> meshes;
+};
+
+// The robot in memory; the same result on every call.
+DemoRobot buildDemoRobot();
+
+// Binary STL (little-endian) of `mesh`; the 80-byte header carries `solid_name`.
+std::string binaryStl(const Mesh& mesh, const std::string& solid_name);
+
+// Writes the URDF and meshes/<link>.stl under `out_dir`, each file atomically; returns the
+// paths written, URDF first. Throws sg::Error(Io) when a file cannot be written.
+std::vector<std::filesystem::path> writeDemoRobot(const std::filesystem::path& out_dir);
+
+}  // namespace sg::robot

@@ -1,0 +1,110 @@
+#pragma once
+// Per-robot settings (configs/*.yaml): which links form the arms, which geometry to fit,
+// sphere budgets, margins and controller parameters. Parsed strictly: an unknown key, a
+// value of the wrong type or out of range is an sg::Error(RobotConfig) naming the file and
+// the key ("configs/panda.yaml: fit.spheres_per_arm: must be a positive integer").
+//
+// Format (every key but `arms` is optional):
+//
+//   robot: panda                 # display name
+//   urdf: ../robots/panda.urdf   # relative to this file; the CLI's --urdf wins
+//   geometry: collision          # collision | visual (what the spheres must cover)
+//   arms:                        # name → base link, tip link, optional tool frame
+//     left:  {base: torso, tip: left_hand, tool: left_gripper}
+//     right: {base: torso, tip: right_hand}
+//   body_links: [head]           # static (non-arm) links covered by body spheres
+//   repulsion_threshold: 0.05    # rho [m]: surface distance where repulsion starts
+//   margin: 0.025                # default sphere margin [m]; rho/2 when absent
+//   link_margins: {left_hand: 0.03}
+//   fit:
+//     method: optimized          # optimized | cylinder (the paper's cylinder model)
+//     spheres_per_arm: 10        # at most one of spheres_per_arm / spheres_per_link /
+//     spheres_per_link: 8        #   spheres_total / tolerance
+//     spheres_total: 88
+//     tolerance: 0.3             # smallest count whose excess ratio is below this
+//     link_spheres: {panda_link0: 12}   # per-link budgets, override the above
+//     links: [panda_link1]       # links to fit (default: every arm link with geometry)
+//     mirror: false              # fit one arm and mirror it onto the other (two arms)
+//     seed: 1
+//   controller: {rate_hz: 50, v_max: 0.25, alpha: 6, damping: 0.05, mode: guarded, beta_guard: 0.3,
+//                null_space_repulsion: false, all_active_pairs: false, intra_arm_pairs: false,
+//                body_pairs: true}
+//   simulation: {...}            # kept as YAML text for the simulation module
+//   tuning: {...}                # kept as YAML text for the tuner
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "robot/robot_model.h"
+
+namespace sg::robot {
+
+struct ArmSpec {
+  std::string name;         // "left", "right", ...
+  std::string base;         // base link
+  std::string tip;          // tip link
+  std::string tool;         // tool frame link, "" when the tip is the tool
+};
+
+enum class FitMethod { Optimized, Cylinder };
+
+struct FitSettings {
+  FitMethod method = FitMethod::Optimized;
+  // At most one of these four is set; none set leaves the choice to the fitter.
+  std::optional<int> spheres_per_arm;
+  std::optional<int> spheres_per_link;
+  std::optional<int> spheres_total;
+  std::optional<double> tolerance;
+  std::map<std::string, int> link_spheres;  // per-link budgets (override)
+  std::vector<std::string> links;           // explicit links to fit; empty = all arm links with geometry
+  bool mirror = false;
+  int seed = 1;
+};
+
+struct ControllerSettings {
+  double rate_hz = 50.0;
+  double v_max = 0.25;
+  double alpha = 6.0;
+  double damping = 0.05;
+  std::string mode = "guarded";  // paper | guarded
+  double beta_guard = 0.3;
+  bool null_space_repulsion = false;
+  bool all_active_pairs = false;
+  bool intra_arm_pairs = false;
+  bool body_pairs = true;
+};
+
+struct RobotConfig {
+  std::filesystem::path file;                 // where it was read from
+  std::string robot;                          // display name ("" when absent)
+  std::optional<std::filesystem::path> urdf;  // already resolved against the file's folder
+  GeometryKind geometry = GeometryKind::Collision;
+  std::vector<ArmSpec> arms;                  // in file order
+  std::vector<std::string> body_links;
+  double repulsion_threshold = 0.05;
+  std::optional<double> margin;
+  std::map<std::string, double> link_margins;
+  FitSettings fit;
+  ControllerSettings controller;
+  std::string simulation_yaml;                // "" when absent
+  std::string tuning_yaml;
+
+  double defaultMargin() const { return margin.value_or(repulsion_threshold / 2); }
+  double marginOf(const std::string& link) const {
+    auto it = link_margins.find(link);
+    return it == link_margins.end() ? defaultMargin() : it->second;
+  }
+  const ArmSpec* findArm(const std::string& name) const;
+};
+
+RobotConfig loadRobotConfig(const std::filesystem::path& path);
+// From YAML text; `file` names it in messages and anchors a relative `urdf:`.
+RobotConfig parseRobotConfig(const std::string& yaml, const std::filesystem::path& file);
+
+// Checks the config's link names against a loaded robot (arms build as chains, body/margin/
+// fit links exist). Throws sg::Error(RobotConfig) naming the key.
+void checkRobotConfigAgainst(const RobotConfig& config, const RobotModel& model);
+
+}  // namespace sg::robot

@@ -1,0 +1,47 @@
+#pragma once
+// What `sphereguard inspect` reports about a robot, as data (tests check it) and as text
+// (the command prints it): the kinematic tree, the arms (from a config or proposed), and
+// per link its geometry — sources, triangles, whether closed, volume, bounds — plus every
+// element that could not be loaded.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "robot/mesh_topology.h"
+#include "robot/robot_config.h"
+#include "robot/robot_model.h"
+
+namespace sg::robot {
+
+struct LinkGeometrySummary {
+  std::string link;
+  std::vector<std::string> sources;  // one per loaded element (mesh path or primitive description)
+  int elements = 0;                  // elements in the URDF, loaded or not
+  int triangles = 0;
+  MeshTopology topology;             // of the merged geometry
+  Eigen::AlignedBox3d bounds;        // link frame
+};
+
+struct ArmSummary {
+  ArmSpec spec;
+  int dof = 0;
+  std::vector<std::string> joints;
+};
+
+struct RobotInspection {
+  GeometryKind geometry = GeometryKind::Collision;
+  bool arms_proposed = false;          // true when no config named them
+  std::vector<ArmSummary> arms;
+  std::vector<LinkGeometrySummary> links;  // links that have elements of `geometry`, tree order
+  std::vector<std::string> errors;         // elements that could not be loaded (both kinds)
+  int total_triangles = 0;
+};
+
+// Arms from `config` when given (checked against the model), else proposeArms() named
+// left/right by the side their tip is on at the zero pose (y > 0 is left), or arm1, arm2...
+RobotInspection inspectRobot(const RobotModel& model, GeometryKind geometry, const RobotConfig* config = nullptr);
+
+std::string formatKinematicTree(const RobotModel& model);
+std::string formatInspection(const RobotModel& model, const RobotInspection& inspection);
+
+}  // namespace sg::robot

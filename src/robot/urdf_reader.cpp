@@ -1,0 +1,276 @@
+#include "robot/urdf_reader.h"
+
+#include <console_bridge/console.h>
+#include <tinyxml2.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <functional>
+#include <map>
+#include <mutex>
+#include <set>
+#include <sstream>
+
+#include "common/atomic_file.h"
+#include "common/error.h"
+
+namespace sg::robot {
+
+namespace {
+
+std::string inQuotes(const std::string& name) { return "'" + name + "'"; }
+std::string lineOf(const tinyxml2::XMLElement* e) { return " (line " + std::to_string(e->GetLineNum()) + ")"; }
+
+// What the structural pass learns: enough to order the tree and to name offenders.
+struct XmlTree {
+  std::vector<std::string> link_names;                       // document order
+  std::map<std::string, int> link_line;
+  std::map<std::string, std::string> parent_joint_of_link;  // child link → joint
+  std::map<std::string, std::vector<std::string>> child_joints_of_link;  // document order
+  std::map<std::string, std::string> child_of_joint;
+  std::string root;
+};
+
+XmlTree checkStructure(const std::string& xml, const std::string& file) {
+  tinyxml2::XMLDocument doc;
+  if (doc.Parse(xml.c_str(), xml.size()) != tinyxml2::XML_SUCCESS)
+    throw Error(ErrorKind::Urdf, file, "line " + std::to_string(doc.ErrorLineNum()),
+                std::string("malformed XML: ") + doc.ErrorName() + (doc.ErrorStr() ? std::string(": ") + doc.ErrorStr() : ""));
+  const tinyxml2::XMLElement* robot = doc.RootElement();
+  if (robot == nullptr || std::string(robot->Name()) != "robot")
+    throw Error(ErrorKind::Urdf, file, robot ? std::string("<") + robot->Name() + ">" + lineOf(robot) : "document",
+                "the root element must be <robot>");
+
+  XmlTree tree;
+  for (const auto* e = robot->FirstChildElement("link"); e != nullptr; e = e->NextSiblingElement("link")) {
+    const char* name = e->Attribute("name");
+    if (name == nullptr || *name == '\0') throw Error(ErrorKind::Urdf, file, "<link>" + lineOf(e), "has no name");
+    if (tree.link_line.count(name))
+      throw Error(ErrorKind::Urdf, file, "link " + inQuotes(name) + lineOf(e),
+                  "defined twice (first on line " + std::to_string(tree.link_line[name]) + ")");
+    tree.link_names.push_back(name);
+    tree.link_line[name] = e->GetLineNum();
+  }
+  if (tree.link_names.empty()) throw Error(ErrorKind::Urdf, file, "robot", "has no links");
+
+  std::set<std::string> joint_names;
+  for (const auto* e = robot->FirstChildElement("joint"); e != nullptr; e = e->NextSiblingElement("joint")) {
+    const char* name_attr = e->Attribute("name");
+    if (name_attr == nullptr || *name_attr == '\0') throw Error(ErrorKind::Urdf, file, "<joint>" + lineOf(e), "has no name");
+    const std::string name = name_attr;
+    const std::string element = "joint " + inQuotes(name) + lineOf(e);
+    if (!joint_names.insert(name).second) throw Error(ErrorKind::Urdf, file, element, "defined twice");
+    auto linkAttr = [&](const char* tag) {
+      const auto* t = e->FirstChildElement(tag);
+      const char* link = t ? t->Attribute("link") : nullptr;
+      if (link == nullptr || *link == '\0') throw Error(ErrorKind::Urdf, file, element, std::string("has no <") + tag + " link=...>");
+      if (!tree.link_line.count(link))
+        throw Error(ErrorKind::Urdf, file, element, std::string(tag) + " link " + inQuotes(link) + " is not defined");
+      return std::string(link);
+    };
+    const std::string parent = linkAttr("parent");
+    const std::string child = linkAttr("child");
+    if (parent == child) throw Error(ErrorKind::Urdf, file, element, "joins link " + inQuotes(child) + " to itself (joint loop)");
+    if (auto it = tree.parent_joint_of_link.find(child); it != tree.parent_joint_of_link.end())
+      throw Error(ErrorKind::Urdf, file, element,
+                  "link " + inQuotes(child) + " already has parent joint " + inQuotes(it->second) +
+                      ": a URDF is a tree, each link has one parent (joint loop)");
+    tree.parent_joint_of_link[child] = name;
+    tree.child_joints_of_link[parent].push_back(name);
+    tree.child_of_joint[name] = child;
+  }
+
+  std::vector<std::string> roots;
+  for (const auto& link : tree.link_names)
+    if (!tree.parent_joint_of_link.count(link)) roots.push_back(link);
+  if (roots.empty()) throw Error(ErrorKind::Urdf, file, "robot", "has no root link: every link has a parent (joint loop)");
+  if (roots.size() > 1)
+    throw Error(ErrorKind::Urdf, file, "link " + inQuotes(roots[1]) + " (line " + std::to_string(tree.link_line[roots[1]]) + ")",
+                "is a second root link besides " + inQuotes(roots[0]) +
+                    ": every link but one needs a parent joint (two roots)");
+  tree.root = roots[0];
+
+  // With one parent per link and one root, a link not reachable from the root sits on a loop.
+  std::set<std::string> reached;
+  std::function<void(const std::string&)> visit = [&](const std::string& link) {
+    reached.insert(link);
+    for (const auto& joint : tree.child_joints_of_link[link]) visit(tree.child_of_joint[joint]);
+  };
+  visit(tree.root);
+  if (reached.size() != tree.link_names.size()) {
+    std::string loop;
+    for (const auto& link : tree.link_names)
+      if (!reached.count(link)) loop += (loop.empty() ? "" : ", ") + inQuotes(link);
+    throw Error(ErrorKind::Urdf, file, "joint " + inQuotes(tree.parent_joint_of_link[*std::find_if(
+                                                      tree.link_names.begin(), tree.link_names.end(),
+                                                      [&](const std::string& l) { return !reached.count(l); })]),
+                "joint loop through links " + loop + " (not connected to root " + inQuotes(tree.root) + ")");
+  }
+  return tree;
+}
+
+// urdfdom reports through console_bridge; collect its errors for our message instead of
+// letting it print to stderr. console_bridge's handler is process-global, hence the lock.
+class CapturingHandler : public console_bridge::OutputHandler {
+ public:
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR) errors += (errors.empty() ? "" : "; ") + text;
+  }
+  std::string errors;
+};
+
+urdf::ModelInterfaceSharedPtr parseWithUrdfdom(const std::string& xml, std::string& errors) {
+  static std::mutex mutex;
+  std::lock_guard lock(mutex);
+  CapturingHandler handler;
+  console_bridge::useOutputHandler(&handler);
+  urdf::ModelInterfaceSharedPtr model;
+  try {
+    model = urdf::parseURDF(xml);
+  } catch (const std::exception& e) {
+    handler.errors += (handler.errors.empty() ? "" : "; ") + std::string(e.what());
+  }
+  console_bridge::restorePreviousOutputHandler();
+  errors = handler.errors;
+  return model;
+}
+
+Eigen::Isometry3d toIsometry(const urdf::Pose& pose) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.translation() = Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z);
+  t.linear() = Eigen::Quaterniond(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z)
+                   .normalized()
+                   .toRotationMatrix();
+  return t;
+}
+
+std::string formatLength(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+GeometryElement toElement(const urdf::Geometry* geometry, const urdf::Pose& origin, const std::string& file,
+                          const std::string& element_name) {
+  GeometryElement element;
+  element.origin = toIsometry(origin);
+  if (geometry == nullptr) throw Error(ErrorKind::Urdf, file, element_name, "has no <geometry>");
+  switch (geometry->type) {
+    case urdf::Geometry::MESH: {
+      const auto* mesh = static_cast<const urdf::Mesh*>(geometry);
+      element.shape = GeometryElement::Shape::Mesh;
+      element.uri = mesh->filename;
+      element.scale = Eigen::Vector3d(mesh->scale.x, mesh->scale.y, mesh->scale.z);
+      break;
+    }
+    case urdf::Geometry::BOX: {
+      const auto* box = static_cast<const urdf::Box*>(geometry);
+      element.shape = GeometryElement::Shape::Box;
+      element.box_size = Eigen::Vector3d(box->dim.x, box->dim.y, box->dim.z);
+      element.source = "box " + formatLength(box->dim.x) + "x" + formatLength(box->dim.y) + "x" + formatLength(box->dim.z);
+      break;
+    }
+    case urdf::Geometry::CYLINDER: {
+      const auto* cylinder = static_cast<const urdf::Cylinder*>(geometry);
+      element.shape = GeometryElement::Shape::Cylinder;
+      element.radius = cylinder->radius;
+      element.length = cylinder->length;
+      element.source = "cylinder r=" + formatLength(cylinder->radius) + " l=" + formatLength(cylinder->length);
+      break;
+    }
+    case urdf::Geometry::SPHERE: {
+      const auto* sphere = static_cast<const urdf::Sphere*>(geometry);
+      element.shape = GeometryElement::Shape::Sphere;
+      element.radius = sphere->radius;
+      element.source = "sphere r=" + formatLength(sphere->radius);
+      break;
+    }
+  }
+  return element;
+}
+
+JointKind toJointKind(int type) {
+  switch (type) {
+    case urdf::Joint::REVOLUTE: return JointKind::Revolute;
+    case urdf::Joint::CONTINUOUS: return JointKind::Continuous;
+    case urdf::Joint::PRISMATIC: return JointKind::Prismatic;
+    case urdf::Joint::FIXED: return JointKind::Fixed;
+    default: return JointKind::Other;
+  }
+}
+
+}  // namespace
+
+UrdfDescription parseUrdf(const std::string& xml, const std::string& file) {
+  const XmlTree tree = checkStructure(xml, file);
+  std::string urdfdom_errors;
+  const auto model = parseWithUrdfdom(xml, urdfdom_errors);
+  if (!model) throw Error(ErrorKind::Urdf, file, "urdf", urdfdom_errors.empty() ? "urdfdom rejected the file" : urdfdom_errors);
+
+  UrdfDescription out;
+  out.robot_name = model->getName();
+  out.root_link = tree.root;
+  std::function<void(const std::string&)> add = [&](const std::string& link_name) {
+    const auto urdf_link = model->getLink(link_name);
+    if (!urdf_link) throw Error(ErrorKind::Urdf, file, "link " + inQuotes(link_name), "missing from urdfdom's model");
+    Link link;
+    link.name = link_name;
+    if (auto it = tree.parent_joint_of_link.find(link_name); it != tree.parent_joint_of_link.end()) link.parent_joint = it->second;
+    if (auto it = tree.child_joints_of_link.find(link_name); it != tree.child_joints_of_link.end()) link.child_joints = it->second;
+    for (size_t i = 0; i < urdf_link->collision_array.size(); ++i) {
+      const auto& c = urdf_link->collision_array[i];
+      const std::string element_name = "link " + inQuotes(link_name) + " collision[" + std::to_string(i) + "]";
+      link.collision.elements.push_back(toElement(c->geometry.get(), c->origin, file, element_name));
+    }
+    for (size_t i = 0; i < urdf_link->visual_array.size(); ++i) {
+      const auto& v = urdf_link->visual_array[i];
+      const std::string element_name = "link " + inQuotes(link_name) + " visual[" + std::to_string(i) + "]";
+      link.visual.elements.push_back(toElement(v->geometry.get(), v->origin, file, element_name));
+    }
+    out.links.push_back(std::move(link));
+    for (const auto& joint_name : tree.child_joints_of_link.count(link_name) ? tree.child_joints_of_link.at(link_name)
+                                                                                : std::vector<std::string>{}) {
+      const auto urdf_joint = model->getJoint(joint_name);
+      Joint joint;
+      joint.name = joint_name;
+      joint.kind = toJointKind(urdf_joint->type);
+      joint.parent_link = urdf_joint->parent_link_name;
+      joint.child_link = urdf_joint->child_link_name;
+      joint.origin = toIsometry(urdf_joint->parent_to_joint_origin_transform);
+      joint.axis = Eigen::Vector3d(urdf_joint->axis.x, urdf_joint->axis.y, urdf_joint->axis.z);
+      const std::string element = "joint " + inQuotes(joint_name);
+      if (joint.movable()) {
+        if (!joint.axis.allFinite() || joint.axis.norm() < 1e-12)
+          throw Error(ErrorKind::Urdf, file, element, "has a zero axis");
+        joint.axis.normalize();
+      }
+      if (urdf_joint->limits) {
+        joint.lower = urdf_joint->limits->lower;
+        joint.upper = urdf_joint->limits->upper;
+        joint.max_velocity = urdf_joint->limits->velocity;
+        joint.max_effort = urdf_joint->limits->effort;
+      } else if (joint.kind == JointKind::Revolute || joint.kind == JointKind::Prismatic) {
+        throw Error(ErrorKind::Urdf, file, element, "a revolute or prismatic joint needs <limit>");
+      }
+      if (joint.kind == JointKind::Continuous) {
+        joint.lower = -std::numeric_limits<double>::infinity();
+        joint.upper = std::numeric_limits<double>::infinity();
+      } else if (joint.movable() && joint.lower > joint.upper) {
+        throw Error(ErrorKind::Urdf, file, element, "lower limit " + formatLength(joint.lower) + " > upper limit " + formatLength(joint.upper));
+      }
+      out.joints.push_back(std::move(joint));
+      add(tree.child_of_joint.at(joint_name));
+    }
+  };
+  add(tree.root);
+  return out;
+}
+
+UrdfDescription readUrdf(const std::filesystem::path& file) {
+  const std::string xml = readFile(file);
+  return parseUrdf(xml, file.string());
+}
+
+}  // namespace sg::robot

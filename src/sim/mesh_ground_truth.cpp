@@ -1,0 +1,162 @@
+#include "sim/mesh_ground_truth.h"
+
+#include <fcl/geometry/bvh/BVH_model.h>
+#include <fcl/math/bv/OBBRSS.h>
+#include <fcl/narrowphase/distance.h>
+
+#include <algorithm>
+#include <limits>
+
+#include "common/error.h"
+
+namespace sg::sim {
+namespace {
+
+using Bvh = fcl::BVHModel<fcl::OBBRSSd>;
+
+std::shared_ptr<Bvh> buildBvh(const robot::Mesh& mesh) {
+  std::vector<fcl::Vector3d> points(mesh.vertices.begin(), mesh.vertices.end());
+  std::vector<fcl::Triangle> triangles;
+  triangles.reserve(mesh.triangles.size());
+  for (const auto& t : mesh.triangles)
+    triangles.emplace_back(static_cast<size_t>(t[0]), static_cast<size_t>(t[1]), static_cast<size_t>(t[2]));
+  auto bvh = std::make_shared<Bvh>();
+  bvh->beginModel(static_cast<int>(triangles.size()), static_cast<int>(points.size()));
+  bvh->addSubModel(points, triangles);
+  bvh->endModel();
+  return bvh;
+}
+
+// Smallest-enough sphere around the mesh (box center, farthest vertex): the lower bound
+// used to order and prune pairs.
+void boundingSphere(const robot::Mesh& mesh, Eigen::Vector3d& center, double& radius) {
+  const Eigen::AlignedBox3d box = mesh.bounds();
+  center = box.center();
+  radius = 0;
+  for (const auto& v : mesh.vertices) radius = std::max(radius, (v - center).norm());
+}
+
+struct PairDistance {
+  double distance;
+  Eigen::Vector3d point_a, point_b;
+};
+
+PairDistance bvhDistance(const Bvh& a, const Eigen::Isometry3d& pose_a, const Bvh& b, const Eigen::Isometry3d& pose_b) {
+  fcl::DistanceRequestd request;
+  request.enable_nearest_points = true;
+  fcl::DistanceResultd result;
+  fcl::distance(&a, fcl::Transform3d(pose_a.matrix()), &b, fcl::Transform3d(pose_b.matrix()), request, result);
+  // FCL reports a negative value (not a penetration depth) for intersecting meshes.
+  PairDistance out{std::max(0.0, result.min_distance), result.nearest_points[0], result.nearest_points[1]};
+  return out;
+}
+
+}  // namespace
+
+struct MeshGroundTruth::Impl {
+  std::vector<ArmBody> bodies;
+  std::vector<std::shared_ptr<Bvh>> bvhs;
+  std::vector<Eigen::Vector3d> sphere_centers;  // link frame
+  std::vector<double> sphere_radii;
+  std::vector<size_t> arm0, arm1;              // body indices per arm
+
+  explicit Impl(std::vector<ArmBody> b) : bodies(std::move(b)) {
+    for (size_t i = 0; i < bodies.size(); ++i) {
+      if (bodies[i].mesh.empty()) continue;
+      bvhs.push_back(buildBvh(bodies[i].mesh));
+      Eigen::Vector3d c;
+      double r;
+      boundingSphere(bodies[i].mesh, c, r);
+      sphere_centers.push_back(c);
+      sphere_radii.push_back(r);
+      (bodies[i].arm == 0 ? arm0 : arm1).push_back(bvhs.size() - 1);
+    }
+    // Keep bodies aligned with bvhs (drop empty ones).
+    std::vector<ArmBody> kept;
+    for (auto& body : bodies)
+      if (!body.mesh.empty()) kept.push_back(std::move(body));
+    bodies = std::move(kept);
+  }
+};
+
+MeshGroundTruth::MeshGroundTruth(const robot::RobotModel& robot, const config::ControlModel& model,
+                                 robot::GeometryKind kind) {
+  if (model.arms.size() < 2)
+    throw Error(ErrorKind::Arm, model.urdf, "arms", "the simulation needs two arms, the model has " +
+                                                        std::to_string(model.arms.size()));
+  std::vector<ArmBody> bodies;
+  for (int arm = 0; arm < 2; ++arm) {
+    const kin::Chain& chain = model.arms[static_cast<size_t>(arm)].chain;
+    for (int k = 1; k <= chain.dof(); ++k) {
+      ArmBody body;
+      body.arm = arm;
+      body.frame = k;
+      body.link = chain.joints()[static_cast<size_t>(k) - 1].link;
+      body.mesh = robot.rigidBodyMesh(body.link, kind);
+      if (!body.mesh.empty()) bodies.push_back(std::move(body));
+    }
+  }
+  impl_ = std::make_unique<Impl>(std::move(bodies));
+  if (impl_->arm0.empty() || impl_->arm1.empty())
+    throw Error(ErrorKind::Geometry, robot.urdfPath().string(), model.arms[impl_->arm0.empty() ? 0 : 1].name,
+                std::string("the arm has no ") + robot::geometryKindName(kind) + " geometry for the ground truth");
+}
+
+MeshGroundTruth::MeshGroundTruth(std::vector<ArmBody> bodies) : impl_(std::make_unique<Impl>(std::move(bodies))) {}
+MeshGroundTruth::~MeshGroundTruth() = default;
+MeshGroundTruth::MeshGroundTruth(MeshGroundTruth&&) noexcept = default;
+MeshGroundTruth& MeshGroundTruth::operator=(MeshGroundTruth&&) noexcept = default;
+
+const std::vector<ArmBody>& MeshGroundTruth::bodies() const { return impl_->bodies; }
+size_t MeshGroundTruth::pairCount() const { return impl_->arm0.size() * impl_->arm1.size(); }
+
+MeshDistance MeshGroundTruth::minimumDistance(const kin::ChainPose& arm0, const kin::ChainPose& arm1) const {
+  const Impl& d = *impl_;
+  auto poseOf = [&](size_t body) -> const Eigen::Isometry3d& {
+    const ArmBody& b = d.bodies[body];
+    return (b.arm == 0 ? arm0 : arm1).frames[static_cast<size_t>(b.frame)];
+  };
+  struct Candidate {
+    double lower_bound;
+    size_t a, b;
+  };
+  // At most 7×7 = 49 pairs for the robots we know; a small stack-free vector is fine here
+  // (the simulation is not the real-time loop).
+  std::vector<Candidate> candidates;
+  candidates.reserve(d.arm0.size() * d.arm1.size());
+  for (size_t a : d.arm0) {
+    const Eigen::Vector3d ca = poseOf(a) * d.sphere_centers[a];
+    for (size_t b : d.arm1) {
+      const Eigen::Vector3d cb = poseOf(b) * d.sphere_centers[b];
+      candidates.push_back({(ca - cb).norm() - d.sphere_radii[a] - d.sphere_radii[b], a, b});
+    }
+  }
+  std::sort(candidates.begin(), candidates.end(),
+            [](const Candidate& x, const Candidate& y) { return x.lower_bound < y.lower_bound; });
+  MeshDistance best;
+  best.distance = std::numeric_limits<double>::infinity();
+  for (const Candidate& c : candidates) {
+    if (c.lower_bound >= best.distance) break;
+    const PairDistance pd = bvhDistance(*d.bvhs[c.a], poseOf(c.a), *d.bvhs[c.b], poseOf(c.b));
+    if (pd.distance < best.distance) {
+      best.distance = pd.distance;
+      best.arm_a = d.bodies[c.a].arm;
+      best.frame_a = d.bodies[c.a].frame;
+      best.arm_b = d.bodies[c.b].arm;
+      best.frame_b = d.bodies[c.b].frame;
+      best.point_a = pd.point_a;
+      best.point_b = pd.point_b;
+      if (best.distance <= 0) break;
+    }
+  }
+  best.collision = best.distance <= 0;
+  return best;
+}
+
+double MeshGroundTruth::distance(const robot::Mesh& a, const Eigen::Isometry3d& pose_a, const robot::Mesh& b,
+                                 const Eigen::Isometry3d& pose_b) {
+  if (a.empty() || b.empty()) throw Error(ErrorKind::Geometry, "mesh distance: empty mesh");
+  return bvhDistance(*buildBvh(a), pose_a, *buildBvh(b), pose_b).distance;
+}
+
+}  // namespace sg::sim

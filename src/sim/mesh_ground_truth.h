@@ -1,0 +1,63 @@
+#pragma once
+// Ground truth for the simulation: the exact minimum distance between the two arms' real
+// link meshes (FCL, one OBBRSS bounding-volume hierarchy per rigid body, built once). A run
+// is judged on the robot's geometry, never on its own spheres.
+#include <Eigen/Geometry>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "config/control_model.h"
+#include "kinematics/chain.h"
+#include "robot/mesh.h"
+#include "robot/robot_model.h"
+
+namespace sg::sim {
+
+struct MeshDistance {
+  double distance = 0;     // [m] surface distance; 0 when the meshes touch or intersect
+  bool collision = false;  // distance <= 0
+  int arm_a = -1, frame_a = -1;  // the closest pair: arm index and chain frame of each body
+  int arm_b = -1, frame_b = -1;
+  Eigen::Vector3d point_a = Eigen::Vector3d::Zero();  // closest points, root frame
+  Eigen::Vector3d point_b = Eigen::Vector3d::Zero();
+};
+
+// One rigid body of an arm: the mesh that moves with chain frame `frame`.
+struct ArmBody {
+  int arm = 0;
+  int frame = 0;
+  std::string link;
+  robot::Mesh mesh;        // in the link's (= the frame's) coordinates
+};
+
+class MeshGroundTruth {
+ public:
+  // One body per moving frame (1..dof) of the model's first two arms, from
+  // robot.rigidBodyMesh(link, kind); frames without geometry are skipped. The arms' base
+  // links are left out: they do not move and a shared torso would always "touch" itself.
+  MeshGroundTruth(const robot::RobotModel& robot, const config::ControlModel& model, robot::GeometryKind kind);
+  // Bodies given directly (tests, other robots).
+  explicit MeshGroundTruth(std::vector<ArmBody> bodies);
+  ~MeshGroundTruth();
+  MeshGroundTruth(MeshGroundTruth&&) noexcept;
+  MeshGroundTruth& operator=(MeshGroundTruth&&) noexcept;
+
+  // Minimum distance over every arm-0 body × arm-1 body pair at the given poses. Exact:
+  // pairs are visited in order of a bounding-sphere lower bound and only skipped when that
+  // bound already exceeds the best distance found. Thread-safe (const, no shared state).
+  MeshDistance minimumDistance(const kin::ChainPose& arm0, const kin::ChainPose& arm1) const;
+
+  const std::vector<ArmBody>& bodies() const;
+  size_t pairCount() const;
+
+  // Exact distance of two meshes placed in the world (0 when they touch or intersect).
+  static double distance(const robot::Mesh& a, const Eigen::Isometry3d& pose_a, const robot::Mesh& b,
+                         const Eigen::Isometry3d& pose_b);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace sg::sim

@@ -1,0 +1,202 @@
+#include "sim/scenario.h"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "common/error.h"
+#include "sim/sphere_gap.h"
+
+namespace sg::sim {
+namespace {
+
+bool bounded(const kin::ChainJoint& joint) {
+  return joint.type != kin::JointType::Continuous && std::isfinite(joint.lower) && std::isfinite(joint.upper) &&
+         joint.upper > joint.lower;
+}
+
+// Half-open unit interval from 53 random bits: the same numbers on every platform, unlike
+// std::uniform_real_distribution.
+double unitUniform(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
+
+}  // namespace
+
+Eigen::VectorXd clampToLimits(const kin::Chain& chain, Eigen::VectorXd q) {
+  for (int k = 0; k < chain.dof(); ++k) {
+    const auto& joint = chain.joints()[static_cast<size_t>(k)];
+    if (bounded(joint)) q[k] = std::clamp(q[k], joint.lower, joint.upper);
+  }
+  return q;
+}
+
+double segmentDistance(const Eigen::Vector3d& a0, const Eigen::Vector3d& a1, const Eigen::Vector3d& b0,
+                       const Eigen::Vector3d& b1) {
+  // Closest points of two segments (Ericson, Real-Time Collision Detection, 5.1.9).
+  const Eigen::Vector3d d1 = a1 - a0, d2 = b1 - b0, r = a0 - b0;
+  const double a = d1.squaredNorm(), e = d2.squaredNorm(), f = d2.dot(r);
+  constexpr double eps = 1e-15;
+  double s = 0, t = 0;
+  if (a <= eps && e <= eps) return r.norm();
+  if (a <= eps) {
+    t = std::clamp(f / e, 0.0, 1.0);
+  } else {
+    const double c = d1.dot(r);
+    if (e <= eps) {
+      s = std::clamp(-c / a, 0.0, 1.0);
+    } else {
+      const double b = d1.dot(d2), denom = a * e - b * b;
+      s = denom > eps ? std::clamp((b * f - c * e) / denom, 0.0, 1.0) : 0.0;
+      t = (b * s + f) / e;
+      if (t < 0) {
+        t = 0;
+        s = std::clamp(-c / a, 0.0, 1.0);
+      } else if (t > 1) {
+        t = 1;
+        s = std::clamp((b - c) / a, 0.0, 1.0);
+      }
+    }
+  }
+  return ((a0 + s * d1) - (b0 + t * d2)).norm();
+}
+
+ScenarioSet::ScenarioSet(const config::ControlModel& model, SimulationConfig config)
+    : model_(&model), config_(std::move(config)) {
+  if (model.arms.size() < 2)
+    throw Error(ErrorKind::Arm, model.urdf, "arms", "the simulation needs two arms");
+  for (int a = 0; a < 2; ++a) {
+    const auto& arm = model.arms[static_cast<size_t>(a)];
+    const kin::Chain& chain = arm.chain;
+    Eigen::VectorXd q(chain.dof());
+    auto it = config_.home.find(arm.name);
+    if (it != config_.home.end()) {
+      if (static_cast<int>(it->second.size()) != chain.dof())
+        throw Error(ErrorKind::RobotConfig, "simulation", "home." + arm.name,
+                    "has " + std::to_string(it->second.size()) + " values, the arm has " +
+                        std::to_string(chain.dof()) + " joints");
+      for (int k = 0; k < chain.dof(); ++k) q[k] = it->second[static_cast<size_t>(k)];
+    } else {
+      // The middle of each joint's range: a bent, non-singular pose for most arms.
+      for (int k = 0; k < chain.dof(); ++k) {
+        const auto& joint = chain.joints()[static_cast<size_t>(k)];
+        q[k] = bounded(joint) ? 0.5 * (joint.lower + joint.upper) : 0.0;
+      }
+    }
+    home_[a] = clampToLimits(chain, q);
+    kin::ChainPose pose(chain.dof());
+    chain.forward(home_[a], pose);
+    home_tool_[a] = pose.tip;
+  }
+}
+
+Scenario ScenarioSet::withTargets(std::string name, const Eigen::Vector3d& left, const Eigen::Vector3d& right) const {
+  Scenario s;
+  s.name = std::move(name);
+  s.home = home_;
+  s.goals[0].waypoints = {left};
+  s.goals[1].waypoints = {right};
+  s.goals[0].orientation = home_tool_[0].linear();
+  s.goals[1].orientation = home_tool_[1].linear();
+  return s;
+}
+
+Scenario ScenarioSet::sameTarget() const {
+  const Eigen::Vector3d target =
+      config_.same_target.value_or(0.5 * (home_tool_[0].translation() + home_tool_[1].translation()));
+  return withTargets("same_target", target, target);
+}
+
+int ScenarioSet::crossingVariants() const { return config_.crossing.empty() ? 3 : static_cast<int>(config_.crossing.size()); }
+
+Scenario ScenarioSet::crossing(int variant) const {
+  if (variant < 1 || variant > crossingVariants())
+    throw Error(ErrorKind::Usage, "--scenario", "crossing:" + std::to_string(variant),
+                "variants are 1.." + std::to_string(crossingVariants()));
+  const std::string name = "crossing:" + std::to_string(variant);
+  if (!config_.crossing.empty()) {
+    const auto& c = config_.crossing[static_cast<size_t>(variant) - 1];
+    return withTargets(name, c.left, c.right);
+  }
+  const Eigen::Vector3d e0 = home_tool_[0].translation(), e1 = home_tool_[1].translation();
+  const Eigen::Vector3d middle = 0.5 * (e0 + e1);
+  Eigen::Vector3d across = e1 - e0;
+  across = across.norm() > 1e-9 ? Eigen::Vector3d(across.normalized()) : Eigen::Vector3d(-Eigen::Vector3d::UnitY());
+  const Eigen::Vector3d up = Eigen::Vector3d::UnitZ() * config_.crossing_offset;
+  const double sign = variant == 1 ? 1.0 : variant == 2 ? -1.0 : 0.0;
+  // Each arm aims past the middle onto the other's side; the variants pass above/below.
+  return withTargets(name, middle + config_.crossing_depth * across + sign * up,
+                     middle - config_.crossing_depth * across - sign * up);
+}
+
+Scenario ScenarioSet::random(uint64_t seed, int index) const {
+  std::mt19937_64 rng(seed * 0x9E3779B97F4A7C15ULL + static_cast<uint64_t>(index) * 0xBF58476D1CE4E5B9ULL + 1);
+  const SphereGapEvaluator spheres(*model_);
+  std::array<kin::ChainPose, 2> home_pose, target_pose;
+  for (int a = 0; a < 2; ++a) {
+    const kin::Chain& chain = model_->arms[static_cast<size_t>(a)].chain;
+    home_pose[a].resize(chain.dof());
+    target_pose[a].resize(chain.dof());
+    chain.forward(home_[a], home_pose[a]);
+  }
+  const double clearance = config_.random.clearance;
+  for (int attempt = 0; attempt < 20000; ++attempt) {
+    std::array<Eigen::VectorXd, 2> q;
+    for (int a = 0; a < 2; ++a) {
+      const kin::Chain& chain = model_->arms[static_cast<size_t>(a)].chain;
+      q[a] = home_[a];
+      for (int k = 0; k < chain.dof(); ++k) {
+        const auto& joint = chain.joints()[static_cast<size_t>(k)];
+        const double half_range = bounded(joint) ? 0.5 * (joint.upper - joint.lower) : M_PI;
+        q[a][k] += (2 * unitUniform(rng) - 1) * config_.random.spread * half_range;
+      }
+      q[a] = clampToLimits(chain, q[a]);
+      chain.forward(q[a], target_pose[a]);
+    }
+    const double path_distance = segmentDistance(home_pose[0].tip.translation(), target_pose[0].tip.translation(),
+                                                 home_pose[1].tip.translation(), target_pose[1].tip.translation());
+    if (path_distance > config_.random.conflict_distance) continue;
+    if (spheres.evaluate(target_pose[0], target_pose[1]).gap < clearance) continue;
+    if (spheres.evaluate(home_pose[0], home_pose[1]).gap < clearance) continue;
+    Scenario s = withTargets("random:" + std::to_string(seed) + "#" + std::to_string(index),
+                             target_pose[0].tip.translation(), target_pose[1].tip.translation());
+    s.goals[0].orientation = target_pose[0].tip.linear();
+    s.goals[1].orientation = target_pose[1].tip.linear();
+    return s;
+  }
+  throw Error(ErrorKind::Internal, "random scenario", std::to_string(seed) + "#" + std::to_string(index),
+              "no conflicting, collision-free target pair found in 20000 draws (home poses in collision?)");
+}
+
+std::vector<Scenario> ScenarioSet::standardSet() const {
+  std::vector<Scenario> out{sameTarget()};
+  for (int v = 1; v <= crossingVariants(); ++v) out.push_back(crossing(v));
+  return out;
+}
+
+std::vector<Scenario> ScenarioSet::randomBatch(uint64_t seed, int count) const {
+  std::vector<Scenario> out;
+  out.reserve(static_cast<size_t>(std::max(0, count)));
+  for (int i = 0; i < count; ++i) out.push_back(random(seed, i));
+  return out;
+}
+
+Scenario ScenarioSet::parse(const std::string& spec) const {
+  const auto colon = spec.find(':');
+  const std::string kind = spec.substr(0, colon);
+  const std::string arg = colon == std::string::npos ? "" : spec.substr(colon + 1);
+  auto integer = [&](long long fallback) -> long long {
+    if (arg.empty()) return fallback;
+    try {
+      size_t used = 0;
+      const long long value = std::stoll(arg, &used);
+      if (used == arg.size() && value >= 0) return value;
+    } catch (const std::exception&) {
+    }
+    throw Error(ErrorKind::Usage, "--scenario", spec, "'" + arg + "' is not a non-negative integer");
+  };
+  if (kind == "same_target" && arg.empty()) return sameTarget();
+  if (kind == "crossing") return crossing(static_cast<int>(integer(1)));
+  if (kind == "random") return random(static_cast<uint64_t>(integer(1)), 0);
+  throw Error(ErrorKind::Usage, "--scenario", spec, "expected same_target, crossing[:1-3] or random[:SEED]");
+}
+
+}  // namespace sg::sim

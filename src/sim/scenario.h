@@ -1,0 +1,64 @@
+#pragma once
+// The scenarios every controller is compared on (DESIGN 2.7): `same_target` (both arms to
+// one point between them), `crossing` (each target on the other arm's side, variants 1-3:
+// high, low, mid) and `random` (a seeded batch of target pairs whose straight
+// end-effector paths conflict). Targets come from the config's `simulation:` section or,
+// when absent, from the arms' home end-effector positions. Everything is deterministic.
+#include <Eigen/Geometry>
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "config/control_model.h"
+#include "sim/planner.h"
+#include "sim/simulation_config.h"
+
+namespace sg::sim {
+
+struct Scenario {
+  std::string name;                     // "same_target", "crossing:2", "random:7#3"
+  std::array<Eigen::VectorXd, 2> home;  // start joint positions per arm
+  std::array<PlannerGoal, 2> goals;     // per arm
+};
+
+class ScenarioSet {
+ public:
+  // Throws sg::Error(RobotConfig) when a configured home pose has the wrong joint count.
+  ScenarioSet(const config::ControlModel& model, SimulationConfig config);
+
+  const SimulationConfig& config() const { return config_; }
+  const std::array<Eigen::VectorXd, 2>& home() const { return home_; }
+  const std::array<Eigen::Isometry3d, 2>& homeTool() const { return home_tool_; }
+
+  Scenario sameTarget() const;
+  Scenario crossing(int variant) const;  // 1: left high / right low, 2: left low / right high, 3: level
+  int crossingVariants() const;
+  // Run `index` of the seeded random batch: target joints sampled around home, kept when the
+  // two straight EE paths come within conflict_distance and both home and target poses
+  // keep the sphere clearance. Throws sg::Error(Internal) when no such pair is found.
+  Scenario random(uint64_t seed, int index) const;
+
+  std::vector<Scenario> standardSet() const;  // same_target, crossing:1..N
+  std::vector<Scenario> randomBatch(uint64_t seed, int count) const;
+  // "same_target" | "crossing" (= crossing:1) | "crossing:N" | "random" (seed 1) | "random:SEED".
+  // Throws sg::Error(Usage) for anything else.
+  Scenario parse(const std::string& spec) const;
+
+ private:
+  Scenario withTargets(std::string name, const Eigen::Vector3d& left, const Eigen::Vector3d& right) const;
+
+  const config::ControlModel* model_;
+  SimulationConfig config_;
+  std::array<Eigen::VectorXd, 2> home_;
+  std::array<Eigen::Isometry3d, 2> home_tool_;
+};
+
+// Smallest distance between segments [a0, a1] and [b0, b1].
+double segmentDistance(const Eigen::Vector3d& a0, const Eigen::Vector3d& a1, const Eigen::Vector3d& b0,
+                       const Eigen::Vector3d& b1);
+
+// Joint positions clamped into the chain's limits.
+Eigen::VectorXd clampToLimits(const kin::Chain& chain, Eigen::VectorXd q);
+
+}  // namespace sg::sim

@@ -1,0 +1,49 @@
+#include "sim/sim_setup.h"
+
+#include "common/error.h"
+#include "config/control_yaml.h"
+#include "sim/coarse_sphere_model.h"
+
+namespace sg::sim {
+
+SimSetup loadSimSetup(const SimSetupOptions& options) {
+  SimSetup setup;
+  if (!options.config.empty()) setup.robot_config = robot::loadRobotConfig(options.config);
+  robot::LoadOptions load;
+  load.package_dirs = options.package_dirs;
+  setup.robot = robot::RobotModel::load(options.urdf, load);
+  if (options.coarse_spheres > 0) {
+    if (!setup.robot_config)
+      throw Error(ErrorKind::Usage, "--coarse-spheres", std::to_string(options.coarse_spheres),
+                  "needs --config to name the arms");
+    const robot::GeometryKind kind =
+        options.geometry.empty() ? setup.robot_config->geometry : robot::parseGeometryKind(options.geometry);
+    setup.model = coarseSphereModel(setup.robot, setup.robot_config->arms, kind, options.coarse_spheres,
+                                    setup.robot_config->repulsion_threshold);
+    const auto& c = setup.robot_config->controller;
+    auto& p = setup.model.controller;
+    p.rate_hz = c.rate_hz;
+    p.v_max = c.v_max;
+    p.alpha = c.alpha;
+    p.damping = c.damping;
+    p.beta_guard = c.beta_guard;
+    p.null_space_repulsion = c.null_space_repulsion;
+    p.all_active_pairs = c.all_active_pairs;
+    p.intra_arm_pairs = c.intra_arm_pairs;
+    p.body_pairs = c.body_pairs;
+  } else {
+    if (options.spheres.empty()) throw Error(ErrorKind::Usage, "--spheres", "", "a control-point YAML is required");
+    setup.model = config::readControlYaml(options.spheres);
+  }
+  if (setup.model.arms.size() < 2)
+    throw Error(ErrorKind::ControlYaml, options.spheres.string(), "arms",
+                "the simulation needs two arms, the model has " + std::to_string(setup.model.arms.size()));
+  setup.geometry = options.geometry.empty() ? robot::parseGeometryKind(setup.model.geometry)
+                                            : robot::parseGeometryKind(options.geometry);
+  if (setup.robot_config)
+    setup.simulation = parseSimulationConfig(setup.robot_config->simulation_yaml, options.config.string());
+  setup.truth = std::make_unique<MeshGroundTruth>(setup.robot, setup.model, setup.geometry);
+  return setup;
+}
+
+}  // namespace sg::sim

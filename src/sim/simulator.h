@@ -1,0 +1,51 @@
+#pragma once
+// The kinematic simulation of both arms: every tick the planner gives each arm its planned
+// twist, the controller turns both into joint velocities, those are limited to the joints'
+// velocity limits and integrated (q ← q + q̇·dt) within the position limits, and the real
+// meshes' distance is recorded as ground truth.
+#include <array>
+
+#include "config/control_model.h"
+#include "sim/mesh_ground_truth.h"
+#include "sim/metrics.h"
+#include "sim/scenario.h"
+#include "sim/sim_controller.h"
+#include "sim/sphere_gap.h"
+#include "sim/trace.h"
+
+namespace sg::sim {
+
+struct SimulationOptions {
+  double duration = 20.0;           // [s] at most
+  PlannerParameters planner;
+  // Stop early once both arms have stayed within tolerance for this long (0: never).
+  double settle_time = 1.0;
+  MetricsParameters metrics;
+};
+
+struct RunResult {
+  Trace trace;
+  RunMetrics metrics;
+};
+
+class Simulator {
+ public:
+  // `truth` may be null (no mesh ground truth: true_distance stays +inf). Both must outlive
+  // the simulator.
+  Simulator(const config::ControlModel& model, const MeshGroundTruth* truth);
+
+  double dt() const { return dt_; }
+  RunResult run(const Scenario& scenario, SimController& controller, const SimulationOptions& options) const;
+
+ private:
+  const config::ControlModel* model_;
+  const MeshGroundTruth* truth_;
+  SphereGapEvaluator spheres_;
+  double dt_;
+};
+
+// Scales q̇ uniformly so that no joint exceeds its velocity limit (direction kept); joints
+// without a limit (0) are not limited.
+void limitJointVelocity(const kin::Chain& chain, Eigen::VectorXd& qdot);
+
+}  // namespace sg::sim

@@ -1,0 +1,35 @@
+#include "sim/sphere_gap.h"
+
+#include <algorithm>
+
+namespace sg::sim {
+
+SphereGapEvaluator::SphereGapEvaluator(const config::ControlModel& model) : model_(&model) {
+  for (const auto& pair : model.ignored_pairs) {
+    ignored_.insert({pair.link_a, pair.link_b});
+    ignored_.insert({pair.link_b, pair.link_a});
+  }
+}
+
+SphereGap SphereGapEvaluator::evaluate(const kin::ChainPose& arm0, const kin::ChainPose& arm1) const {
+  SphereGap out;
+  const auto& a = model_->arms[0].spheres;
+  const auto& b = model_->arms[1].spheres;
+  for (size_t i = 0; i < a.size(); ++i) {
+    const Eigen::Vector3d pi = arm0.frames[static_cast<size_t>(a[i].frame)] * a[i].center;
+    for (size_t j = 0; j < b.size(); ++j) {
+      const Eigen::Vector3d pj = arm1.frames[static_cast<size_t>(b[j].frame)] * b[j].center;
+      const double gap = (pi - pj).norm() - a[i].radius - b[j].radius;
+      if (gap < out.gap) {
+        out.gap = gap;
+        out.sphere_a = static_cast<int>(i);
+        out.sphere_b = static_cast<int>(j);
+      }
+      const double margins = a[i].margin + b[j].margin;
+      if (margins > 0 && !ignored_.count({a[i].link, b[j].link})) out.beta_min = std::min(out.beta_min, gap / margins);
+    }
+  }
+  return out;
+}
+
+}  // namespace sg::sim

@@ -1,0 +1,31 @@
+#pragma once
+// The sphere model's own view of the two arms, computed independently of the runtime:
+// the smallest sphere gap ‖p_i−p_j‖−r_i−r_j and the smallest sensitivity index β (DESIGN
+// 2.3) over the first arm's spheres × the second arm's spheres.
+#include <limits>
+#include <set>
+#include <string>
+#include <utility>
+
+#include "config/control_model.h"
+#include "kinematics/chain.h"
+
+namespace sg::sim {
+
+struct SphereGap {
+  double gap = std::numeric_limits<double>::infinity();   // over all pairs (the audit's number)
+  double beta_min = std::numeric_limits<double>::infinity();  // over pairs the controller compares
+  int sphere_a = -1, sphere_b = -1;                        // the pair of the smallest gap
+};
+
+class SphereGapEvaluator {
+ public:
+  explicit SphereGapEvaluator(const config::ControlModel& model);
+  SphereGap evaluate(const kin::ChainPose& arm0, const kin::ChainPose& arm1) const;
+
+ private:
+  const config::ControlModel* model_;
+  std::set<std::pair<std::string, std::string>> ignored_;  // both orders
+};
+
+}  // namespace sg::sim

@@ -1,0 +1,186 @@
+#include "sim/validation.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <limits>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+namespace sg::sim {
+namespace {
+
+nlohmann::json finite(double value) { return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr); }
+
+nlohmann::json summaryJson(const ControllerSummary& s) {
+  return {{"runs", s.runs},
+          {"collisions", s.collisions},
+          {"collision_ticks", s.collision_ticks},
+          {"success_rate", s.success_rate},
+          {"reached_rate", s.reached_rate},
+          {"min_distance", finite(s.min_distance)},
+          {"mean_time_to_target", finite(s.mean_time_to_target)},
+          {"oscillations", s.oscillations},
+          {"stalls", s.stalls},
+          {"min_beta", finite(s.min_beta)},
+          {"mean_path_length", finite(s.mean_path_length)},
+          {"mean_rms_jerk", finite(s.mean_rms_jerk)}};
+}
+
+}  // namespace
+
+const ControllerSummary* ValidationResult::find(ControllerKind kind) const {
+  for (const auto& s : summaries)
+    if (s.controller == controllerKindName(kind)) return &s;
+  return nullptr;
+}
+
+ControllerSummary summarize(const std::string& controller, const std::vector<const RunMetrics*>& runs) {
+  ControllerSummary s;
+  s.controller = controller;
+  s.runs = static_cast<int>(runs.size());
+  s.min_distance = std::numeric_limits<double>::infinity();
+  s.min_beta = std::numeric_limits<double>::infinity();
+  int successes = 0, reached = 0, timed = 0;
+  double time_sum = 0, path_sum = 0, jerk_sum = 0;
+  for (const RunMetrics* r : runs) {
+    if (r->collision_ticks > 0) ++s.collisions;
+    s.collision_ticks += r->collision_ticks;
+    if (r->success) ++successes;
+    if (r->arms[0].reached && r->arms[1].reached) ++reached;
+    if (!std::isnan(r->time_to_target)) {
+      time_sum += r->time_to_target;
+      ++timed;
+    }
+    s.min_distance = std::min(s.min_distance, r->min_distance);
+    s.min_beta = std::min(s.min_beta, r->min_beta);
+    for (const auto& arm : r->arms) {
+      s.oscillations += arm.oscillations;
+      s.stalls += arm.stalls;
+      path_sum += arm.path_length;
+      jerk_sum += arm.rms_jerk;
+    }
+  }
+  const double n = std::max<size_t>(1, runs.size());
+  s.success_rate = successes / n;
+  s.reached_rate = reached / n;
+  s.mean_time_to_target = timed > 0 ? time_sum / timed : std::numeric_limits<double>::quiet_NaN();
+  s.mean_path_length = path_sum / (2 * n);
+  s.mean_rms_jerk = jerk_sum / (2 * n);
+  return s;
+}
+
+ValidationResult runValidation(const config::ControlModel& model, const MeshGroundTruth* truth,
+                               const std::vector<Scenario>& scenarios, const ValidationOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  ValidationResult result;
+  for (const auto& s : scenarios) result.scenarios.push_back(s.name);
+  const size_t n_controllers = options.controllers.size();
+  const size_t total = scenarios.size() * n_controllers;
+  result.runs.resize(total);
+  const Simulator simulator(model, truth);
+  std::atomic<size_t> next{0};
+  std::atomic<size_t> done{0};
+  std::mutex report_mutex;
+  std::exception_ptr failure;
+  size_t reported_decile = 0;
+  auto worker = [&] {
+    while (true) {
+      const size_t job = next.fetch_add(1);
+      if (job >= total) return;
+      try {
+        const Scenario& scenario = scenarios[job / n_controllers];
+        const ControllerKind kind = options.controllers[job % n_controllers];
+        auto controller = makeController(kind, model, options.apf);
+        result.runs[job] = simulator.run(scenario, *controller, options.simulation).metrics;
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(report_mutex);
+        if (!failure) failure = std::current_exception();
+        next.store(total);
+        return;
+      }
+      const size_t finished = done.fetch_add(1) + 1;
+      if (options.progress) {
+        std::lock_guard<std::mutex> lock(report_mutex);
+        const size_t decile = finished * 10 / total;
+        if (decile > reported_decile) {
+          reported_decile = decile;
+          char line[128];
+          std::snprintf(line, sizeof line, "validate: %zu/%zu runs (%zu%%), %.1f s", finished, total, decile * 10,
+                        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+          options.progress(line);
+        }
+      }
+    }
+  };
+  const int threads = std::max(1, std::min<int>(options.threads, static_cast<int>(std::max<size_t>(1, total))));
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  if (failure) std::rethrow_exception(failure);
+  for (size_t c = 0; c < n_controllers; ++c) {
+    std::vector<const RunMetrics*> runs;
+    for (size_t s = 0; s < scenarios.size(); ++s) runs.push_back(&result.runs[s * n_controllers + c]);
+    result.summaries.push_back(summarize(controllerKindName(options.controllers[c]), runs));
+  }
+  result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+std::string comparisonTable(const ValidationResult& result) {
+  std::ostringstream out;
+  char line[256];
+  std::snprintf(line, sizeof line, "%-9s %5s %10s %8s %13s %10s %12s %7s %8s\n", "controller", "runs", "collisions",
+                "success", "min_dist[mm]", "mean_t[s]", "oscillations", "stalls", "min_beta");
+  out << line;
+  for (const auto& s : result.summaries) {
+    std::snprintf(line, sizeof line, "%-10s %4d %10d %7.1f%% %13.1f %10.2f %12d %7d %8.3f\n", s.controller.c_str(),
+                  s.runs, s.collisions, 100 * s.success_rate, 1000 * s.min_distance, s.mean_time_to_target,
+                  s.oscillations, s.stalls, s.min_beta);
+    out << line;
+  }
+  return out.str();
+}
+
+std::string validationJson(const ValidationResult& result, bool include_runs) {
+  nlohmann::json root;
+  root["controllers"] = nlohmann::json::object();
+  for (const auto& s : result.summaries) root["controllers"][s.controller] = summaryJson(s);
+  root["scenarios"] = result.scenarios;
+  root["wall_seconds"] = result.wall_seconds;
+  if (include_runs) {
+    nlohmann::json runs = nlohmann::json::array();
+    for (const auto& r : result.runs) {
+      nlohmann::json arms = nlohmann::json::array();
+      for (const auto& a : r.arms)
+        arms.push_back({{"reached", a.reached},
+                        {"final_error", finite(a.final_error)},
+                        {"time_to_target", finite(a.time_to_target)},
+                        {"path_length", finite(a.path_length)},
+                        {"oscillations", a.oscillations},
+                        {"stalls", a.stalls},
+                        {"rms_jerk", finite(a.rms_jerk)}});
+      runs.push_back({{"scenario", r.scenario},
+                      {"controller", r.controller},
+                      {"duration", r.duration},
+                      {"collision_ticks", r.collision_ticks},
+                      {"collision_events", r.collision_events},
+                      {"min_distance", finite(r.min_distance)},
+                      {"min_sphere_gap", finite(r.min_sphere_gap)},
+                      {"min_beta", finite(r.min_beta)},
+                      {"success", r.success},
+                      {"arms", arms}});
+    }
+    root["runs"] = runs;
+  }
+  return root.dump(2) + "\n";
+}
+
+}  // namespace sg::sim

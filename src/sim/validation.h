@@ -1,0 +1,61 @@
+#pragma once
+// `validate`: the standard scenarios (same_target, crossing 1-3) and a seeded random batch,
+// run for every controller on a pool of threads, judged against the real meshes, and
+// summarised per controller. Results do not depend on the thread count.
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "sim/metrics.h"
+#include "sim/simulator.h"
+
+namespace sg::sim {
+
+struct ValidationOptions {
+  int batch = 200;                 // random scenarios
+  uint64_t seed = 1;
+  int threads = 2;
+  std::vector<ControllerKind> controllers{kAllControllers.begin(), kAllControllers.end()};
+  SimulationOptions simulation;
+  ApfParameters apf;
+  // Called from the worker threads (serialised) with a progress line, e.g. every 10%.
+  std::function<void(const std::string&)> progress;
+};
+
+struct ControllerSummary {
+  std::string controller;
+  int runs = 0;
+  int collisions = 0;              // runs in which the meshes touched at least once
+  int collision_ticks = 0;
+  double success_rate = 0;         // fraction of runs: both arms reached, no collision
+  double reached_rate = 0;         // fraction of runs: both arms reached (collisions or not)
+  double min_distance = 0;         // [m] smallest true distance over all runs
+  double mean_time_to_target = 0;  // [s] over runs where both arms reached (NaN if none)
+  int oscillations = 0;            // summed over runs and arms
+  int stalls = 0;
+  double min_beta = 0;
+  double mean_path_length = 0;     // [m] per arm
+  double mean_rms_jerk = 0;        // [m/s³] per arm
+};
+
+struct ValidationResult {
+  std::vector<RunMetrics> runs;                          // scenario-major, controllers in option order
+  std::vector<ControllerSummary> summaries;              // in option order
+  std::vector<std::string> scenarios;
+  double wall_seconds = 0;
+  const ControllerSummary* find(ControllerKind kind) const;
+};
+
+ValidationResult runValidation(const config::ControlModel& model, const MeshGroundTruth* truth,
+                               const std::vector<Scenario>& scenarios, const ValidationOptions& options);
+
+ControllerSummary summarize(const std::string& controller, const std::vector<const RunMetrics*>& runs);
+
+// The comparison table, controllers as rows.
+std::string comparisonTable(const ValidationResult& result);
+// {"controllers": {"none": {...}, ...}, "scenarios": N, "runs": [...]} (NaN/inf as null).
+std::string validationJson(const ValidationResult& result, bool include_runs = true);
+
+}  // namespace sg::sim

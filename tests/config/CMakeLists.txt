@@ -1,0 +1,21 @@
+sg_add_test(test_config
+  SOURCES
+    test_sha256.cpp
+    test_control_yaml_malformed.cpp
+    test_control_yaml_roundtrip.cpp
+    test_source_hash.cpp
+    test_curobo_spheres.cpp
+  LIBS sphereguard::config)
+
+# urdfdom only as the independent parser the spherized URDF must satisfy (test-only).
+find_package(urdfdom REQUIRED)
+sg_add_test(test_config_spherized_urdf
+  SOURCES test_spherized_urdf.cpp
+  LIBS sphereguard::config urdfdom::urdfdom_model)
+
+# The builder lives in the CLI (it needs robot and fit types); compiled in directly here.
+if(TARGET sphereguard::robot)
+  sg_add_test(test_config_builder
+    SOURCES test_control_model_builder.cpp ${PROJECT_SOURCE_DIR}/src/cli/control_model_builder.cpp
+    LIBS sphereguard::config sphereguard::robot)
+endif()

@@ -1,0 +1,150 @@
+// write → read → write gives the same bytes, and what is read back is the model written.
+#include <gtest/gtest.h>
+
+#include "common/atomic_file.h"
+#include "common/error.h"
+#include "config/control_yaml.h"
+#include "config/number_text.h"
+#include "config/rpy.h"
+#include "support/test_support.h"
+#include "synthetic_model.h"
+
+namespace {
+
+using sg::config::ControlModel;
+
+TEST(NumberText, ShortestRoundTripAndYaml11Friendly) {
+  EXPECT_EQ(sg::config::formatDouble(0.1), "0.1");
+  EXPECT_EQ(sg::config::formatDouble(1.0), "1.0");
+  EXPECT_EQ(sg::config::formatDouble(-0.0), "0.0");
+  EXPECT_EQ(sg::config::formatDouble(1e-5), "1.0e-05");
+  EXPECT_EQ(sg::config::formatDouble(2.5e-7), "2.5e-07");
+  EXPECT_EQ(sg::config::formatDouble(1e20), "1.0e+20");
+  EXPECT_EQ(sg::config::formatDouble(0.1 + 0.2), "0.30000000000000004");
+  EXPECT_EQ(sg::config::formatDouble(std::numeric_limits<double>::infinity()), ".inf");
+  for (double v : {0.1 + 0.2, 1.0 / 3.0, 5e-324, 1e-300, 1.7976931348623157e308, -M_PI, 123456789.125}) {
+    const auto back = sg::config::parseDouble(sg::config::formatDouble(v));
+    ASSERT_TRUE(back.has_value()) << v;
+    EXPECT_EQ(*back, v);
+  }
+  EXPECT_FALSE(sg::config::parseDouble("1.0x").has_value());
+  EXPECT_FALSE(sg::config::parseDouble("nan").has_value());
+  EXPECT_FALSE(sg::config::parseDouble("").has_value());
+  EXPECT_TRUE(std::isnan(*sg::config::parseDouble(".NaN")));
+  EXPECT_EQ(*sg::config::parseDouble("-.inf"), -std::numeric_limits<double>::infinity());
+}
+
+TEST(Rpy, ConversionsAreInverseIncludingGimbalLock) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-M_PI, M_PI);
+  for (int i = 0; i < 2000; ++i) {
+    Eigen::Vector3d rpy(u(rng), u(rng) / 2, u(rng));
+    if (i % 10 == 0) rpy.y() = M_PI / 2 * (i % 20 == 0 ? 1 : -1);  // gimbal lock
+    const Eigen::Matrix3d r = sg::config::rotationFromRpy(rpy);
+    EXPECT_LT((sg::config::rotationFromRpy(sg::config::rpyFromRotation(r)) - r).norm(), 1e-11) << rpy.transpose();
+  }
+  // URDF convention, by hand: roll about x first, then pitch about y, then yaw about z.
+  const Eigen::Matrix3d rz = sg::config::rotationFromRpy({0, 0, M_PI / 2});
+  EXPECT_LT((rz * Eigen::Vector3d::UnitX() - Eigen::Vector3d::UnitY()).norm(), 1e-15);
+  const Eigen::Matrix3d rxz = sg::config::rotationFromRpy({M_PI / 2, 0, M_PI / 2});
+  // x stays x under roll, then yaw takes it to y; y goes to z under roll, yaw keeps z.
+  EXPECT_LT((rxz * Eigen::Vector3d::UnitX() - Eigen::Vector3d::UnitY()).norm(), 1e-15);
+  EXPECT_LT((rxz * Eigen::Vector3d::UnitY() - Eigen::Vector3d::UnitZ()).norm(), 1e-15);
+}
+
+void expectSameModel(const ControlModel& a, const ControlModel& b) {
+  ASSERT_EQ(a.arms.size(), b.arms.size());
+  EXPECT_EQ(a.robot_name, b.robot_name);
+  EXPECT_EQ(a.urdf, b.urdf);
+  EXPECT_EQ(a.source_hash, b.source_hash);
+  EXPECT_EQ(a.source_files, b.source_files);
+  for (size_t i = 0; i < a.arms.size(); ++i) {
+    const auto& x = a.arms[i];
+    const auto& y = b.arms[i];
+    EXPECT_EQ(x.name, y.name);
+    EXPECT_EQ(x.tool_frame, y.tool_frame);
+    ASSERT_EQ(x.chain.dof(), y.chain.dof());
+    EXPECT_LT((x.chain.mount().matrix() - y.chain.mount().matrix()).norm(), 1e-12);
+    for (int k = 0; k < x.chain.dof(); ++k) {
+      const auto& jx = x.chain.joints()[static_cast<size_t>(k)];
+      const auto& jy = y.chain.joints()[static_cast<size_t>(k)];
+      EXPECT_EQ(jx.name, jy.name);
+      EXPECT_EQ(jx.type, jy.type);
+      EXPECT_EQ(jx.link, jy.link);
+      EXPECT_EQ(jx.origin.translation(), jy.origin.translation());  // translations are exact
+      EXPECT_LT((jx.origin.linear() - jy.origin.linear()).norm(), 1e-12);
+      EXPECT_LT((jx.axis - jy.axis).norm(), 1e-15);
+      EXPECT_EQ(jx.lower, jy.lower);
+      EXPECT_EQ(jx.upper, jy.upper);
+      EXPECT_EQ(jx.max_velocity, jy.max_velocity);
+    }
+    ASSERT_EQ(x.spheres.size(), y.spheres.size());
+    for (size_t s = 0; s < x.spheres.size(); ++s) {
+      EXPECT_EQ(x.spheres[s].link, y.spheres[s].link);
+      EXPECT_EQ(x.spheres[s].frame, y.spheres[s].frame);
+      EXPECT_EQ(x.spheres[s].center + Eigen::Vector3d::Zero(), y.spheres[s].center + Eigen::Vector3d::Zero());
+      EXPECT_EQ(x.spheres[s].radius, y.spheres[s].radius);
+      EXPECT_EQ(x.spheres[s].margin, y.spheres[s].margin);
+    }
+    ASSERT_EQ(x.attached_links.size(), y.attached_links.size());
+  }
+  EXPECT_EQ(a.body.size(), b.body.size());
+  EXPECT_EQ(a.ignored_pairs.size(), b.ignored_pairs.size());
+  EXPECT_EQ(a.controller.rate_hz, b.controller.rate_hz);
+  EXPECT_EQ(a.controller.mode, b.controller.mode);
+  EXPECT_EQ(a.controller.intra_arm_pairs, b.controller.intra_arm_pairs);
+  ASSERT_EQ(a.metrics.size(), b.metrics.size());
+  EXPECT_EQ(a.metrics[0].gap_p95, b.metrics[0].gap_p95);
+  EXPECT_EQ(a.metrics[0].fit_seconds, b.metrics[0].fit_seconds);
+}
+
+TEST(ControlYamlRoundTrip, AwkwardDoublesGiveIdenticalBytes) {
+  const ControlModel model = sg::test::syntheticModel(0);
+  const std::string first = sg::config::toControlYamlText(model);
+  const ControlModel read_back = sg::config::parseControlYaml(first, "first.yaml");
+  expectSameModel(model, read_back);
+  const std::string second = sg::config::toControlYamlText(read_back);
+  EXPECT_EQ(first, second);
+  EXPECT_NE(first.find("0.30000000000000004"), std::string::npos);
+  EXPECT_NE(first.find("5.0e-324"), std::string::npos);
+  EXPECT_NE(first.find("robot: \"synthetic robot\""), std::string::npos);
+}
+
+TEST(ControlYamlRoundTrip, RandomModelsGiveIdenticalBytes) {
+  for (unsigned seed = 1; seed <= 50; ++seed) {
+    const ControlModel model = sg::test::syntheticModel(seed);
+    const std::string first = sg::config::toControlYamlText(model);
+    const ControlModel read_back = sg::config::parseControlYaml(first, "seed.yaml");
+    const std::string second = sg::config::toControlYamlText(read_back);
+    ASSERT_EQ(first, second) << "seed " << seed;
+    const std::string third = sg::config::toControlYamlText(sg::config::parseControlYaml(second, "again.yaml"));
+    ASSERT_EQ(second, third) << "seed " << seed;
+  }
+}
+
+TEST(ControlYamlRoundTrip, WriteThenReadTheFile) {
+  sg::test::TempDir dir;
+  const auto path = dir.path() / "out" / "spheres.yaml";
+  const ControlModel model = sg::test::syntheticModel(0);
+  sg::config::writeControlYaml(path, model);
+  const ControlModel read_back = sg::config::readControlYaml(path);
+  expectSameModel(model, read_back);
+  sg::config::writeControlYaml(dir.path() / "again.yaml", read_back);
+  EXPECT_EQ(sg::readFile(path), sg::readFile(dir.path() / "again.yaml"));
+}
+
+TEST(ControlYamlRoundTrip, WriterRefusesAnInvalidModel) {
+  sg::test::TempDir dir;
+  ControlModel model = sg::test::syntheticModel(0);
+  model.arms[1].spheres[2].radius = -1;
+  try {
+    sg::config::writeControlYaml(dir.path() / "bad.yaml", model);
+    FAIL() << "an invalid model was written";
+  } catch (const sg::Error& e) {
+    EXPECT_EQ(e.kind(), sg::ErrorKind::ControlYaml);
+    EXPECT_NE(std::string(e.what()).find("arms.right.spheres[2].radius"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "bad.yaml"));
+}
+
+}  // namespace

@@ -1,0 +1,2 @@
+sg_add_test(test_fit_analytic SOURCES test_fit_analytic.cpp LIBS sphereguard::fit)
+sg_add_test(test_fit_robot SOURCES test_fit_robot.cpp LIBS sphereguard::fit)

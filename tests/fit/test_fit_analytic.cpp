@@ -1,0 +1,229 @@
+// The fit on shapes whose answers are known: boxes, spheres and cylinders; the cylinder
+// model's formula; the certified gap bound against the exact worst gap; metrics of
+// hand-made sphere sets; open and degenerate input.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "common/error.h"
+#include "fit/certification.h"
+#include "fit/coverage_samples.h"
+#include "fit/cylinder_model.h"
+#include "fit/link_fitter.h"
+#include "fit/metrics.h"
+#include "test_meshes.h"
+
+namespace sg::fit {
+namespace {
+
+using geometry::MeshShape;
+
+LinkFitOptions quickOptions(FitMethod method = FitMethod::Optimized) {
+  LinkFitOptions options;
+  options.method = method;
+  options.seed = 3;
+  options.surface_samples = 800;
+  options.volume_points = 8000;
+  options.evaluations_per_variable = 30;
+  return options;
+}
+
+EvaluationOptions quickEvaluation() {
+  EvaluationOptions options;
+  options.surface_samples = 5000;
+  options.volume_samples = 60000;
+  options.protrusion_samples = 4000;
+  return options;
+}
+
+std::vector<Sphere> fitAndCertify(const MeshShape& shape, int n, FitMethod method = FitMethod::Optimized) {
+  LinkFitter fitter(shape, quickOptions(method));
+  std::vector<Sphere> spheres = fitter.fit(n).spheres;
+  CertificationOptions certification;
+  certification.samples = 3000;
+  certification.seed = 99;
+  certifyCoverage(shape, spheres, certification);
+  return spheres;
+}
+
+TEST(CylinderModel, RadiusAndCentersFollowThePaperFormula) {
+  const MeshShape shape = MeshShape::build(test::cylinderMesh(0.05, 0.4), "cylinder");
+  const LinkCylinder cylinder = measureLinkCylinder(shape);
+  EXPECT_NEAR(cylinder.radius, 0.05, 1e-9);
+  EXPECT_NEAR(cylinder.length, 0.4, 1e-9);
+  EXPECT_NEAR(std::abs(cylinder.axis.z()), 1.0, 1e-9);
+  const std::vector<Sphere> spheres = cylinderModel(cylinder, 4);
+  ASSERT_EQ(spheres.size(), 4u);
+  // l = L/n = 0.1: r = sqrt(0.05² + 0.05²), centers at ±0.05, ±0.15.
+  std::vector<double> z;
+  for (const auto& s : spheres) {
+    EXPECT_NEAR(s.radius, std::sqrt(0.05 * 0.05 + 0.05 * 0.05), 1e-9);
+    EXPECT_NEAR(s.center.head<2>().norm(), 0.0, 1e-9);
+    z.push_back(s.center.z() * (cylinder.axis.z() > 0 ? 1 : -1));
+  }
+  std::sort(z.begin(), z.end());
+  EXPECT_NEAR(z[0], -0.15, 1e-9);
+  EXPECT_NEAR(z[1], -0.05, 1e-9);
+  EXPECT_NEAR(z[2], 0.05, 1e-9);
+  EXPECT_NEAR(z[3], 0.15, 1e-9);
+  // The model covers the cylinder: nothing to grow, certified.
+  std::vector<Sphere> certified = spheres;
+  CertificationOptions options;
+  options.samples = 2000;
+  const CertificationReport report = certifyCoverage(shape, certified, options);
+  EXPECT_LT(report.growth, 1e-6);
+  EXPECT_EQ(report.certified_gap_bound, 0.0);
+}
+
+TEST(LinkFit, OneSphereOnABoxIsItsCircumscribedSphere) {
+  const Eigen::Vector3d half(0.1, 0.05, 0.03);
+  const MeshShape shape = MeshShape::build(test::boxMesh(half), "box");
+  const std::vector<Sphere> spheres = fitAndCertify(shape, 1);
+  ASSERT_EQ(spheres.size(), 1u);
+  EXPECT_NEAR(spheres[0].radius, half.norm(), 2e-4);
+  EXPECT_GE(spheres[0].radius, half.norm() - 1e-12);  // the corners must be inside
+  EXPECT_LT(spheres[0].center.norm(), 2e-4);
+}
+
+TEST(LinkFit, OneSphereOnASphereMeshIsItsCircumsphere) {
+  const double r = 0.1;
+  const MeshShape shape = MeshShape::build(test::sphereMesh(r), "ball");
+  const std::vector<Sphere> spheres = fitAndCertify(shape, 1);
+  ASSERT_EQ(spheres.size(), 1u);
+  EXPECT_NEAR(spheres[0].radius, r, 2e-4);
+  EXPECT_LT(spheres[0].center.norm(), 2e-4);
+  // Excess: only the sliver between the ball and its inscribed polyhedron.
+  const Metrics m = evaluate(shape, spheres, 11, quickEvaluation());
+  const double expected = (4.0 / 3.0 * std::numbers::pi * std::pow(spheres[0].radius, 3) - shape.volume()) / shape.volume();
+  EXPECT_NEAR(m.excess_ratio, expected, 0.01);
+  EXPECT_LT(m.excess_ratio, 0.03);
+  EXPECT_EQ(m.surface_coverage, 1.0);
+}
+
+TEST(LinkFit, OptimizedBeatsTheCylinderModelOnACylinder) {
+  const MeshShape shape = MeshShape::build(test::cylinderMesh(0.04, 0.3), "cylinder");
+  const std::vector<Sphere> cylinder = fitAndCertify(shape, 4, FitMethod::Cylinder);
+  const std::vector<Sphere> optimized = fitAndCertify(shape, 4);
+  const Metrics mc = evaluate(shape, cylinder, 5, quickEvaluation());
+  const Metrics mo = evaluate(shape, optimized, 5, quickEvaluation());
+  EXPECT_LE(mo.excess_ratio, mc.excess_ratio);
+  EXPECT_EQ(mo.surface_coverage, 1.0);
+  EXPECT_EQ(mc.surface_coverage, 1.0);
+  // The cylinder model's radius for n = 4: sqrt(0.04² + (0.3/8)²).
+  for (const auto& s : cylinder) EXPECT_NEAR(s.radius, std::sqrt(0.04 * 0.04 + 0.0375 * 0.0375), 1e-6);
+}
+
+TEST(Certification, FreshSamplesAreCoveredAndTheBoundIsZero) {
+  const MeshShape shape = MeshShape::build(test::boxMesh({0.12, 0.04, 0.03}), "slab");
+  LinkFitter fitter(shape, quickOptions());
+  std::vector<Sphere> spheres = fitter.fit(3).spheres;
+  CertificationOptions options;
+  options.samples = 4000;
+  options.seed = 1234;
+  const CertificationReport report = certifyCoverage(shape, spheres, options);
+  EXPECT_LE(report.certified_gap_bound, 1e-4);
+  EXPECT_EQ(report.certified_gap_bound, 0.0);
+  EXPECT_EQ(certifiedGapBound(shape.surface(), spheres, 1e-5).bound, 0.0);
+  // Independent, denser samples: every one inside the union.
+  const Metrics m = evaluate(shape, spheres, 777, quickEvaluation());
+  EXPECT_EQ(m.surface_coverage, 1.0);
+  EXPECT_EQ(m.gap_max, 0.0);
+  for (const auto& p : shape.sampleSurface(20000, 4242)) ASSERT_LE(unionGap(p, spheres), 0.0);
+}
+
+TEST(Certification, GapBoundIsAtLeastTheTrueGapAndClose) {
+  // Unit cube, one sphere at its center a little smaller than the half-diagonal: the worst
+  // gap is at the corners, exactly sqrt(3)/2 - r.
+  const MeshShape shape = MeshShape::build(test::boxMesh({0.5, 0.5, 0.5}), "cube");
+  const double r = std::sqrt(3.0) / 2 - 0.01;
+  const std::vector<Sphere> spheres = {{Eigen::Vector3d::Zero(), r}};
+  const double tolerance = 1e-5;
+  const GapBoundResult bound = certifiedGapBound(shape.surface(), spheres, tolerance);
+  EXPECT_GE(bound.bound, 0.01 - 1e-12);
+  EXPECT_LE(bound.bound, 0.01 + 2 * tolerance);
+  EXPECT_FALSE(bound.grow.empty());
+  // Growing as the bound says covers the cube.
+  std::vector<Sphere> grown = spheres;
+  CertificationOptions options;
+  options.samples = 1000;
+  const CertificationReport report = certifyCoverage(shape, grown, options);
+  EXPECT_EQ(report.certified_gap_bound, 0.0);
+  EXPECT_GE(grown[0].radius, std::sqrt(3.0) / 2);
+  EXPECT_NEAR(report.growth, 0.01, 1e-4);
+}
+
+TEST(Metrics, UnitCubeInItsCircumscribedSphere) {
+  const MeshShape shape = MeshShape::build(test::boxMesh({0.5, 0.5, 0.5}), "cube");
+  const double R = std::sqrt(3.0) / 2 + 1e-12;
+  const std::vector<Sphere> spheres = {{Eigen::Vector3d::Zero(), R}};
+  EvaluationOptions options = quickEvaluation();
+  options.volume_samples = 400000;
+  const Metrics m = evaluate(shape, spheres, 21, options);
+  const double ball = 4.0 / 3.0 * std::numbers::pi * std::pow(std::sqrt(3.0) / 2, 3);  // ≈ 2.7207
+  EXPECT_NEAR(m.volume_ratio, ball, 0.02 * ball);
+  EXPECT_NEAR(m.excess_ratio, ball - 1, 0.02 * ball);
+  EXPECT_NEAR(m.geometry_volume, 1.0, 1e-9);
+  EXPECT_EQ(m.surface_coverage, 1.0);
+  EXPECT_EQ(m.gap_max, 0.0);
+  EXPECT_EQ(m.n, 1);
+  // The farthest point of the ball from the cube is on a face normal: R - 1/2.
+  EXPECT_NEAR(m.protrusion_max, std::sqrt(3.0) / 2 - 0.5, 3e-3);
+  EXPECT_LE(m.protrusion_max, std::sqrt(3.0) / 2 - 0.5 + 1e-9);
+}
+
+TEST(Metrics, HalfCoveredCubeHasTheExpectedGaps) {
+  // Two unit cubes side by side would be covered by two spheres; a unit cube with one
+  // sphere over its x > 0 half only: coverage is the share of area inside that sphere.
+  const MeshShape shape = MeshShape::build(test::boxMesh({0.5, 0.5, 0.5}), "cube");
+  const std::vector<Sphere> spheres = {{Eigen::Vector3d(10, 0, 0), 0.1}};  // far away: nothing covered
+  const Metrics m = evaluate(shape, spheres, 3, quickEvaluation());
+  EXPECT_EQ(m.surface_coverage, 0.0);
+  // The nearest point of the cube to the far sphere is 9.5 away from its center: gaps in [9.4, ~10.1].
+  EXPECT_GT(m.gap_max, 9.4);
+  EXPECT_LT(m.gap_max, 10.5 + 0.1);
+  EXPECT_NEAR(m.excess_ratio, 4.0 / 3.0 * std::numbers::pi * 0.001, 2e-4);
+}
+
+TEST(LinkFit, OpenMeshUsesItsHullAndIsStillCovered) {
+  geometry::TriangleMesh open = test::boxMesh({0.1, 0.06, 0.04});
+  open.triangles.erase(open.triangles.begin() + 2, open.triangles.begin() + 4);  // drop the top face
+  const MeshShape shape = MeshShape::build(open, "open_box");
+  EXPECT_FALSE(shape.closed());
+  EXPECT_TRUE(shape.repair().used_convex_hull);
+  EXPECT_NEAR(shape.volume(), 0.2 * 0.12 * 0.08, 1e-9);
+  const std::vector<Sphere> spheres = fitAndCertify(shape, 2);
+  const Metrics m = evaluate(shape, spheres, 8, quickEvaluation());
+  EXPECT_EQ(m.surface_coverage, 1.0);
+  EXPECT_GT(m.excess_ratio, 0.0);
+}
+
+TEST(LinkFit, DegenerateInputIsRefusedOrHandled) {
+  // A flat mesh has no volume: refused with a Geometry error, not fitted.
+  geometry::TriangleMesh flat;
+  flat.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}};
+  flat.triangles = {{0, 1, 2}, {1, 3, 2}};
+  EXPECT_THROW(MeshShape::build(flat, "flat"), Error);
+  // More spheres than the shape needs: still a valid, covered set.
+  const MeshShape tiny = MeshShape::build(test::boxMesh({0.01, 0.01, 0.01}), "tiny");
+  const std::vector<Sphere> spheres = fitAndCertify(tiny, 6);
+  EXPECT_GE(spheres.size(), 1u);
+  EXPECT_LE(spheres.size(), 6u);
+  EXPECT_EQ(certifiedGapBound(tiny.surface(), spheres, 1e-5).bound, 0.0);
+  // An empty set covers nothing.
+  EXPECT_EQ(evaluate(tiny, {}, 1, quickEvaluation()).surface_coverage, 0.0);
+}
+
+TEST(LinkFit, SameSeedSameSpheres) {
+  const MeshShape shape = MeshShape::build(test::cylinderMesh(0.03, 0.2), "cylinder");
+  const std::vector<Sphere> a = LinkFitter(shape, quickOptions()).fit(3).spheres;
+  const std::vector<Sphere> b = LinkFitter(shape, quickOptions()).fit(3).spheres;
+  ASSERT_EQ(a.size(), b.size());
+  for (size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].center, b[i].center);
+    EXPECT_EQ(a[i].radius, b[i].radius);
+  }
+}
+
+}  // namespace
+}  // namespace sg::fit

@@ -1,0 +1,67 @@
+#pragma once
+// Small closed, outward-oriented meshes with known geometry for the fit tests.
+#include <cmath>
+#include <numbers>
+
+#include "geometry/triangle_mesh.h"
+
+namespace sg::test {
+
+// Axis-aligned box centered at the origin with half sizes h.
+inline geometry::TriangleMesh boxMesh(const Eigen::Vector3d& h) {
+  geometry::TriangleMesh m;
+  for (int i = 0; i < 8; ++i)
+    m.vertices.emplace_back((i & 1) ? h.x() : -h.x(), (i & 2) ? h.y() : -h.y(), (i & 4) ? h.z() : -h.z());
+  const int faces[12][3] = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
+                            {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+  for (const auto& f : faces) m.triangles.emplace_back(f[0], f[1], f[2]);
+  return m;
+}
+
+// UV sphere of radius r (every vertex on the sphere).
+inline geometry::TriangleMesh sphereMesh(double r, int rings = 24, int segments = 48) {
+  geometry::TriangleMesh m;
+  m.vertices.emplace_back(0, 0, r);
+  for (int i = 1; i < rings; ++i) {
+    const double theta = std::numbers::pi * i / rings;
+    for (int j = 0; j < segments; ++j) {
+      const double phi = 2 * std::numbers::pi * j / segments;
+      m.vertices.emplace_back(r * std::sin(theta) * std::cos(phi), r * std::sin(theta) * std::sin(phi), r * std::cos(theta));
+    }
+  }
+  m.vertices.emplace_back(0, 0, -r);
+  const int south = static_cast<int>(m.vertices.size()) - 1;
+  auto ring = [&](int i, int j) { return 1 + (i - 1) * segments + (j % segments); };
+  for (int j = 0; j < segments; ++j) m.triangles.emplace_back(0, ring(1, j), ring(1, j + 1));
+  for (int i = 1; i < rings - 1; ++i)
+    for (int j = 0; j < segments; ++j) {
+      m.triangles.emplace_back(ring(i, j), ring(i + 1, j), ring(i + 1, j + 1));
+      m.triangles.emplace_back(ring(i, j), ring(i + 1, j + 1), ring(i, j + 1));
+    }
+  for (int j = 0; j < segments; ++j) m.triangles.emplace_back(south, ring(rings - 1, j + 1), ring(rings - 1, j));
+  return m;
+}
+
+// Closed cylinder of radius r along z from -length/2 to length/2 (rim vertices at radius r).
+inline geometry::TriangleMesh cylinderMesh(double r, double length, int segments = 48) {
+  geometry::TriangleMesh m;
+  for (int k = 0; k < 2; ++k)
+    for (int j = 0; j < segments; ++j) {
+      const double phi = 2 * std::numbers::pi * j / segments;
+      m.vertices.emplace_back(r * std::cos(phi), r * std::sin(phi), k == 0 ? -length / 2 : length / 2);
+    }
+  const int bottom = static_cast<int>(m.vertices.size());
+  m.vertices.emplace_back(0, 0, -length / 2);
+  const int top = bottom + 1;
+  m.vertices.emplace_back(0, 0, length / 2);
+  for (int j = 0; j < segments; ++j) {
+    const int a = j, b = (j + 1) % segments, c = segments + j, d = segments + (j + 1) % segments;
+    m.triangles.emplace_back(a, b, d);
+    m.triangles.emplace_back(a, d, c);
+    m.triangles.emplace_back(bottom, b, a);
+    m.triangles.emplace_back(top, c, d);
+  }
+  return m;
+}
+
+}  // namespace sg::test

@@ -1,0 +1,187 @@
+// Robot configs: the full format round-trips into the struct, every strictness rule fires
+// with the key named, and the shipped configs/*.yaml fit the real robots.
+#include <gtest/gtest.h>
+
+#include "common/error.h"
+#include "robot/robot_config.h"
+#include "support/test_support.h"
+#include "test_urdfs.h"
+
+namespace sg::robot {
+namespace {
+
+const char* kFull = R"(
+robot: twin
+urdf: ../robots/twin.urdf
+geometry: visual
+arms:
+  left:  {base: torso, tip: left_hand, tool: left_gripper}
+  right: {base: torso, tip: right_hand}
+body_links: [head, pedestal]
+repulsion_threshold: 0.06
+link_margins: {left_hand: 0.03}
+fit:
+  method: cylinder
+  spheres_per_link: 8
+  link_spheres: {torso: 12}
+  links: [left_hand, right_hand]
+  mirror: true
+  seed: 7
+controller: {rate_hz: 100, v_max: 0.3, alpha: 5, damping: 0.1, mode: paper, beta_guard: 0.5, body_pairs: false}
+simulation: {scenarios: [same_target, crossing], seconds: 10}
+tuning: {trials: 20}
+)";
+
+TEST(RobotConfig, ParsesEveryKey) {
+  const RobotConfig c = parseRobotConfig(kFull, "/cfg/dir/twin.yaml");
+  EXPECT_EQ(c.robot, "twin");
+  ASSERT_TRUE(c.urdf.has_value());
+  EXPECT_EQ(*c.urdf, std::filesystem::path("/cfg/robots/twin.urdf"));
+  EXPECT_EQ(c.geometry, GeometryKind::Visual);
+  ASSERT_EQ(c.arms.size(), 2u);
+  EXPECT_EQ(c.arms[0].name, "left");  // file order
+  EXPECT_EQ(c.arms[0].tool, "left_gripper");
+  EXPECT_EQ(c.arms[1].tip, "right_hand");
+  EXPECT_EQ(c.arms[1].tool, "");
+  EXPECT_EQ(c.findArm("right"), &c.arms[1]);
+  EXPECT_EQ(c.findArm("middle"), nullptr);
+  EXPECT_EQ(c.body_links, (std::vector<std::string>{"head", "pedestal"}));
+  EXPECT_DOUBLE_EQ(c.repulsion_threshold, 0.06);
+  EXPECT_DOUBLE_EQ(c.defaultMargin(), 0.03);  // rho/2 when no margin
+  EXPECT_DOUBLE_EQ(c.marginOf("left_hand"), 0.03);
+  EXPECT_DOUBLE_EQ(c.marginOf("right_hand"), 0.03);
+  EXPECT_EQ(c.fit.method, FitMethod::Cylinder);
+  EXPECT_EQ(c.fit.spheres_per_link, 8);
+  EXPECT_FALSE(c.fit.spheres_per_arm.has_value());
+  EXPECT_EQ(c.fit.link_spheres.at("torso"), 12);
+  EXPECT_EQ(c.fit.links.size(), 2u);
+  EXPECT_TRUE(c.fit.mirror);
+  EXPECT_EQ(c.fit.seed, 7);
+  EXPECT_DOUBLE_EQ(c.controller.rate_hz, 100);
+  EXPECT_EQ(c.controller.mode, "paper");
+  EXPECT_DOUBLE_EQ(c.controller.beta_guard, 0.5);
+  EXPECT_FALSE(c.controller.body_pairs);
+  EXPECT_NE(c.simulation_yaml.find("same_target"), std::string::npos);
+  EXPECT_NE(c.tuning_yaml.find("trials: 20"), std::string::npos);
+}
+
+TEST(RobotConfig, MinimalConfigHasDefaults) {
+  const RobotConfig c = parseRobotConfig("arms: {arm: {base: a, tip: b}}", "x.yaml");
+  EXPECT_FALSE(c.urdf.has_value());
+  EXPECT_EQ(c.geometry, GeometryKind::Collision);
+  EXPECT_DOUBLE_EQ(c.repulsion_threshold, 0.05);
+  EXPECT_DOUBLE_EQ(c.defaultMargin(), 0.025);
+  EXPECT_EQ(c.fit.method, FitMethod::Optimized);
+  EXPECT_EQ(c.controller.mode, "guarded");
+  EXPECT_TRUE(c.simulation_yaml.empty());
+  EXPECT_DOUBLE_EQ(parseRobotConfig("arms: {arm: {base: a, tip: b}}\nmargin: 0.01", "x.yaml").defaultMargin(), 0.01);
+}
+
+void expectConfigError(const std::string& yaml, const std::string& key, const std::string& needle = "") {
+  try {
+    (void)parseRobotConfig(yaml, "cfg.yaml");
+    ADD_FAILURE() << "accepted: " << yaml;
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::RobotConfig);
+    const std::string message = e.what();
+    EXPECT_EQ(message.rfind("cfg.yaml: " + key + ": ", 0), 0u) << message;
+    EXPECT_NE(message.find(needle), std::string::npos) << message;
+  }
+}
+
+TEST(RobotConfig, StrictAboutKeysTypesAndValues) {
+  const std::string arms = "arms: {arm: {base: a, tip: b}}\n";
+  expectConfigError(arms + "colour: red", "colour", "unknown key");
+  expectConfigError(arms + "fit: {spheres_per_arms: 3}", "fit.spheres_per_arms", "unknown key");
+  expectConfigError(arms + "fit: {spheres_per_arm: ten}", "fit.spheres_per_arm", "integer");
+  expectConfigError(arms + "fit: {spheres_per_arm: 2.5}", "fit.spheres_per_arm", "integer");
+  expectConfigError(arms + "fit: {spheres_per_arm: 0}", "fit.spheres_per_arm", "positive");
+  expectConfigError(arms + "fit: {spheres_per_arm: 10, tolerance: 0.3}", "fit", "at most one");
+  expectConfigError(arms + "fit: {method: magic}", "fit.method");
+  expectConfigError(arms + "fit: {mirror: true}", "fit.mirror", "two arms");
+  expectConfigError(arms + "fit: {mirror: perhaps}", "fit.mirror", "true or false");
+  expectConfigError(arms + "fit: {links: head}", "fit.links", "list");
+  expectConfigError(arms + "fit: {link_spheres: {a: -1}}", "fit.link_spheres.a", "positive");
+  expectConfigError(arms + "geometry: both", "geometry");
+  expectConfigError(arms + "repulsion_threshold: -0.1", "repulsion_threshold", "> 0");
+  expectConfigError(arms + "repulsion_threshold: [1]", "repulsion_threshold", "number");
+  expectConfigError(arms + "margin: -1", "margin", ">= 0");
+  expectConfigError(arms + "link_margins: {a: x}", "link_margins.a", "number");
+  expectConfigError(arms + "controller: {mode: fast}", "controller.mode");
+  expectConfigError(arms + "controller: {beta_guard: 2}", "controller.beta_guard");
+  expectConfigError(arms + "controller: {rate: 50}", "controller.rate", "unknown key");
+  expectConfigError(arms + "simulation: 3", "simulation", "mapping");
+  expectConfigError("robot: x", "arms", "missing");
+  expectConfigError("arms: {left: {base: a}}", "arms.left.tip", "missing");
+  expectConfigError("arms: {left: {base: a, tip: b, tol: c}}", "arms.left.tol", "unknown key");
+  expectConfigError("arms: [a, b]", "arms", "mapping");
+  expectConfigError("arms: {left: {base: a, tip: b}\n", "line 2", "invalid YAML");
+  expectConfigError("- just\n- a list\n", "(top level)", "mapping");
+}
+
+TEST(RobotConfig, MissingFileIsAnIoError) {
+  try {
+    (void)loadRobotConfig("/nonexistent/cfg.yaml");
+    ADD_FAILURE();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::Io);
+  }
+}
+
+// The shipped configs load and name links that exist in the real robots, with the arms'
+// degrees of freedom the robots have.
+struct ShippedConfig {
+  const char* config;
+  const char* urdf;
+  std::vector<int> dofs;
+};
+
+class ShippedConfigs : public ::testing::TestWithParam<ShippedConfig> {};
+
+TEST_P(ShippedConfigs, FitTheRealRobot) {
+  SG_REQUIRE_ROBOT_FILE(urdf, GetParam().urdf);
+  const RobotConfig config = loadRobotConfig(test::sourceDir() / "configs" / GetParam().config);
+  LoadOptions options;
+  options.load_meshes = false;
+  const RobotModel model = RobotModel::load(urdf, options);
+  EXPECT_NO_THROW(checkRobotConfigAgainst(config, model));
+  ASSERT_EQ(config.arms.size(), GetParam().dofs.size());
+  for (size_t i = 0; i < config.arms.size(); ++i) {
+    const auto& arm = config.arms[i];
+    EXPECT_EQ(model.chain(arm.base, arm.tip, arm.tool).dof(), GetParam().dofs[i]) << arm.name;
+  }
+  if (config.arms.size() == 2) {
+    // "left" is on +y of the root frame.
+    ASSERT_NE(config.findArm("left"), nullptr);
+    EXPECT_GT(model.zeroPose(config.findArm("left")->tip).translation().y(),
+              model.zeroPose(config.findArm("right")->tip).translation().y());
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Robots, ShippedConfigs,
+                         ::testing::Values(ShippedConfig{"baxter.yaml", "baxter/baxter_description/urdf/baxter.urdf", {7, 7}},
+                                           ShippedConfig{"panda.yaml", "panda/franka_panda.urdf", {7}},
+                                           ShippedConfig{"dual_ur10e.yaml", "dual_ur10e/dual_ur10e.urdf", {6, 6}}));
+
+TEST(RobotConfig, CheckAgainstModelNamesTheKey) {
+  SG_REQUIRE_ROBOT_FILE(urdf, "panda/franka_panda.urdf");
+  LoadOptions options;
+  options.load_meshes = false;
+  const RobotModel model = RobotModel::load(urdf, options);
+  auto expectKey = [&](const std::string& yaml, const std::string& key) {
+    try {
+      checkRobotConfigAgainst(parseRobotConfig(yaml, "p.yaml"), model);
+      ADD_FAILURE() << yaml;
+    } catch (const Error& e) {
+      EXPECT_EQ(e.kind(), ErrorKind::RobotConfig);
+      EXPECT_EQ(std::string(e.what()).rfind("p.yaml: " + key + ": ", 0), 0u) << e.what();
+    }
+  };
+  expectKey("arms: {arm: {base: panda_link0, tip: panda_hnd}}", "arms.arm.tip");
+  expectKey("arms: {arm: {base: panda_link7, tip: panda_link0}}", "arms.arm");
+  expectKey("arms: {arm: {base: panda_link0, tip: panda_hand}}\nbody_links: [table]", "body_links[0]");
+  expectKey("arms: {arm: {base: panda_link0, tip: panda_hand}}\nfit: {link_spheres: {l9: 3}}", "fit.link_spheres.l9");
+}
+
+}  // namespace
+}  // namespace sg::robot

@@ -1,0 +1,104 @@
+// Controller::update must not touch the heap once constructed. This executable replaces
+// the global operator new/delete with counting versions; the count is read around the
+// update() calls only (gtest itself allocates freely outside that window).
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+#include <random>
+
+#include "runtime/controller.h"
+#include "runtime/test_models.h"
+
+namespace {
+std::atomic<long> g_allocations{0};
+}
+
+void* operator new(std::size_t size) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t size) { return operator new(size); }
+void* operator new(std::size_t size, std::align_val_t alignment) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  const std::size_t align = static_cast<std::size_t>(alignment);
+  if (void* p = std::aligned_alloc(align, (size + align - 1) / align * align)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t size, std::align_val_t alignment) { return operator new(size, alignment); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+
+namespace sg::runtime {
+namespace {
+
+struct Counts {
+  long allocations = 0;
+  int ticks = 0;
+  int repulsing = 0, guard_acted = 0, collisions = 0, invalid = 0;
+};
+
+Counts countAllocations(config::ControlModel source, int ticks) {
+  Controller controller{ControllerModel(source)};
+  Input input = controller.makeInput();
+  Output output = controller.makeOutput();
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  Counts counts;
+  for (int t = 0; t < ticks; ++t) {
+    for (int a = 0; a < kArmCount; ++a) {
+      input.arms[static_cast<size_t>(a)].q = test::randomConfiguration(controller.model().arm(a), rng);
+      for (int k = 0; k < 6; ++k) input.arms[static_cast<size_t>(a)].twist[k] = 0.5 * unit(rng);
+      if (t % 50 == 7) input.arms[static_cast<size_t>(a)].twist.setZero();  // at rest
+    }
+    if (t % 97 == 5) input.arms[kLeft].q[2] = std::nan("");               // invalid input
+    const long before = g_allocations.load();
+    controller.update(input, output);
+    counts.allocations += g_allocations.load() - before;
+    ++counts.ticks;
+    counts.repulsing += output.status == Status::Repulsing;
+    counts.guard_acted += output.diagnostics.guard_acted;
+    counts.collisions += output.status == Status::PredictedCollision;
+    counts.invalid += output.status == Status::InvalidInput;
+  }
+  return counts;
+}
+
+TEST(RuntimeAllocations, CounterSeesAllocations) {
+  const long before = g_allocations.load();
+  auto* probe = new std::vector<double>(100);
+  delete probe;
+  EXPECT_GE(g_allocations.load() - before, 2);
+}
+
+TEST(RuntimeAllocations, ZeroPerTickInPaperAndGuardedModes) {
+  for (const auto mode : {config::ControllerMode::Paper, config::ControllerMode::Guarded}) {
+    for (const bool options : {false, true}) {
+      config::ControlModel source = test::makeTwoArmModel(10, mode);
+      source.controller.null_space_repulsion = options;
+      source.controller.all_active_pairs = options;
+      source.controller.intra_arm_pairs = options;
+      const Counts counts = countAllocations(source, 3000);
+      EXPECT_EQ(counts.allocations, 0) << "mode " << static_cast<int>(mode) << " options " << options;
+      // The run must really have exercised repulsion, collisions, invalid inputs and (guarded) the guard.
+      EXPECT_GT(counts.repulsing, 100);
+      EXPECT_GT(counts.collisions, 100);
+      EXPECT_GT(counts.invalid, 10);
+      if (mode == config::ControllerMode::Guarded) EXPECT_GT(counts.guard_acted, 20);
+      std::printf("mode %d options %d: %ld allocations in %d ticks (repulsing %d, guard %d, collision %d)\n",
+                  static_cast<int>(mode), options, counts.allocations, counts.ticks, counts.repulsing,
+                  counts.guard_acted, counts.collisions);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace sg::runtime

@@ -1,0 +1,367 @@
+// The controller end to end on models small enough to compute by hand (two sliders) and
+// on the synthetic 7-DOF two-arm robot.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "common/error.h"
+#include "runtime/controller.h"
+#include "runtime/formulas.h"
+#include "runtime/test_models.h"
+
+namespace sg::runtime {
+namespace {
+
+constexpr double kDamped = 1.0025;  // 1 + λ² for λ = 0.05: J⁺ of the slider's (0,1,0) is (0,1,0)/1.0025
+
+struct Sliders {
+  explicit Sliders(config::ControllerMode mode = config::ControllerMode::Paper)
+      : controller(ControllerModel(test::makeSliderModel(mode))),
+        input(controller.makeInput()),
+        output(controller.makeOutput()) {}
+  Status run(double q_left, double q_right, const Twist& left = Twist::Zero(), const Twist& right = Twist::Zero()) {
+    input.arms[kLeft].q[0] = q_left;
+    input.arms[kRight].q[0] = q_right;
+    input.arms[kLeft].twist = left;
+    input.arms[kRight].twist = right;
+    return controller.update(input, output);
+  }
+  double left() const { return output.qdot[kLeft][0]; }
+  double right() const { return output.qdot[kRight][0]; }
+  double repulsion(int arm) const { return controller.workspace().arms[static_cast<size_t>(arm)].qdot_repulsion[0]; }
+  Controller controller;
+  Input input;
+  Output output;
+};
+
+Twist linear(double x, double y, double z) {
+  Twist t = Twist::Zero();
+  t.head<3>() = Eigen::Vector3d(x, y, z);
+  return t;
+}
+
+TEST(RuntimeController, IndexAndFreeMotionOnSliders) {
+  Sliders s;
+  EXPECT_EQ(s.run(0, 0, linear(0, 0.1, 0), linear(0, 0.1, 0)), Status::Ok);
+  EXPECT_NEAR(s.output.diagnostics.beta_min, (0.6 - 0.25) / 0.15, 1e-12);
+  EXPECT_EQ(s.output.diagnostics.pair, (SpherePair{kLeft, 0, kRight, 0}));
+  EXPECT_EQ(s.output.diagnostics.repulsive_speed, 0.0);
+  EXPECT_NEAR(s.left(), 0.1 / kDamped, 1e-12);
+  EXPECT_NEAR(s.right(), 0.1 / kDamped, 1e-12);
+  // β = 1.2: still outside the zone, no repulsion.
+  EXPECT_EQ(s.run(-0.17, 0, linear(0, 0.1, 0)), Status::Ok);
+  EXPECT_NEAR(s.output.diagnostics.beta_min, 1.2, 1e-9);
+  EXPECT_EQ(s.repulsion(kLeft), 0.0);
+}
+
+TEST(RuntimeController, SigmoidAndDirectionsOnSliders) {
+  Sliders s;
+  // q_L = −0.275: centers 0.325 apart, β = (0.325 − 0.25)/0.15 = 1/2, v = V_max/2.
+  EXPECT_EQ(s.run(-0.275, 0, linear(0, 0.2, 0)), Status::Repulsing);
+  EXPECT_NEAR(s.output.diagnostics.beta_min, 0.5, 1e-12);
+  EXPECT_NEAR(s.output.diagnostics.repulsive_speed, 0.125, 1e-12);
+  // Left pushed along +y (away from the right arm), right along −y.
+  EXPECT_NEAR(s.repulsion(kLeft), 0.125 / kDamped, 1e-12);
+  EXPECT_NEAR(s.repulsion(kRight), -0.125 / kDamped, 1e-12);
+  // β = 0.2: v = V_max/(1 + e^{(0.4 − 1)·6}).
+  s.run(-0.32, 0, linear(0, 0.2, 0));
+  EXPECT_NEAR(s.output.diagnostics.beta_min, 0.2, 1e-9);
+  EXPECT_NEAR(s.output.diagnostics.repulsive_speed, 0.25 / (1 + std::exp(-0.6 * 6)), 1e-9);
+}
+
+TEST(RuntimeController, ProjectionGammaZeroHalfPiPiOnSliders) {
+  Sliders s;
+  const double rep = 0.125 / kDamped;  // ẋ_rep,lin of the left arm along +y at β = 1/2
+  // γ = 0: plan along +y, s = 1 + rep/0.2 > 1.
+  s.run(-0.275, 0, linear(0, 0.2, 0), linear(0.1, 0, 0));
+  EXPECT_NEAR(s.output.diagnostics.arms[kLeft].gamma, 0.0, 1e-9);
+  EXPECT_NEAR(s.output.diagnostics.arms[kLeft].s, 1 + rep / 0.2, 1e-12);
+  EXPECT_GT(s.output.diagnostics.arms[kLeft].s, 1.0);
+  EXPECT_NEAR(s.left(), (1 + rep / 0.2) * 0.2 / kDamped, 1e-12);
+  // γ = π/2: plan along x, s = 1 exactly, and the slider (which cannot move in x) gets 0.
+  s.run(-0.275, 0, linear(0.2, 0, 0), linear(0.1, 0, 0));
+  EXPECT_NEAR(s.output.diagnostics.arms[kLeft].gamma, M_PI / 2, 1e-12);
+  EXPECT_NEAR(s.output.diagnostics.arms[kLeft].s, 1.0, 1e-15);
+  EXPECT_NEAR(s.left(), 0.0, 1e-15);
+  // γ = π: plan toward the other arm, s = 1 − rep/0.2 < 1.
+  s.run(-0.275, 0, linear(0, -0.2, 0), linear(0.1, 0, 0));
+  EXPECT_NEAR(s.output.diagnostics.arms[kLeft].gamma, M_PI, 1e-9);
+  EXPECT_NEAR(s.output.diagnostics.arms[kLeft].s, 1 - rep / 0.2, 1e-12);
+  EXPECT_LT(s.output.diagnostics.arms[kLeft].s, 1.0);
+  EXPECT_NEAR(s.left(), -(1 - rep / 0.2) * 0.2 / kDamped, 1e-12);
+  // A slow plan against a strong repulsion reverses: s < 0, the arm backs away.
+  s.run(-0.275, 0, linear(0, -0.05, 0), linear(0.1, 0, 0));
+  EXPECT_LT(s.output.diagnostics.arms[kLeft].s, 0.0);
+  EXPECT_GT(s.left(), 0.0);
+}
+
+TEST(RuntimeController, ArmAtRestGetsTheRepulsionDirectly) {
+  Sliders s;
+  s.run(-0.275, 0, Twist::Zero(), linear(0, 0.3, 0));
+  EXPECT_TRUE(s.output.diagnostics.arms[kLeft].at_rest);
+  EXPECT_FALSE(s.output.diagnostics.arms[kRight].at_rest);
+  EXPECT_NEAR(s.left(), 0.125 / kDamped, 1e-12);
+  // An angular-only plan at rest is still tracked (J_e⁺ẋ_o), here it cannot move a slider.
+  Twist spin = Twist::Zero();
+  spin[5] = 1.0;
+  s.run(-0.275, 0, spin, linear(0, 0.3, 0));
+  EXPECT_TRUE(s.output.diagnostics.arms[kLeft].at_rest);
+  EXPECT_NEAR(s.left(), 0.125 / kDamped, 1e-12);
+}
+
+TEST(RuntimeController, PredictedCollisionDropsThePlanAndRepulsesAtVmax) {
+  Sliders s;
+  // Centers 0.2 apart, radii sum 0.25: β = −1/3. The plan pushes further in; it is ignored.
+  EXPECT_EQ(s.run(-0.4, 0, linear(0, -1, 0), linear(0, 1, 0)), Status::PredictedCollision);
+  EXPECT_NEAR(s.output.diagnostics.beta_min, -1.0 / 3, 1e-12);
+  EXPECT_NEAR(s.output.diagnostics.repulsive_speed, 0.25, 1e-15);
+  EXPECT_NEAR(s.left(), 0.25 / kDamped, 1e-12);
+  EXPECT_NEAR(s.right(), -0.25 / kDamped, 1e-12);
+}
+
+TEST(RuntimeController, VelocityAndPositionLimits) {
+  Sliders s;
+  s.run(0, 0, linear(0, 5, 0), linear(0, -5, 0));
+  EXPECT_NEAR(s.left(), 1.0, 1e-12);
+  EXPECT_NEAR(s.right(), -1.0, 1e-12);
+  EXPECT_NEAR(s.output.diagnostics.arms[kLeft].velocity_scale, kDamped / 5, 1e-12);
+  // 0.01 from the upper limit at 50 Hz: at most 0.5 m/s.
+  s.run(0.49, 0, linear(0, 0.9, 0));
+  EXPECT_NEAR(s.left(), 0.5, 1e-12);
+  EXPECT_LE(0.49 + s.left() / 50.0, 0.5 + 1e-12);
+  // At the limit: zero toward it, free away from it.
+  s.run(0.5, 0, linear(0, 0.9, 0));
+  EXPECT_NEAR(s.left(), 0.0, 1e-15);
+  s.run(0.5, 0, linear(0, -0.3, 0));
+  EXPECT_NEAR(s.left(), -0.3 / kDamped, 1e-12);
+}
+
+TEST(RuntimeController, InvalidInputGivesZeroCommand) {
+  Sliders s;
+  auto expectInvalid = [&](Status status) {
+    EXPECT_EQ(status, Status::InvalidInput);
+    EXPECT_EQ(s.left(), 0.0);
+    EXPECT_EQ(s.right(), 0.0);
+  };
+  expectInvalid(s.run(std::nan(""), 0, linear(0, 0.1, 0), linear(0, 0.1, 0)));
+  expectInvalid(s.run(0, 0, linear(0, std::numeric_limits<double>::infinity(), 0), linear(0, 0.1, 0)));
+  expectInvalid(s.run(0.6, 0, linear(0, 0.1, 0), linear(0, 0.1, 0)));   // beyond limit + tolerance
+  expectInvalid(s.run(0, -0.52, linear(0, 0.1, 0), linear(0, 0.1, 0)));
+  EXPECT_EQ(s.run(0.505, 0, linear(0, -0.1, 0)), Status::Ok);            // within the tolerance
+  s.input.arms[kLeft].q.resize(2);
+  s.input.arms[kLeft].q.setZero();
+  expectInvalid(s.controller.update(s.input, s.output));
+}
+
+TEST(RuntimeController, GuardKeepsTheGapOnSliders) {
+  Sliders paper(config::ControllerMode::Paper);
+  Sliders guarded(config::ControllerMode::Guarded);
+  // Gap 0.04 (β = 0.267 < β_guard = 0.3), both arms driven into each other at 1 m/s.
+  const double q_left = -0.31;
+  const double gap = 0.6 + q_left - 0.25;
+  paper.run(q_left, 0, linear(0, -1, 0), linear(0, 1, 0));
+  const double dt = 1.0 / 50;
+  const double paper_next = gap + dt * (paper.left() - paper.right());
+  EXPECT_LT(paper_next, 0.5 * gap);  // paper would close more than half the gap in a tick
+  EXPECT_FALSE(paper.output.diagnostics.guard_acted);
+
+  guarded.run(q_left, 0, linear(0, -1, 0), linear(0, 1, 0));
+  EXPECT_TRUE(guarded.output.diagnostics.guard_acted);
+  EXPECT_EQ(guarded.output.diagnostics.guard_pair_count, 1);
+  EXPECT_NEAR(guarded.output.diagnostics.guard_gaps[0], gap, 1e-12);
+  const double guarded_next = gap + dt * (guarded.left() - guarded.right());
+  EXPECT_GE(guarded_next, 0.5 * gap);
+  // Least squares: both arms give up the same amount, and no more than the margin needs.
+  EXPECT_NEAR(guarded.left() - paper.left(), -(guarded.right() - paper.right()), 1e-9);
+  // (the frozen margin is that of the nominal command, inflated by 1.1; reach = 1 for a slider)
+  const double margin = 0.5 * dt * dt * (paper.left() * paper.left() + paper.right() * paper.right());
+  EXPECT_LE(guarded_next, 0.5 * gap + 1.1 * margin + 1e-9);
+}
+
+TEST(RuntimeModel, PairsWithoutIgnoredAndStaticOnes) {
+  config::ControlModel source = test::makeTwoArmModel(10);
+  source.controller.intra_arm_pairs = true;
+  const ControllerModel full(source);
+  EXPECT_EQ(full.crossPairs().size(), 100u);
+  EXPECT_EQ(full.bodyPairs().size(), 20u);
+  for (const SpherePair& pair : full.intraPairs()) {
+    const ModelSphere& a = full.arm(pair.arm_a).spheres[static_cast<size_t>(pair.sphere_a)];
+    const ModelSphere& b = full.arm(pair.arm_b).spheres[static_cast<size_t>(pair.sphere_b)];
+    EXPECT_EQ(pair.arm_a, pair.arm_b);
+    EXPECT_GE(std::abs(a.frame - b.frame), 2) << a.link << " " << b.link;
+  }
+  EXPECT_FALSE(full.intraPairs().empty());
+
+  source.ignored_pairs.push_back({"right_link2", "left_link2", "never"});
+  const ControllerModel ignored(source);
+  int left_on_2 = 0;
+  for (const auto& sphere : ignored.arm(kLeft).spheres) left_on_2 += sphere.link == "left_link2";
+  ASSERT_GT(left_on_2, 0);
+  EXPECT_EQ(ignored.crossPairs().size(), 100u - static_cast<size_t>(left_on_2 * left_on_2));
+  for (const SpherePair& pair : ignored.crossPairs()) {
+    EXPECT_FALSE(ignored.arm(kLeft).spheres[static_cast<size_t>(pair.sphere_a)].link == "left_link2" &&
+                 ignored.arm(kRight).spheres[static_cast<size_t>(pair.sphere_b)].link == "right_link2");
+  }
+  // An ignored pair's β is never evaluated (+inf in B), even when the spheres overlap.
+  Controller controller(ignored);
+  Input input = controller.makeInput();
+  Output output = controller.makeOutput();
+  controller.update(input, output);
+  for (int i = 0; i < 10; ++i)
+    for (int j = 0; j < 10; ++j) {
+      const bool skip = ignored.arm(kLeft).spheres[static_cast<size_t>(i)].link == "left_link2" &&
+                        ignored.arm(kRight).spheres[static_cast<size_t>(j)].link == "right_link2";
+      EXPECT_EQ(std::isinf(controller.workspace().beta(i, j)), skip);
+    }
+
+  config::ControlModel swapped = test::makeTwoArmModel(4);
+  std::swap(swapped.arms[0], swapped.arms[1]);
+  EXPECT_EQ(ControllerModel(swapped).arm(kLeft).name, "left");
+}
+
+TEST(RuntimeModel, RejectsModelsItCannotDrive) {
+  config::ControlModel one_arm = test::makeTwoArmModel(4);
+  one_arm.arms.pop_back();
+  try {
+    ControllerModel model(one_arm);
+    FAIL() << "one arm accepted";
+  } catch (const Error& error) {
+    EXPECT_EQ(error.kind(), ErrorKind::ControlYaml);
+  }
+  config::ControlModel bad_frame = test::makeTwoArmModel(4);
+  bad_frame.arms[0].spheres[0].frame = 8;
+  EXPECT_THROW(ControllerModel{bad_frame}, Error);
+  config::ControlModel zero_margins = test::makeSliderModel();
+  zero_margins.arms[0].spheres[0].margin = 0;
+  zero_margins.arms[1].spheres[0].margin = 0;
+  EXPECT_THROW(ControllerModel{zero_margins}, Error);
+}
+
+// Jacobians of the chain (used for J_c and J_e) against central finite differences.
+TEST(RuntimeKinematics, JacobiansMatchFiniteDifferences) {
+  const ControllerModel model(test::makeTwoArmModel(10));
+  std::mt19937_64 rng(7);
+  for (int trial = 0; trial < 20; ++trial) {
+    const ModelArm& arm = model.arm(trial % 2);
+    const JointVector q = test::randomConfiguration(arm, rng);
+    kin::ChainPose pose(arm.chain.dof());
+    arm.chain.forward(q, pose);
+    const double h = 1e-6;
+    for (int s = 0; s < static_cast<int>(arm.spheres.size()); ++s) {
+      const int frame = arm.spheres[static_cast<size_t>(s)].frame;
+      Eigen::MatrixXd jacobian(3, frame);
+      arm.chain.pointJacobian(pose, frame, test::sphereCenter(arm, q, s), jacobian);
+      for (int k = 0; k < 7; ++k) {
+        JointVector plus = q, minus = q;
+        plus[k] += h;
+        minus[k] -= h;
+        const Eigen::Vector3d numeric = (test::sphereCenter(arm, plus, s) - test::sphereCenter(arm, minus, s)) / (2 * h);
+        const Eigen::Vector3d analytic = k < frame ? Eigen::Vector3d(jacobian.col(k)) : Eigen::Vector3d::Zero();
+        EXPECT_NEAR((numeric - analytic).norm(), 0.0, 1e-8) << "sphere " << s << " joint " << k;
+      }
+    }
+    Eigen::MatrixXd tip(6, 7);
+    arm.chain.tipJacobian(pose, tip);
+    for (int k = 0; k < 7; ++k) {
+      JointVector plus = q, minus = q;
+      plus[k] += h;
+      minus[k] -= h;
+      kin::ChainPose pose_plus(7), pose_minus(7);
+      arm.chain.forward(plus, pose_plus);
+      arm.chain.forward(minus, pose_minus);
+      const Eigen::Vector3d linear_rate = (pose_plus.tip.translation() - pose_minus.tip.translation()) / (2 * h);
+      const Eigen::AngleAxisd turn(pose_plus.tip.linear() * pose_minus.tip.linear().transpose());
+      const Eigen::Vector3d angular_rate = turn.axis() * turn.angle() / (2 * h);
+      EXPECT_NEAR((linear_rate - tip.col(k).head<3>()).norm(), 0.0, 1e-8);
+      EXPECT_NEAR((angular_rate - tip.col(k).tail<3>()).norm(), 0.0, 1e-7);
+    }
+  }
+}
+
+// Finds a configuration of the synthetic robot whose closest pair is in the repulsion zone
+// on proximal links (so that the distal-joint rule is visible).
+struct NearConfiguration {
+  std::array<JointVector, 2> q;
+  SpherePair pair;
+};
+NearConfiguration findNearConfiguration(const ControllerModel& model, std::mt19937_64& rng, int max_frame) {
+  Controller controller(model);
+  Input input = controller.makeInput();
+  Output output = controller.makeOutput();
+  for (int attempt = 0; attempt < 200000; ++attempt) {
+    for (int a = 0; a < 2; ++a) input.arms[static_cast<size_t>(a)].q = test::randomConfiguration(model.arm(a), rng);
+    controller.update(input, output);
+    const SpherePair pair = output.diagnostics.pair;
+    const double beta = output.diagnostics.beta_min;
+    if (pair.arm_b != kRight || !(beta > 0.1 && beta < 0.9)) continue;
+    // Frame 1 spheres sit on the roll axis of joint 1: no joint before them can move them.
+    const int frame_a = model.arm(kLeft).spheres[static_cast<size_t>(pair.sphere_a)].frame;
+    const int frame_b = model.arm(kRight).spheres[static_cast<size_t>(pair.sphere_b)].frame;
+    if (frame_a >= 2 && frame_a <= max_frame && frame_b >= 2 && frame_b <= max_frame)
+      return {{input.arms[0].q, input.arms[1].q}, pair};
+  }
+  ADD_FAILURE() << "no near configuration found";
+  return {};
+}
+
+TEST(RuntimeController, RepulsionMovesControlPointsApartWithDistalJointsZero) {
+  const ControllerModel model(test::makeTwoArmModel(10, config::ControllerMode::Paper));
+  std::mt19937_64 rng(11);
+  for (int trial = 0; trial < 5; ++trial) {
+    const NearConfiguration near = findNearConfiguration(model, rng, 5);
+    Controller controller(model);
+    Input input = controller.makeInput();
+    Output output = controller.makeOutput();
+    input.arms[kLeft].q = near.q[0];
+    input.arms[kRight].q = near.q[1];
+    EXPECT_EQ(controller.update(input, output), Status::Repulsing);
+    const Eigen::Vector3d p_left = test::sphereCenter(model.arm(kLeft), near.q[0], near.pair.sphere_a);
+    const Eigen::Vector3d p_right = test::sphereCenter(model.arm(kRight), near.q[1], near.pair.sphere_b);
+    const Eigen::Vector3d u = (p_left - p_right).normalized();
+    for (int a = 0; a < 2; ++a) {
+      const int sphere = a == kLeft ? near.pair.sphere_a : near.pair.sphere_b;
+      const int frame = model.arm(a).spheres[static_cast<size_t>(sphere)].frame;
+      const JointVector& rep = controller.workspace().arms[static_cast<size_t>(a)].qdot_repulsion;
+      for (int k = frame; k < 7; ++k) EXPECT_EQ(rep[k], 0.0) << "distal joint " << k;
+      // Velocity of the control point under q̇_rep, by finite differences of the FK.
+      const double h = 1e-6;
+      const JointVector moved = near.q[static_cast<size_t>(a)] + h * rep;
+      const Eigen::Vector3d velocity = (test::sphereCenter(model.arm(a), moved, sphere) -
+                                        test::sphereCenter(model.arm(a), near.q[static_cast<size_t>(a)], sphere)) /
+                                       h;
+      const double along = velocity.dot(u);
+      if (a == kLeft)
+        EXPECT_GT(along, 0.0) << rep.transpose() << " frame " << frame << " v " << velocity.transpose();
+      else
+        EXPECT_LT(along, 0.0);
+      // Damped LS: close to the requested v (not more), mostly along ±u.
+      EXPECT_LE(velocity.norm(), output.diagnostics.repulsive_speed * (1 + 1e-6));
+      EXPECT_GT(std::abs(along), 0.5 * velocity.norm());
+    }
+  }
+}
+
+TEST(RuntimeController, VelocityLimitKeepsDirectionOnSevenDof) {
+  const ControllerModel model(test::makeTwoArmModel(10, config::ControllerMode::Paper));
+  Controller controller(model);
+  Input input = controller.makeInput();
+  Output slow = controller.makeOutput(), fast = controller.makeOutput();
+  input.arms[kLeft].q << 0.1, -0.5, -0.2, 0.9, 0.3, -0.6, 0.0;
+  input.arms[kRight].q << -0.1, 0.5, 0.2, -0.9, -0.3, 0.6, 0.0;
+  Twist plan;
+  plan << 0.05, 0.02, -0.03, 0.1, 0.0, 0.05;
+  input.arms[kLeft].twist = plan;
+  controller.update(input, slow);
+  ASSERT_EQ(slow.status, Status::Ok);
+  input.arms[kLeft].twist = 100 * plan;
+  controller.update(input, fast);
+  const JointVector& qs = slow.qdot[kLeft];
+  const JointVector& qf = fast.qdot[kLeft];
+  EXPECT_NEAR(qf.cwiseAbs().maxCoeff(), 2.0, 1e-12);  // one joint exactly at its limit
+  EXPECT_NEAR(qf.normalized().dot(qs.normalized()), 1.0, 1e-12);
+  EXPECT_LT(fast.diagnostics.arms[kLeft].velocity_scale, 1.0);
+}
+
+}  // namespace
+}  // namespace sg::runtime

@@ -1,0 +1,136 @@
+// Each formula of DESIGN.md 2.3-2.6 against values computed by hand.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <cmath>
+
+#include "runtime/formulas.h"
+#include "runtime/joint_limits.h"
+
+namespace sg::runtime {
+namespace {
+
+TEST(RuntimeFormulas, SensitivityIndexOfTwoKnownSpheres) {
+  // Centers 0.5 m apart, radii 0.1 + 0.15, margins 0.05 + 0.075: (0.5 − 0.25) / 0.125 = 2.
+  EXPECT_NEAR(sensitivityIndex({0, 0, 0}, {0.3, 0.4, 0}, 0.1, 0.15, 0.05, 0.075), 2.0, 1e-12);
+  // Touching geometric spheres: β = 0; influence spheres just touching: β = 1.
+  EXPECT_NEAR(sensitivityIndex({0, 0, 0}, {0, 0, 0.25}, 0.1, 0.15, 0.05, 0.075), 0.0, 1e-12);
+  EXPECT_NEAR(sensitivityIndex({0, 0, 0}, {0, 0, 0.375}, 0.1, 0.15, 0.05, 0.075), 1.0, 1e-12);
+  // Overlapping geometry: negative; symmetric in i, j.
+  EXPECT_NEAR(sensitivityIndex({1, 0, 0}, {1.2, 0, 0}, 0.1, 0.15, 0.05, 0.075), -0.4, 1e-12);
+  EXPECT_NEAR(sensitivityIndex({1.2, 0, 0}, {1, 0, 0}, 0.15, 0.1, 0.075, 0.05), -0.4, 1e-12);
+}
+
+TEST(RuntimeFormulas, SigmoidAtZeroHalfAndOne) {
+  const double v_max = 0.25, alpha = 6.0;
+  EXPECT_NEAR(repulsiveSpeed(0.0, v_max, alpha), v_max / (1 + std::exp(-alpha)), 1e-15);
+  EXPECT_NEAR(repulsiveSpeed(0.0, v_max, alpha), 0.24938, 1e-5);
+  EXPECT_NEAR(repulsiveSpeed(0.5, v_max, alpha), v_max / 2, 1e-15);
+  // β = 1 is outside the open interval β < 1: exactly zero, and so is everything beyond.
+  EXPECT_EQ(repulsiveSpeed(1.0, v_max, alpha), 0.0);
+  EXPECT_EQ(repulsiveSpeed(1.5, v_max, alpha), 0.0);
+  // Just below 1 it approaches V_max/(1+e^α) (≈ 6.2e-4 for α = 6).
+  EXPECT_NEAR(repulsiveSpeed(1.0 - 1e-12, v_max, alpha), v_max / (1 + std::exp(alpha)), 1e-12);
+  EXPECT_NEAR(v_max / (1 + std::exp(alpha)), 6.1807e-4, 1e-7);
+  // Monotone decreasing inside the zone.
+  EXPECT_GT(repulsiveSpeed(0.2, v_max, alpha), repulsiveSpeed(0.3, v_max, alpha));
+  // Other α and V_max: the same three values.
+  EXPECT_NEAR(repulsiveSpeed(0.5, 1.0, 2.0), 0.5, 1e-15);
+  EXPECT_NEAR(repulsiveSpeed(0.0, 1.0, 2.0), 1 / (1 + std::exp(-2.0)), 1e-15);
+}
+
+TEST(RuntimeFormulas, DirectionPointsFromJToI) {
+  const Eigen::Vector3d u = repulsionDirection({0, 0.3, 0}, {0, -0.1, 0}, Eigen::Vector3d::UnitX());
+  EXPECT_NEAR((u - Eigen::Vector3d(0, 1, 0)).norm(), 0.0, 1e-15);
+  // Coincident centers: the fallback, never NaN.
+  const Eigen::Vector3d fallback = repulsionDirection({1, 1, 1}, {1, 1, 1}, Eigen::Vector3d::UnitY());
+  EXPECT_EQ(fallback, Eigen::Vector3d::UnitY());
+}
+
+TEST(RuntimeFormulas, ProjectionScaleForGammaZeroHalfPiPi) {
+  const Eigen::Vector3d plan(0.2, 0, 0);  // ‖v_o‖ = 0.2
+  // γ = 0: repulsion along the plan, s = 1 + 0.1/0.2 = 1.5.
+  EXPECT_NEAR(projectionAngle({0.1, 0, 0}, plan), 0.0, 1e-12);
+  EXPECT_NEAR(projectionScale({0.1, 0, 0}, plan), 1.5, 1e-15);
+  // γ = π/2: orthogonal, s = 1 (the paper's blind spot).
+  EXPECT_NEAR(projectionAngle({0, 0.1, 0}, plan), M_PI / 2, 1e-12);
+  EXPECT_NEAR(projectionScale({0, 0.1, 0}, plan), 1.0, 1e-15);
+  // γ = π: against the plan, s = 1 − 0.5 = 0.5; a strong repulsion reverses (s < 0).
+  EXPECT_NEAR(projectionAngle({-0.1, 0, 0}, plan), M_PI, 1e-12);
+  EXPECT_NEAR(projectionScale({-0.1, 0, 0}, plan), 0.5, 1e-15);
+  EXPECT_NEAR(projectionScale({-0.3, 0, 0}, plan), -0.5, 1e-15);
+  // γ = π/3 with ‖ẋ_rep‖ = 0.2: s = 1 + 0.2·cos(π/3)/0.2 = 1.5.
+  const Eigen::Vector3d oblique(0.2 * std::cos(M_PI / 3), 0.2 * std::sin(M_PI / 3), 0);
+  EXPECT_NEAR(projectionAngle(oblique, plan), M_PI / 3, 1e-12);
+  EXPECT_NEAR(projectionScale(oblique, plan), 1.5, 1e-12);
+}
+
+TEST(RuntimeFormulas, DampedLeastSquaresMatchesClosedForm) {
+  // Independent: the dense formula Jᵀ(JJᵀ + λ²I)⁻¹y with a general inverse.
+  Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::ColMajor, 3, kMaxDof> jacobian(3, 5);
+  jacobian << 0.1, -0.4, 0.3, 0.0, 0.2,  //
+      0.5, 0.2, -0.1, 0.3, 0.0,          //
+      -0.2, 0.1, 0.4, 0.1, 0.6;
+  const Eigen::Vector3d y(0.3, -0.2, 0.1);
+  Eigen::LLT<Eigen::Matrix3d> llt;
+  JointVector x;
+  dampedLeastSquares<3>(jacobian, y, 0.05, llt, x);
+  const Eigen::MatrixXd j = jacobian;
+  const Eigen::VectorXd expected =
+      j.transpose() * (j * j.transpose() + 0.0025 * Eigen::Matrix3d::Identity()).inverse() * y;
+  ASSERT_EQ(x.size(), 5);
+  EXPECT_NEAR((x - expected).norm(), 0.0, 1e-12);
+  // A 1-column Jacobian [0 1 0]ᵀ: x = y_1 / (1 + λ²).
+  Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::ColMajor, 3, kMaxDof> column(3, 1);
+  column << 0, 1, 0;
+  dampedLeastSquares<3>(column, Eigen::Vector3d(5, 0.2, 7), 0.1, llt, x);
+  EXPECT_NEAR(x[0], 0.2 / 1.01, 1e-15);
+  // Singular (all zero): x = 0, finite.
+  Eigen::Matrix<double, 6, Eigen::Dynamic, Eigen::ColMajor, 6, kMaxDof> zero = Eigen::MatrixXd::Zero(6, 7);
+  Eigen::LLT<Eigen::Matrix<double, 6, 6>> llt6;
+  dampedLeastSquares<6>(zero, Twist::Ones(), 0.05, llt6, x);
+  EXPECT_TRUE(x.allFinite());
+  EXPECT_EQ(x.norm(), 0.0);
+}
+
+TEST(RuntimeFormulas, VelocityLimitScalingKeepsDirection) {
+  JointVector qdot(3), limit(3);
+  qdot << 4.0, -1.0, 0.5;
+  limit << 2.0, 2.0, 0.1;
+  const JointVector before = qdot;
+  // Joint 2 needs 0.1/0.5 = 0.2, joint 0 needs 0.5: the smallest wins.
+  EXPECT_NEAR(scaleToVelocityLimits(qdot, limit), 0.2, 1e-15);
+  EXPECT_NEAR((qdot - 0.2 * before).norm(), 0.0, 1e-15);
+  EXPECT_LE(qdot.cwiseAbs().maxCoeff() - 2.0, 0.0);
+  EXPECT_NEAR(std::abs(qdot[2]), 0.1, 1e-15);
+  // Inside the limits: untouched.
+  JointVector slow(3);
+  slow << 0.1, 0.1, 0.05;
+  EXPECT_EQ(scaleToVelocityLimits(slow, limit), 1.0);
+  EXPECT_EQ(slow, (JointVector(3) << 0.1, 0.1, 0.05).finished());
+}
+
+TEST(RuntimeFormulas, PositionLimitsStopAtTheLimitWithinOneTick) {
+  JointVector q(3), lower(3), upper(3), vmax(3), box_lower, box_upper;
+  q << 0.99, 0.0, -1.005;  // near the upper limit, centered, slightly beyond the lower limit
+  lower << -1, -1, -1;
+  upper << 1, 1, 1;
+  vmax << 2, 2, 2;
+  velocityBox(q, lower, upper, vmax, 0.02, box_lower, box_upper);
+  EXPECT_NEAR(box_upper[0], 0.5, 1e-12);  // (1 − 0.99)/0.02
+  EXPECT_NEAR(box_lower[0], -2.0, 1e-12);
+  EXPECT_NEAR(box_upper[1], 2.0, 1e-12);
+  EXPECT_NEAR(box_lower[1], -2.0, 1e-12);
+  EXPECT_EQ(box_lower[2], 0.0);  // beyond the limit: may stop, is not pushed further out
+  EXPECT_NEAR(box_upper[2], 2.0, 1e-12);
+  JointVector qdot(3);
+  qdot << 1.5, -1.0, -1.0;
+  clampToBox(qdot, box_lower, box_upper);
+  EXPECT_NEAR(qdot[0], 0.5, 1e-12);
+  EXPECT_NEAR(qdot[1], -1.0, 1e-12);
+  EXPECT_EQ(qdot[2], 0.0);
+  EXPECT_LE(q[0] + qdot[0] * 0.02, 1.0 + 1e-12);
+}
+
+}  // namespace
+}  // namespace sg::runtime

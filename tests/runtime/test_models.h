@@ -1,0 +1,162 @@
+#pragma once
+// A synthetic two-arm robot for the runtime tests and benchmarks, usable without any URDF:
+// two 7-DOF arms mounted 0.6 m apart (y = ±0.3) pointing forward (+x), joints alternating
+// roll (arm axis) and yaw (about world −z at q = 0, i.e. sideways toward the other arm),
+// N control spheres per arm evenly spaced along the links, and one torso sphere behind.
+#include <Eigen/Geometry>
+#include <cmath>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "config/control_model.h"
+#include "kinematics/chain.h"
+#include "runtime/controller.h"
+
+namespace sg::test {
+
+inline constexpr double kArmSphereRadius = 0.06;
+inline constexpr double kArmSphereMargin = 0.025;
+
+// Segment lengths from each joint to the next (the last one to the tool frame).
+inline const std::vector<double>& syntheticLinkLengths() {
+  static const std::vector<double> lengths = {0.10, 0.25, 0.25, 0.20, 0.20, 0.08, 0.08};
+  return lengths;
+}
+
+inline config::ArmModel makeSyntheticArm(const std::string& name, double mount_y, int spheres) {
+  std::vector<kin::ChainJoint> joints;
+  const auto& lengths = syntheticLinkLengths();
+  for (int k = 0; k < 7; ++k) {
+    kin::ChainJoint joint;
+    joint.name = name + "_joint" + std::to_string(k + 1);
+    joint.type = kin::JointType::Revolute;
+    joint.origin = Eigen::Isometry3d::Identity();
+    joint.origin.translation() = Eigen::Vector3d(0, 0, k == 0 ? 0.05 : lengths[static_cast<size_t>(k - 1)]);
+    const bool roll = k % 2 == 0;
+    joint.axis = roll ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitX();
+    joint.lower = roll ? -2.8 : -2.0;
+    joint.upper = roll ? 2.8 : 2.0;
+    joint.max_velocity = 2.0;
+    joint.link = name + "_link" + std::to_string(k + 1);
+    joints.push_back(joint);
+  }
+  Eigen::Isometry3d mount = Eigen::Isometry3d::Identity();
+  mount.translation() = Eigen::Vector3d(0, mount_y, 0);
+  mount.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();  // arm z → world x
+  Eigen::Isometry3d tip = Eigen::Isometry3d::Identity();
+  tip.translation() = Eigen::Vector3d(0, 0, lengths.back());
+
+  config::ArmModel arm;
+  arm.name = name;
+  arm.chain = kin::Chain(name + "_base", mount, joints, name + "_link7", tip);
+  double total = 0;
+  for (double length : lengths) total += length;
+  for (int s = 0; s < spheres; ++s) {
+    double along = (s + 0.5) * total / spheres;
+    int frame = 1;
+    while (frame < 7 && along > lengths[static_cast<size_t>(frame - 1)]) {
+      along -= lengths[static_cast<size_t>(frame - 1)];
+      ++frame;
+    }
+    config::ControlSphere sphere;
+    sphere.link = name + "_link" + std::to_string(frame);
+    sphere.frame = frame;
+    sphere.center = Eigen::Vector3d(0, 0, along);
+    sphere.radius = kArmSphereRadius;
+    sphere.margin = kArmSphereMargin;
+    arm.spheres.push_back(sphere);
+  }
+  return arm;
+}
+
+inline config::ControlModel makeTwoArmModel(int spheres_per_arm = 10,
+                                            config::ControllerMode mode = config::ControllerMode::Guarded) {
+  config::ControlModel model;
+  model.robot_name = "synthetic_two_arm";
+  model.arms.push_back(makeSyntheticArm("left", 0.3, spheres_per_arm));
+  model.arms.push_back(makeSyntheticArm("right", -0.3, spheres_per_arm));
+  config::BodySphere torso;
+  torso.link = "torso";
+  torso.center = Eigen::Vector3d(-0.25, 0, 0);
+  torso.radius = 0.15;
+  torso.margin = 0.025;
+  model.body.push_back(torso);
+  for (const std::string side : {"left", "right"}) {
+    model.ignored_pairs.push_back({side + "_base", side + "_link1", "adjacent"});
+    for (int k = 1; k < 7; ++k)
+      model.ignored_pairs.push_back(
+          {side + "_link" + std::to_string(k), side + "_link" + std::to_string(k + 1), "adjacent"});
+    // Links two joints apart touch around the short link between them in most postures.
+    for (int k = 1; k < 6; ++k)
+      model.ignored_pairs.push_back(
+          {side + "_link" + std::to_string(k), side + "_link" + std::to_string(k + 2), "always"});
+  }
+  model.controller.mode = mode;
+  return model;
+}
+
+// Two one-joint "arms" sliding along world y (prismatic, axis +y), mounted at y = ±0.3,
+// one sphere each at the slider origin: left r = 0.1, m = 0.05; right r = 0.15, m = 0.1.
+// Small enough that every quantity of the method can be computed by hand:
+// J_c = J_e,lin = (0, 1, 0), β = (0.6 + q_L − q_R − 0.25) / 0.15.
+inline config::ControlModel makeSliderModel(config::ControllerMode mode = config::ControllerMode::Paper) {
+  config::ControlModel model;
+  model.robot_name = "sliders";
+  for (const std::string side : {"left", "right"}) {
+    kin::ChainJoint joint;
+    joint.name = side + "_slide";
+    joint.type = kin::JointType::Prismatic;
+    joint.axis = Eigen::Vector3d::UnitY();
+    joint.lower = -0.5;
+    joint.upper = 0.5;
+    joint.max_velocity = 1.0;
+    joint.link = side + "_slider";
+    Eigen::Isometry3d mount = Eigen::Isometry3d::Identity();
+    mount.translation() = Eigen::Vector3d(0, side == "left" ? 0.3 : -0.3, 0);
+    config::ArmModel arm;
+    arm.name = side;
+    arm.chain = kin::Chain(side + "_base", mount, {joint}, side + "_slider", Eigen::Isometry3d::Identity());
+    config::ControlSphere sphere;
+    sphere.link = side + "_slider";
+    sphere.frame = 1;
+    sphere.radius = side == "left" ? 0.1 : 0.15;
+    sphere.margin = side == "left" ? 0.05 : 0.1;
+    arm.spheres.push_back(sphere);
+    model.arms.push_back(arm);
+  }
+  model.controller.mode = mode;
+  return model;
+}
+
+// Uniform random joint positions inside the limits of one arm.
+inline runtime::JointVector randomConfiguration(const runtime::ModelArm& arm, std::mt19937_64& rng) {
+  runtime::JointVector q(arm.chain.dof());
+  for (int k = 0; k < q.size(); ++k) q[k] = std::uniform_real_distribution<double>(arm.lower[k], arm.upper[k])(rng);
+  return q;
+}
+
+// World center of sphere `index` of `arm` at q (forward kinematics from scratch).
+inline Eigen::Vector3d sphereCenter(const runtime::ModelArm& arm, const runtime::JointVector& q, int index) {
+  kin::ChainPose pose(arm.chain.dof());
+  arm.chain.forward(q, pose);
+  const runtime::ModelSphere& sphere = arm.spheres[static_cast<size_t>(index)];
+  return pose.frames[static_cast<size_t>(sphere.frame)] * sphere.center;
+}
+
+// Gap d = ‖p_a − p_b‖ − r_a − r_b of a pair at the given configurations.
+inline double pairGap(const runtime::ControllerModel& model, const runtime::SpherePair& pair,
+                      const std::array<runtime::JointVector, 2>& q) {
+  const runtime::ModelArm& arm_a = model.arm(pair.arm_a);
+  const Eigen::Vector3d p_a = sphereCenter(arm_a, q[static_cast<size_t>(pair.arm_a)], pair.sphere_a);
+  const double r_a = arm_a.spheres[static_cast<size_t>(pair.sphere_a)].radius;
+  if (pair.arm_b == runtime::kBodyArm) {
+    const auto& body = model.body()[static_cast<size_t>(pair.sphere_b)];
+    return (p_a - body.center).norm() - r_a - body.radius;
+  }
+  const runtime::ModelArm& arm_b = model.arm(pair.arm_b);
+  const Eigen::Vector3d p_b = sphereCenter(arm_b, q[static_cast<size_t>(pair.arm_b)], pair.sphere_b);
+  return (p_a - p_b).norm() - r_a - arm_b.spheres[static_cast<size_t>(pair.sphere_b)].radius;
+}
+
+}  // namespace sg::test

@@ -1,0 +1,260 @@
+// Planner, simulator, metrics, scenarios and config on a hand-built two-arm robot.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "common/error.h"
+#include "sim/baseline_controllers.h"
+#include "sim/metrics.h"
+#include "sim/scenario.h"
+#include "sim/simulation_config.h"
+#include "sim/simulator.h"
+#include "sim/sphere_gap.h"
+#include "sim_fixtures.h"
+
+namespace sg::sim {
+namespace {
+
+Eigen::Isometry3d toolAt(const config::ArmModel& arm, const Eigen::VectorXd& q) {
+  kin::ChainPose pose(arm.chain.dof());
+  arm.chain.forward(q, pose);
+  return pose.tip;
+}
+
+// Arms 3 m apart never interact: each converges to a reachable pose like a free arm.
+TEST(Planner, ConvergesOnAFreeArm) {
+  const config::ControlModel model = test::makeTestModel(3.0);
+  Scenario s;
+  s.name = "free";
+  Eigen::VectorXd home(7), goal(7);
+  home << 0.2, 0.5, 0.1, 0.9, 0.0, 0.6, 0.0;
+  goal << -0.4, 0.8, -0.3, 0.5, 0.4, 0.9, 0.3;
+  for (int a = 0; a < 2; ++a) {
+    s.home[a] = home;
+    const Eigen::Isometry3d target = toolAt(model.arms[a], goal);
+    s.goals[a].waypoints = {target.translation()};
+    s.goals[a].orientation = target.linear();
+  }
+  const double start_error = (toolAt(model.arms[0], home).translation() - s.goals[0].waypoints[0]).norm();
+  ASSERT_GT(start_error, 0.1);
+  const Simulator simulator(model, nullptr);
+  NominalController none(model.controller.damping);
+  SimulationOptions options;
+  options.duration = 15;
+  const RunResult r = simulator.run(s, none, options);
+  for (int a = 0; a < 2; ++a) {
+    EXPECT_TRUE(r.metrics.arms[a].reached) << "final error " << r.metrics.arms[a].final_error;
+    EXPECT_LT(r.metrics.arms[a].final_error, options.planner.tolerance);
+    // Never faster than the speed cap allows (plus one tick), and not absurdly slower.
+    EXPECT_GE(r.metrics.arms[a].time_to_target, start_error / options.planner.max_speed - 0.05);
+    EXPECT_LT(r.metrics.arms[a].time_to_target, 3 * start_error / options.planner.max_speed + 3);
+    EXPECT_GE(r.metrics.arms[a].path_length, start_error - options.planner.tolerance);
+    EXPECT_EQ(r.metrics.arms[a].stalls, 0);
+  }
+  // The planned speed respects the cap on every tick.
+  for (const auto& sample : r.trace.samples)
+    for (int a = 0; a < 2; ++a) EXPECT_LE(sample.planned_speed[a], options.planner.max_speed + 1e-12);
+  EXPECT_TRUE(std::isinf(r.metrics.min_distance));  // no ground truth given
+  EXPECT_GT(r.metrics.min_sphere_gap, 2.0);
+  // Early stop once both settled.
+  EXPECT_LT(r.metrics.duration, options.duration);
+}
+
+TEST(Planner, FollowsWaypointsInOrder) {
+  PlannerParameters p;
+  PlannerGoal goal;
+  goal.waypoints = {{1, 0, 0}, {1, 1, 0}};
+  NominalPlanner planner(goal, p);
+  Eigen::Isometry3d tool = Eigen::Isometry3d::Identity();
+  Twist t = planner.plan(tool);
+  EXPECT_NEAR(t.head<3>().norm(), p.max_speed, 1e-12);
+  EXPECT_GT(t[0], 0.99 * p.max_speed);
+  tool.translation() = Eigen::Vector3d(1, 0.001, 0);  // within tolerance of the first waypoint
+  t = planner.plan(tool);
+  EXPECT_GT(t[1], 0.99 * p.max_speed);
+  EXPECT_EQ(planner.currentWaypoint(), Eigen::Vector3d(1, 1, 0));
+  // Near the last waypoint the P-gain takes over from the cap.
+  tool.translation() = Eigen::Vector3d(1, 0.98, 0);
+  t = planner.plan(tool);
+  EXPECT_NEAR(t[1], p.gain * 0.02, 1e-12);
+}
+
+TEST(Simulator, VelocityLimitScalesUniformly) {
+  const config::ArmModel arm = test::makeTestArm("a", {0, 0, 0});
+  Eigen::VectorXd qdot(7);
+  qdot << 4, -1, 0, 0, 0, 0, 1;  // 2× the 2 rad/s limit on joint 1
+  limitJointVelocity(arm.chain, qdot);
+  EXPECT_NEAR(qdot[0], 2.0, 1e-12);
+  EXPECT_NEAR(qdot[1], -0.5, 1e-12);
+  EXPECT_NEAR(qdot[6], 0.5, 1e-12);
+}
+
+TEST(Controllers, NominalTracksAReachableTwist) {
+  const config::ArmModel arm = test::makeTestArm("a", {0, 0, 0});
+  Eigen::VectorXd q(7);
+  q << 0.2, 0.5, 0.1, 0.9, 0.0, 0.6, 0.0;
+  std::array<ArmTickState, 2> arms;
+  for (auto& s : arms) {
+    s.q = q;
+    s.pose.resize(7);
+    arm.chain.forward(q, s.pose);
+    s.tip_jacobian.resize(6, 7);
+    arm.chain.tipJacobian(s.pose, s.tip_jacobian);
+    s.planned << 0.1, -0.05, 0.02, 0, 0, 0.1;
+  }
+  NominalController none(1e-4);
+  ControllerOutput out;
+  out.qdot = {Eigen::VectorXd::Zero(7), Eigen::VectorXd::Zero(7)};
+  none.step(arms, out);
+  EXPECT_LT((arms[0].tip_jacobian * out.qdot[0] - arms[0].planned).norm(), 1e-5);
+}
+
+// With no plan, the potential field alone must push the closest spheres apart.
+TEST(Controllers, PotentialFieldOpensTheGap) {
+  const config::ControlModel model = test::makeTestModel(0.4);
+  std::array<ArmTickState, 2> arms;
+  for (int a = 0; a < 2; ++a) {
+    // Joint 1 turns the y-axis joints so that joints 2 and 4 lean each arm toward the other.
+    arms[a].q.setZero(7);
+    arms[a].q << (a == 0 ? -M_PI / 2 : M_PI / 2), 0.1, 0, 0.1, 0, 0, 0;
+    arms[a].pose.resize(7);
+    model.arms[a].chain.forward(arms[a].q, arms[a].pose);
+    arms[a].tip_jacobian.resize(6, 7);
+    model.arms[a].chain.tipJacobian(arms[a].pose, arms[a].tip_jacobian);
+    arms[a].planned.setZero();
+  }
+  const SphereGapEvaluator spheres(model);
+  const double before = spheres.evaluate(arms[0].pose, arms[1].pose).gap;
+  ASSERT_LT(before, 0.1) << "the fixture should put the arms within the influence distance";
+  ASSERT_GT(before, 0.0);
+  PotentialFieldController apf(model, ApfParameters{});
+  ControllerOutput out;
+  out.qdot = {Eigen::VectorXd::Zero(7), Eigen::VectorXd::Zero(7)};
+  apf.step(arms, out);
+  EXPECT_EQ(out.status, "repulsion");
+  std::array<kin::ChainPose, 2> after{kin::ChainPose(7), kin::ChainPose(7)};
+  for (int a = 0; a < 2; ++a) {
+    const Eigen::VectorXd q_next = arms[a].q + 1e-3 * out.qdot[a];
+    model.arms[a].chain.forward(q_next, after[a]);
+  }
+  EXPECT_GT(spheres.evaluate(after[0], after[1]).gap, before);
+}
+
+TEST(Scenario, SegmentDistance) {
+  EXPECT_NEAR(segmentDistance({0, 0, 0}, {1, 0, 0}, {0.5, 1, 0}, {0.5, 2, 0}), 1.0, 1e-12);
+  EXPECT_NEAR(segmentDistance({0, 0, 0}, {1, 0, 0}, {0.5, -1, 1}, {0.5, 1, 1}), 1.0, 1e-12);   // skew, crossing
+  EXPECT_NEAR(segmentDistance({0, 0, 0}, {1, 0, 0}, {3, 0, 0}, {4, 0, 0}), 2.0, 1e-12);        // collinear
+  EXPECT_NEAR(segmentDistance({0, 0, 0}, {0, 0, 0}, {1, 1, 0}, {1, -1, 0}), 1.0, 1e-12);       // point
+  EXPECT_NEAR(segmentDistance({0, 0, 0}, {1, 0, 0}, {2, 1, 0}, {3, 1, 0}), std::sqrt(2.0), 1e-12);
+}
+
+TEST(Scenario, DerivedTargetsAndDeterministicRandomBatch) {
+  const config::ControlModel model = test::makeTestModel(0.6);
+  SimulationConfig config;
+  config.home["left"] = {0.0, 0.6, 0.0, 0.8, 0.0, 0.5, 0.0};
+  config.home["right"] = {0.0, 0.6, 0.0, 0.8, 0.0, 0.5, 0.0};
+  const ScenarioSet set(model, config);
+  const Eigen::Vector3d e0 = set.homeTool()[0].translation(), e1 = set.homeTool()[1].translation();
+  const Scenario same = set.sameTarget();
+  EXPECT_TRUE(same.goals[0].waypoints.back().isApprox(0.5 * (e0 + e1)));
+  EXPECT_TRUE(same.goals[1].waypoints.back().isApprox(0.5 * (e0 + e1)));
+  const Scenario c1 = set.crossing(1);
+  // Each crossing target lies past the middle, on the other arm's side.
+  const Eigen::Vector3d across = (e1 - e0).normalized();
+  EXPECT_GT((c1.goals[0].waypoints.back() - 0.5 * (e0 + e1)).dot(across), 0.1);
+  EXPECT_LT((c1.goals[1].waypoints.back() - 0.5 * (e0 + e1)).dot(across), -0.1);
+  EXPECT_GT(c1.goals[0].waypoints.back().z(), c1.goals[1].waypoints.back().z());
+  EXPECT_LT(set.crossing(2).goals[0].waypoints.back().z(), set.crossing(2).goals[1].waypoints.back().z());
+  EXPECT_THROW(set.crossing(4), Error);
+  EXPECT_EQ(set.standardSet().size(), 4u);
+
+  const auto batch = set.randomBatch(5, 6);
+  const auto again = set.randomBatch(5, 6);
+  const SphereGapEvaluator spheres(model);
+  for (size_t i = 0; i < batch.size(); ++i) {
+    EXPECT_TRUE(batch[i].goals[0].waypoints.back().isApprox(again[i].goals[0].waypoints.back()));
+    const double conflict = segmentDistance(e0, batch[i].goals[0].waypoints.back(), e1,
+                                            batch[i].goals[1].waypoints.back());
+    EXPECT_LE(conflict, config.random.conflict_distance);
+  }
+  EXPECT_FALSE(batch[0].goals[0].waypoints.back().isApprox(batch[1].goals[0].waypoints.back()));
+  EXPECT_FALSE(batch[0].goals[0].waypoints.back().isApprox(set.randomBatch(6, 1)[0].goals[0].waypoints.back()));
+  EXPECT_EQ(set.parse("random:5").goals[1].waypoints.back(), batch[0].goals[1].waypoints.back());
+  EXPECT_EQ(set.parse("crossing:2").name, "crossing:2");
+  EXPECT_THROW(set.parse("crossing:x"), Error);
+  EXPECT_THROW(set.parse("sideways"), Error);
+}
+
+TEST(SimulationConfig, ParsesEveryKeyAndRejectsUnknownOnes) {
+  const SimulationConfig c = parseSimulationConfig(
+      "duration: 12\nplanner: {gain: 2, max_speed: 0.1, tolerance: 0.005}\n"
+      "home: {left: [1, 2], right: [3, 4]}\nsame_target: [0.5, 0, 0.3]\n"
+      "crossing: [{left: [1, 2, 3], right: [4, 5, 6]}]\ncrossing_offset: 0.2\n"
+      "random: {conflict_distance: 0.05, spread: 0.3, clearance: 0.01}\n",
+      "demo.yaml");
+  EXPECT_EQ(c.duration, 12);
+  EXPECT_EQ(c.planner.gain, 2);
+  EXPECT_EQ(c.planner.max_speed, 0.1);
+  EXPECT_EQ(c.planner.tolerance, 0.005);
+  EXPECT_EQ(c.home.at("right"), (std::vector<double>{3, 4}));
+  EXPECT_EQ(*c.same_target, Eigen::Vector3d(0.5, 0, 0.3));
+  ASSERT_EQ(c.crossing.size(), 1u);
+  EXPECT_EQ(c.crossing[0].right, Eigen::Vector3d(4, 5, 6));
+  EXPECT_EQ(c.crossing_offset, 0.2);
+  EXPECT_EQ(c.random.spread, 0.3);
+  EXPECT_EQ(parseSimulationConfig("", "x.yaml").duration, SimulationConfig{}.duration);
+  try {
+    parseSimulationConfig("planner: {speed: 1}\n", "demo.yaml");
+    FAIL() << "unknown key accepted";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::RobotConfig);
+    EXPECT_STREQ(e.what(), "demo.yaml: simulation.planner.speed: unknown key");
+  }
+  EXPECT_THROW(parseSimulationConfig("duration: -1\n", "d.yaml"), Error);
+  EXPECT_THROW(parseSimulationConfig("same_target: [1, 2]\n", "d.yaml"), Error);
+}
+
+// A hand-made trace with known collisions, oscillations and a stall.
+TEST(Metrics, CountsFromAHandMadeTrace) {
+  Trace trace;
+  trace.dt = 0.1;
+  trace.scenario = "hand";
+  trace.controller = "none";
+  // Arm 0: approaches 1 m → 0.5 m (5 ticks), retreats to 0.7 (2 ticks), approaches to 0 (7 ticks).
+  std::vector<double> errors = {1.0, 0.9, 0.8, 0.7, 0.6, 0.5, 0.6, 0.7, 0.6, 0.5, 0.4, 0.3, 0.2, 0.1, 0.0};
+  for (size_t t = 0; t < errors.size(); ++t) {
+    TraceSample s;
+    s.t = 0.1 * t;
+    s.ee[0] = Eigen::Vector3d(errors[t], 0, 0);
+    s.target_error[0] = errors[t];
+    s.ee[1] = Eigen::Vector3d(0, 1, 0);  // arm 1 parked 0.5 m away from its target: stalls
+    s.target_error[1] = 0.5;
+    s.true_distance = (t == 3 || t == 4 || t == 9) ? 0.0 : 0.1 + 0.01 * t;
+    s.sphere_gap = s.true_distance - 0.01;
+    s.beta_min = 0.5 - 0.01 * t;
+    trace.samples.push_back(s);
+  }
+  MetricsParameters p;
+  p.stall_window = 0.5;
+  const RunMetrics m = computeMetrics(trace, p);
+  EXPECT_EQ(m.ticks, 15);
+  EXPECT_EQ(m.collision_ticks, 3);
+  EXPECT_EQ(m.collision_events, 2);
+  EXPECT_EQ(m.min_distance, 0.0);
+  EXPECT_NEAR(m.min_beta, 0.36, 1e-12);
+  EXPECT_TRUE(m.arms[0].reached);
+  EXPECT_NEAR(m.arms[0].time_to_target, 1.4, 1e-12);
+  EXPECT_NEAR(m.arms[0].path_length, 0.5 + 0.2 + 0.7, 1e-12);
+  EXPECT_EQ(m.arms[0].oscillations, 2);  // approach → retreat → approach
+  EXPECT_EQ(m.arms[0].stalls, 0);
+  EXPECT_FALSE(m.arms[1].reached);
+  EXPECT_EQ(m.arms[1].stalls, 1);
+  EXPECT_FALSE(m.success);
+  EXPECT_TRUE(std::isnan(m.time_to_target));
+  // Jerk of arm 1 (parked) is zero; arm 0 has velocity reversals.
+  EXPECT_EQ(m.arms[1].rms_jerk, 0.0);
+  EXPECT_GT(m.arms[0].rms_jerk, 0.0);
+}
+
+}  // namespace
+}  // namespace sg::sim
