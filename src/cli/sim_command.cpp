@@ -70,8 +70,8 @@ void registerSimCommand(CLI::App& app) {
       ->check(CLI::ExistingFile);
   cmd->add_option("--config", options->setup.config, "Robot config (configs/*.yaml): home poses, targets")
       ->check(CLI::ExistingFile);
-  cmd->add_option("--scenario", options->scenario, "same_target | crossing[:1-3] | random[:SEED]", true);
-  cmd->add_option("--controller", options->controller, "none | paper | guarded | apf", true);
+  cmd->add_option("--scenario", options->scenario, "same_target | crossing[:1-3] | random[:SEED]")->capture_default_str();
+  cmd->add_option("--controller", options->controller, "none | paper | guarded | apf")->capture_default_str();
   cmd->add_option("--csv", options->csv, "Write the per-tick trace as CSV to this file");
   cmd->add_option("--duration", options->duration, "Simulated seconds (default: the config's, 20)");
   cmd->add_option("--geometry", options->setup.geometry, "Ground-truth geometry: collision | visual (default: the model's)");

@@ -108,9 +108,9 @@ void registerValidateCommand(CLI::App& app) {
       "  sphereguard validate --spheres output/demo/spheres.yaml --urdf meshes/demo_dual_arm/demo_dual_arm.urdf \\\n"
       "    --config configs/demo.yaml --batch 200 --json output/demo/validate.json");
   addSetupOptions(cmd, options->setup);
-  cmd->add_option("--batch", options->batch, "Number of random scenarios", true);
-  cmd->add_option("--seed", options->seed, "Seed of the random batch", true);
-  cmd->add_option("--threads", options->threads, "Worker threads", true);
+  cmd->add_option("--batch", options->batch, "Number of random scenarios")->capture_default_str();
+  cmd->add_option("--seed", options->seed, "Seed of the random batch")->capture_default_str();
+  cmd->add_option("--threads", options->threads, "Worker threads")->capture_default_str();
   cmd->add_option("--json", options->json, "Write the summary and every run's metrics as JSON");
   cmd->add_option("--duration", options->duration, "Simulated seconds per run (default: the config's, 20)");
   cmd->callback([options] { runValidate(*options); });
@@ -125,9 +125,9 @@ void registerValidateCommand(CLI::App& app) {
       "Example:\n"
       "  sphereguard audit --spheres output/demo/spheres.yaml --urdf meshes/demo_dual_arm/demo_dual_arm.urdf");
   addSetupOptions(acmd, audit->setup);
-  acmd->add_option("--configurations", audit->audit.configurations, "Random configurations", true);
-  acmd->add_option("--seed", audit->audit.seed, "Seed", true);
-  acmd->add_option("--threads", audit->audit.threads, "Worker threads", true);
+  acmd->add_option("--configurations", audit->audit.configurations, "Random configurations")->capture_default_str();
+  acmd->add_option("--seed", audit->audit.seed, "Seed")->capture_default_str();
+  acmd->add_option("--threads", audit->audit.threads, "Worker threads")->capture_default_str();
   acmd->callback([audit] { runAudit(*audit); });
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 // Strict access to a yaml-cpp document: every failure becomes sg::Error(ControlYaml)
 // "FILE: line N: ELEMENT.PATH: what", and maps reject keys they do not expect.
-// Internal to the config library (yaml-cpp types appear here, so it is not installed API).
+// Internal to the config library (yaml-cpp types appear here): not for runtime users.
 #include <yaml-cpp/yaml.h>
 
 #include <initializer_list>

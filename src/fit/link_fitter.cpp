@@ -354,7 +354,8 @@ void coverSamples(const LinkFitter::Impl& impl, std::vector<Sphere>& spheres) {
   }
 }
 
-std::vector<Sphere> jointRefine(const LinkFitter::Impl& impl, const std::vector<Sphere>& start, int& evaluations) {
+std::vector<Sphere> jointRefine(const LinkFitter::Impl& impl, const std::vector<Sphere>& start, int& evaluations,
+                                double effort = 1.0) {
   const int k = static_cast<int>(start.size());
   std::vector<double> x(static_cast<size_t>(4 * k));
   for (int i = 0; i < k; ++i) {
@@ -377,7 +378,7 @@ std::vector<Sphere> jointRefine(const LinkFitter::Impl& impl, const std::vector<
     nlopt_set_lower_bounds(opt, lower.data());
     nlopt_set_upper_bounds(opt, upper.data());
     nlopt_set_min_objective(opt, nloptJointObjective, &objective);
-    nlopt_set_maxeval(opt, 60 + 10 * static_cast<int>(dim));
+    nlopt_set_maxeval(opt, std::max(20, static_cast<int>(effort * (60 + 10 * static_cast<int>(dim)))));
     nlopt_set_ftol_rel(opt, 1e-7);
     double value = 0;
     std::vector<double> trial = x;
@@ -538,7 +539,7 @@ double LinkFitter::estimatedExcess(const std::vector<Sphere>& spheres) const {
   return exteriorVolume(*impl_, x.data(), r.data(), static_cast<int>(spheres.size()));
 }
 
-LinkFit LinkFitter::fit(int n, const std::vector<Sphere>* warm_start) const {
+LinkFit LinkFitter::fit(int n, const std::vector<Sphere>* warm_start, double effort) const {
   const Impl& impl = *impl_;
   n = std::max(1, n);
   LinkFit result;
@@ -558,7 +559,7 @@ LinkFit LinkFitter::fit(int n, const std::vector<Sphere>* warm_start) const {
 
   for (auto& x : starts) x.resize(static_cast<size_t>(4 * n), 0.0);  // biases start at 0
 
-  const int budget = impl.options.evaluations_per_variable * 4 * n;
+  const int budget = std::max(20, static_cast<int>(effort * impl.options.evaluations_per_variable * 4 * n));
   // A step of about a sphere's spacing lets the simplex explore before it contracts.
   const double step = std::max(impl.cylinder.length / n, impl.cylinder.radius) * 0.3 + 1e-6;
   std::vector<double> best;
@@ -595,7 +596,7 @@ LinkFit LinkFitter::fit(int n, const std::vector<Sphere>* warm_start) const {
   result.evaluations = objective.evaluations;
   result.method = std::string("optimized (NLopt ") + centerOptimizerName(impl.options.optimizer);
   if (impl.options.joint != JointOptimizer::None) {
-    std::vector<Sphere> joint = jointRefine(impl, result.spheres, result.evaluations);
+    std::vector<Sphere> joint = jointRefine(impl, result.spheres, result.evaluations, effort);
     joint.erase(std::remove_if(joint.begin(), joint.end(), [](const Sphere& s) { return s.radius <= 0; }), joint.end());
     const double joint_excess = estimatedExcess(joint);
     if (!joint.empty() && joint_excess < result.excess_volume) {
@@ -603,6 +604,28 @@ LinkFit LinkFitter::fit(int n, const std::vector<Sphere>* warm_start) const {
       result.excess_volume = joint_excess;
     }
     result.method += std::string(" + ") + jointOptimizerName(impl.options.joint);
+    // Spheres the optimizers emptied (their samples taken by neighbours) are wasted budget:
+    // put them back where the surface is most spread out and refine again.
+    if (static_cast<int>(result.spheres.size()) < n) {
+      std::vector<Sphere> refilled = result.spheres;
+      while (static_cast<int>(refilled.size()) < n) {
+        const std::vector<double> centers = splitStart(impl, refilled);
+        const int k = static_cast<int>(centers.size() / 3);
+        RadiusSolver refill_solver(impl.samples, k);
+        const std::vector<double>& r = refill_solver.solve(centers.data());
+        refilled.clear();
+        for (int i = 0; i < k; ++i)
+          refilled.push_back({Eigen::Vector3d(centers[3 * i], centers[3 * i + 1], centers[3 * i + 2]), r[static_cast<size_t>(i)]});
+      }
+      refilled = jointRefine(impl, refilled, result.evaluations, effort);
+      refilled.erase(std::remove_if(refilled.begin(), refilled.end(), [](const Sphere& s) { return s.radius <= 0; }),
+                     refilled.end());
+      const double refilled_excess = estimatedExcess(refilled);
+      if (!refilled.empty() && refilled_excess < result.excess_volume) {
+        result.spheres = std::move(refilled);
+        result.excess_volume = refilled_excess;
+      }
+    }
   }
   result.method += ")";
 

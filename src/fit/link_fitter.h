@@ -52,7 +52,9 @@ class LinkFitter {
 
   // n >= 1 spheres covering every coverage sample. `warm_start` (a fit with fewer spheres)
   // adds a start that splits its worst sphere. Deterministic for the options' seed.
-  LinkFit fit(int n, const std::vector<Sphere>* warm_start = nullptr) const;
+  // `effort` scales the optimizers' budgets (by-need allocation compares counts cheaply
+  // at 0.25 and fits the chosen count at 1).
+  LinkFit fit(int n, const std::vector<Sphere>* warm_start = nullptr, double effort = 1.0) const;
 
   // The optimizer's excess-volume estimate of any sphere set, m³.
   double estimatedExcess(const std::vector<Sphere>& spheres) const;

@@ -25,12 +25,16 @@ double secondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
+// Budget share of the cheap fits that compare sphere counts (allocation by need, tolerance).
+constexpr double kTrialEffort = 0.25;
+
 // Everything known about one link while the robot is fitted.
 struct LinkJob {
   std::string link;
   std::optional<geometry::MeshShape> shape;
   std::unique_ptr<LinkFitter> fitter;
-  std::map<int, LinkFit> fits;   // by sphere count; a chain 1, 2, ... when allocated by need
+  std::map<int, LinkFit> fits;   // final fits by sphere count
+  std::map<int, LinkFit> trials; // cheap fits by count, a chain 1, 2, ..., to allocate by need
   int count = 0;                 // allocated
   bool fixed_count = false;      // set by an override
   double seconds = 0;            // time spent on this link's fits
@@ -39,17 +43,24 @@ struct LinkJob {
   MirrorPair mirror_pair;
   MirrorPlane mirror_plane;
 
-  const LinkFit& fitFor(int n, bool chained) {
+  const LinkFit& fitFor(int n) {
     auto it = fits.find(n);
     if (it != fits.end()) return it->second;
     const auto start = Clock::now();
-    const std::vector<Sphere>* warm = nullptr;
-    if (chained && n > 1) warm = &fitFor(n - 1, true).spheres;
-    LinkFit fit = fitter->fit(n, warm);
+    LinkFit fit = fitter->fit(n);
     seconds += secondsSince(start);
     return fits.emplace(n, std::move(fit)).first->second;
   }
-  double excess(int n) { return fitFor(n, true).excess_volume; }
+  const LinkFit& trialFor(int n) {
+    auto it = trials.find(n);
+    if (it != trials.end()) return it->second;
+    const std::vector<Sphere>* warm = n > 1 ? &trialFor(n - 1).spheres : nullptr;
+    const auto start = Clock::now();
+    LinkFit fit = fitter->fit(n, warm, kTrialEffort);
+    seconds += secondsSince(start);
+    return trials.emplace(n, std::move(fit)).first->second;
+  }
+  double excess(int n) { return trialFor(n).excess_volume; }
 };
 
 std::string joinNames(const std::vector<std::string>& names) {
@@ -121,7 +132,8 @@ void parallelFor(size_t count, int threads, const std::function<void(size_t)>& t
 
 std::vector<std::string> armBodies(const robot::RobotModel& model, const std::string& base, const std::string& tip) {
   std::vector<std::string> bodies;
-  for (const auto& joint : model.chain(base, tip).joints()) bodies.push_back(joint.link);
+  const kin::Chain chain = model.chain(base, tip);  // the loop below must not outlive it
+  for (const auto& joint : chain.joints()) bodies.push_back(joint.link);
   return bodies;
 }
 
@@ -236,7 +248,6 @@ SphereSet fitRobot(const robot::RobotModel& model, const RobotFitOptions& option
   }
 
   // Sphere counts.
-  bool chained = false;
   auto fittedOfArm = [&](int arm) {
     std::vector<LinkJob*> group;
     for (auto* job : fitted)
@@ -249,7 +260,6 @@ SphereSet fitRobot(const robot::RobotModel& model, const RobotFitOptions& option
         if (!job->fixed_count) job->count = std::max(1, options.count);
       break;
     case SphereBudget::Total: {
-      chained = true;
       int budget = options.count;
       for (auto* job : fitted)
         if (job->fixed_count) budget -= job->count;
@@ -257,7 +267,6 @@ SphereSet fitRobot(const robot::RobotModel& model, const RobotFitOptions& option
       break;
     }
     case SphereBudget::PerArm: {
-      chained = true;
       size_t arm_links = 0;
       for (size_t a = 0; a < options.arms.size(); ++a) {
         auto group = fittedOfArm(static_cast<int>(a));
@@ -276,7 +285,6 @@ SphereSet fitRobot(const robot::RobotModel& model, const RobotFitOptions& option
       break;
     }
     case SphereBudget::Tolerance:
-      chained = true;
       parallelFor(fitted.size(), options.threads, [&](size_t i) {
         LinkJob& job = *fitted[i];
         if (job.fixed_count) return;
@@ -318,7 +326,7 @@ SphereSet fitRobot(const robot::RobotModel& model, const RobotFitOptions& option
   };
   parallelFor(fitted.size(), options.threads, [&](size_t i) {
     LinkJob& job = *fitted[i];
-    const LinkFit& fit = job.fitFor(job.count, chained);
+    const LinkFit& fit = job.fitFor(job.count);
     finish(job, fit.spheres, fit.method);
   });
   std::vector<LinkJob*> mirrored;

@@ -48,9 +48,11 @@ struct LegendEntry {
   Color marker_color;
 };
 
-constexpr int kSwatch = 26;
+constexpr int kSwatch = 22;
+// Legend text: tick-sized, in ink (four entries fit one row of a 460 px panel).
+constexpr TextStyle kLegendText{0.45, style::kInk, Font::Regular, 1};
 
-int legendEntryWidth(const LegendEntry& e) { return kSwatch + 6 + measureText(e.name, style::kLabel).width + 18; }
+int legendEntryWidth(const LegendEntry& e) { return kSwatch + 5 + measureText(e.name, kLegendText).width + 14; }
 
 // Lays the legend out in rows across `width`; returns the rows' height.
 int legendHeight(const std::vector<LegendEntry>& entries, int width) {
@@ -80,7 +82,7 @@ void drawLegend(Image& image, const std::vector<LegendEntry>& entries, int left,
     } else {
       drawLine(image, {x + 1.0, y + 0.5}, {x + kSwatch - 1.0, y + 0.5}, e.color, e.width, e.style);
     }
-    drawText(image, e.name, x + kSwatch + 6, y, Anchor::Left, style::kLabel);
+    drawText(image, e.name, x + kSwatch + 5, y, Anchor::Left, kLegendText);
     x += w;
   }
 }
@@ -203,7 +205,7 @@ Image renderLinePlot(const LinePlot& plot, int width, int height) {
     y_hi = cy + s * area_h / 2;
     yt = niceTicks(y_lo, y_hi, std::max(3, area_h / 45));
   }
-  const Ticks xt = niceTicks(x_lo, x_hi, std::max(3, area_w / 110));
+  const Ticks xt = niceTicks(x_lo, x_hi, std::max(3, area_w / 75));
   if (!plot.x_range && !plot.equal_aspect) {
     x_lo = xt.lo;
     x_hi = xt.hi;
@@ -249,9 +251,15 @@ Image renderLinePlot(const LinePlot& plot, int width, int height) {
     const Eigen::Vector2d c(px(p.x), py(p.y));
     drawMarker(area, c, p.shape, p.size, p.color);
     if (!p.label.empty()) {
-      const bool right_side = c.x() < area_w * 0.75;
-      drawText(area, p.label, c.x() + (right_side ? p.size : -p.size), c.y() - p.size * 0.6,
-               right_side ? Anchor::BottomLeft : Anchor::BottomRight, style::kTick);
+      // Below the marker (paths come in from above as often as from below, but the legend
+      // and title sit above), on a backing so that lines under it stay readable.
+      const TextExtent e = measureText(p.label, style::kTick);
+      const bool right_side = c.x() < area_w * 0.7;
+      const double x = right_side ? c.x() + p.size * 0.4 : c.x() - p.size * 0.4 - e.width;
+      const double y = c.y() + p.size * 0.9 + e.height + e.descent < area_h ? c.y() + p.size * 0.9
+                                                                            : c.y() - p.size * 0.9 - e.height - e.descent;
+      fillRect(area, x - 2, y - 1, x + e.width + 2, y + e.height + e.descent + 1, style::kPanel, 0.85);
+      drawText(area, p.label, x, y, Anchor::TopLeft, style::kTick);
     }
   }
   for (const auto& t : plot.thresholds) {

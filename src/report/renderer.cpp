@@ -32,10 +32,15 @@ void drawScaleBar(Image& image, double pixels_per_meter) {
   const double length = meters * pixels_per_meter;
   const double x0 = 14, y = image.height - 14.5;
   const Color ink = style::kAxis;
+  // A light backing keeps the bar readable over spheres and meshes.
+  const std::string label = formatLength(meters);
+  const TextExtent e = measureText(label, style::kTick);
+  const double box_w = std::max(length, double(e.width)) + 12;
+  fillRect(image, x0 - 6, y - 11 - e.height - e.descent, x0 - 6 + box_w, y + 8, style::kBackground, 0.7);
   drawLine(image, {x0, y}, {x0 + length, y}, ink, 2);
   drawLine(image, {x0, y - 5}, {x0, y + 4}, ink, 1);
   drawLine(image, {x0 + length, y - 5}, {x0 + length, y + 4}, ink, 1);
-  drawText(image, formatLength(meters), x0 + length / 2, y - 7, Anchor::Bottom, style::kTick);
+  drawText(image, label, x0 + length / 2, y - 7, Anchor::Bottom, style::kTick);
 }
 
 void drawAxisTriad(Image& image, const ViewAxes& axes) {
@@ -235,10 +240,14 @@ DepthBuffer rasterize(const Scene& scene, const OrthoCamera& camera, double ambi
       const int y0 = std::max(0, static_cast<int>(std::floor(std::min({a.y(), b.y(), c.y()}) - 0.5)));
       const int y1 = std::min(buffer.height - 1, static_cast<int>(std::ceil(std::max({a.y(), b.y(), c.y()}) - 0.5)));
       const double inv = 1.0 / area;
+      // The sample point sits a hair off the pixel centre, in a direction no edge of a
+      // real mesh takes: an edge through a pixel centre then counts the pixel on exactly
+      // one side (a fill rule without special cases), so a silhouette is neither one row
+      // too wide nor left with cracks between neighbouring triangles.
       for (int y = y0; y <= y1; ++y) {
-        const double py = y + 0.5;
+        const double py = y + 0.5 + 1.3e-6;
         for (int x = x0; x <= x1; ++x) {
-          const double px = x + 0.5;
+          const double px = x + 0.5 + 0.7e-6;
           // Barycentric weights from the edge functions, normalised by the area so that the
           // test is the same for either winding.
           const double w0 = ((b.x() - px) * (c.y() - py) - (b.y() - py) * (c.x() - px)) * inv;

@@ -12,6 +12,6 @@ namespace sg::report {
 
 Image renderRobotFigure(const RobotBodies& bodies, const std::map<std::string, Eigen::Isometry3d>& poses,
                         const fit::SphereSet* spheres, const std::string& title, const std::string& subtitle,
-                        int view_px = 440);
+                        int view_px = 560);
 
 }  // namespace sg::report

@@ -153,9 +153,15 @@ LinePlot speedPlot(const sim::Trace& trace) {
   plot.y_label = "speed [m/s]";
   plot.y_include_zero = true;
   const std::vector<double> t = times(trace);
+  // Colour says the arm, the dash says planned or commanded: four legend entries that
+  // fit one row instead of one per line.
+  plot.series.push_back({armName(trace, 0), {}, {}, armColor(0), 2, LineStyle::Solid});
+  plot.series.push_back({armName(trace, 1), {}, {}, armColor(1), 2, LineStyle::Solid});
+  plot.series.push_back({"planned", {}, {}, style::kMutedInk, 2, LineStyle::Dashed});
+  plot.series.push_back({"commanded", {}, {}, style::kMutedInk, 2, LineStyle::Solid});
   for (int arm = 0; arm < 2; ++arm) {
-    Series planned{armName(trace, arm) + " planned", t, {}, armColor(arm), 2, LineStyle::Dashed};
-    Series commanded{armName(trace, arm) + " commanded", t, {}, armColor(arm), 2, LineStyle::Solid};
+    Series planned{"", t, {}, armColor(arm), 2, LineStyle::Dashed};
+    Series commanded{"", t, {}, armColor(arm), 2, LineStyle::Solid};
     for (const auto& sample : trace.samples) {
       planned.y.push_back(finiteOrNaN(sample.planned_speed[arm]));
       commanded.y.push_back(finiteOrNaN(sample.commanded_speed[arm]));
@@ -260,7 +266,7 @@ Image renderPathGrid(const std::vector<const sim::Trace*>& runs, const std::stri
 
 Image renderSnapshotStrip(const sim::Trace& trace, const config::ControlModel& model, const RobotBodies* bodies,
                           int count, int panel_px) {
-  constexpr int kHeader = 56, kLabel = 44, kGap = 10, kRowLabel = 70;
+  constexpr int kHeader = 74, kLabel = 44, kGap = 10, kRowLabel = 70;
   const int n = static_cast<int>(trace.samples.size());
   std::vector<int> ticks;
   if (n > 0 && model.arms.size() >= 2) {
@@ -352,7 +358,7 @@ Image renderSnapshotStrip(const sim::Trace& trace, const config::ControlModel& m
   drawText(image, "Snapshots: " + trace.scenario + ", controller " + trace.controller, 18, 14, Anchor::TopLeft,
            style::kTitle);
   drawText(image, "magenta: the sphere pair with the smallest beta, joined by a line; trails: end-effector paths so far",
-           18, kHeader - 4, Anchor::BottomLeft, style::kNote);
+           18, kHeader - 8, Anchor::BottomLeft, style::kNote);
   for (int r = 0; r < 2; ++r) {
     const int y = kHeader + kLabel + r * (panel_px + kGap);
     drawText(image, r == 0 ? "top" : "front", 14, y + panel_px / 2.0 - 10, Anchor::Left, style::kSubtitle);

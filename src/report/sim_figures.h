@@ -27,9 +27,9 @@ int closestApproachTick(const sim::Trace& trace);
 
 // Rows β_min / speeds / distances, one column per run (typically one scenario, several controllers).
 Image renderControllerGrid(const std::vector<const sim::Trace*>& runs, double beta_guard, const std::string& title,
-                           int panel_w = 440, int panel_h = 290);
+                           int panel_w = 460, int panel_h = 290);
 // Rows top (X-Y) / front (X-Z) paths, one column per run.
-Image renderPathGrid(const std::vector<const sim::Trace*>& runs, const std::string& title, int panel_w = 440,
+Image renderPathGrid(const std::vector<const sim::Trace*>& runs, const std::string& title, int panel_w = 460,
                      int panel_h = 330);
 
 // `count` instants (evenly spaced, the closest approach among them) of both arms: meshes

@@ -11,6 +11,9 @@ constexpr int kPasses = 2;
 // The frozen quadratic term is inflated a little so that the solution, whose own E differs
 // from the frozen one, usually passes the exact check without the final scaling.
 constexpr double kMarginInflation = 1.1;
+// For a pair already in contact, ḋ ≥ 0 is met with equality by the QP; a rounding-level
+// negative rate (a picometre per tick) must not flip the final check into a full stop.
+constexpr double kContactRateTolerance = 1e-12;
 
 double rowDot(const GuardProblem& problem, int c, const BothArmsVector& x) {
   return problem.rows.row(c).head(problem.size).dot(x.head(problem.size).transpose());
@@ -20,7 +23,7 @@ double rowDot(const GuardProblem& problem, int c, const BothArmsVector& x) {
 double slack(const GuardProblem& problem, int c, const BothArmsVector& x) {
   const GuardConstraint& constraint = problem.constraints[static_cast<size_t>(c)];
   const double rate = problem.dt * rowDot(problem, c, x);
-  if (!(constraint.gap > 0.0)) return rate;
+  if (!(constraint.gap > 0.0)) return rate + kContactRateTolerance;
   return problem.gain * constraint.gap + rate - guardMargin(constraint, x, problem.dt);
 }
 
@@ -84,7 +87,7 @@ GuardResult applyGuard(const GuardProblem& problem, BothArmsVector& command) {
       const GuardConstraint& constraint = problem.constraints[static_cast<size_t>(c)];
       const double g = problem.dt * rowDot(problem, c, x);
       if (!(constraint.gap > 0.0)) {
-        if (g < 0.0) scale = 0.0;
+        if (g < -kContactRateTolerance) scale = 0.0;
         continue;
       }
       const double kd = problem.gain * constraint.gap;

@@ -6,9 +6,8 @@
 #include "common/error.h"
 
 namespace sg::sim {
-namespace {
 
-std::vector<config::ControlSphere> sliceSpheres(const robot::Mesh& mesh, int count) {
+std::vector<config::ControlSphere> enclosingSliceSpheres(const robot::Mesh& mesh, int count) {
   const size_t nv = mesh.vertices.size();
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
   for (const auto& v : mesh.vertices) mean += v;
@@ -43,8 +42,6 @@ std::vector<config::ControlSphere> sliceSpheres(const robot::Mesh& mesh, int cou
   return out;
 }
 
-}  // namespace
-
 config::ControlModel coarseSphereModel(const robot::RobotModel& robot, const std::vector<robot::ArmSpec>& arms,
                                        robot::GeometryKind kind, int spheres_per_link, double rho) {
   if (spheres_per_link < 1) throw Error(ErrorKind::Usage, "coarse sphere model: spheres per link must be >= 1");
@@ -62,7 +59,7 @@ config::ControlModel coarseSphereModel(const robot::RobotModel& robot, const std
       const std::string& link = arm.chain.joints()[static_cast<size_t>(k) - 1].link;
       const robot::Mesh mesh = robot.rigidBodyMesh(link, kind);
       if (mesh.empty()) continue;
-      for (auto sphere : sliceSpheres(mesh, spheres_per_link)) {
+      for (auto sphere : enclosingSliceSpheres(mesh, spheres_per_link)) {
         sphere.link = link;
         sphere.frame = k;
         sphere.margin = rho / 2;

@@ -13,6 +13,10 @@
 
 namespace sg::sim {
 
+// `count` spheres along the mesh's principal axis that together contain every triangle
+// (centers and radii in the mesh's frame; fewer when slices are empty). Link and frame unset.
+std::vector<config::ControlSphere> enclosingSliceSpheres(const robot::Mesh& mesh, int count);
+
 // Arms from `arms` (the first two are the simulated pair); margins rho/2, the controller
 // parameters' defaults with rho. Links without geometry get no spheres.
 config::ControlModel coarseSphereModel(const robot::RobotModel& robot, const std::vector<robot::ArmSpec>& arms,

@@ -1,6 +1,8 @@
 #include "sim/conservativeness_audit.h"
 
 #include <algorithm>
+#include <array>
+#include <limits>
 #include <chrono>
 #include <cmath>
 #include <random>
@@ -8,7 +10,9 @@
 #include <thread>
 #include <vector>
 
+#include "sim/scenario.h"
 #include "sim/sphere_gap.h"
+#include <Eigen/Cholesky>
 
 namespace sg::sim {
 namespace {
@@ -30,6 +34,7 @@ AuditResult auditConservativeness(const config::ControlModel& model, const MeshG
   auto work = [&](int first, int stride) {
     std::array<kin::ChainPose, 2> pose;
     std::array<Eigen::VectorXd, 2> q;
+    Eigen::MatrixXd jacobian;
     for (int a = 0; a < 2; ++a) {
       pose[a].resize(model.arms[static_cast<size_t>(a)].chain.dof());
       q[a].resize(model.arms[static_cast<size_t>(a)].chain.dof());
@@ -47,6 +52,38 @@ AuditResult auditConservativeness(const config::ControlModel& model, const MeshG
         }
         chain.forward(q[a], pose[a]);
       }
+      if (i % 2 == 1 && options.near_bias_steps > 0) {
+        // Pull a random left sphere and a random right sphere toward each other (damped least
+        // squares on their point Jacobians) until their gap falls below a random goal.
+        const auto& left = model.arms[0];
+        const auto& right = model.arms[1];
+        if (!left.spheres.empty() && !right.spheres.empty()) {
+          const auto& si = left.spheres[static_cast<size_t>(rng() % left.spheres.size())];
+          const auto& sj = right.spheres[static_cast<size_t>(rng() % right.spheres.size())];
+          const double goal = -0.01 + 0.07 * unitUniform(rng);
+          for (int step = 0; step < options.near_bias_steps; ++step) {
+            const Eigen::Vector3d pi = pose[0].frames[static_cast<size_t>(si.frame)] * si.center;
+            const Eigen::Vector3d pj = pose[1].frames[static_cast<size_t>(sj.frame)] * sj.center;
+            const double gap = (pi - pj).norm() - si.radius - sj.radius;
+            if (gap < goal) break;
+            // Both spheres move toward each other, each by half the step.
+            const Eigen::Vector3d move = (pj - pi).normalized() * 0.5 * std::min(0.02, gap - goal + 1e-3);
+            for (int a = 0; a < 2; ++a) {
+              const auto& sphere = a == 0 ? si : sj;
+              if (sphere.frame == 0) continue;
+              const kin::Chain& chain = model.arms[static_cast<size_t>(a)].chain;
+              jacobian.resize(3, sphere.frame);
+              chain.pointJacobian(pose[a], sphere.frame, a == 0 ? pi : pj, jacobian);
+              Eigen::Matrix3d gram = jacobian * jacobian.transpose();
+              gram.diagonal().array() += 1e-4;
+              q[a].head(sphere.frame) += jacobian.transpose() * gram.ldlt().solve(a == 0 ? move : Eigen::Vector3d(-move));
+              q[a] = clampToLimits(chain, q[a]);
+              chain.forward(q[a], pose[a]);
+            }
+          }
+        }
+      }
+      for (int a = 0; a < 2; ++a) model.arms[static_cast<size_t>(a)].chain.forward(q[a], pose[a]);
       samples[static_cast<size_t>(i)] = {spheres.evaluate(pose[0], pose[1]).gap,
                                          truth.minimumDistance(pose[0], pose[1]).distance};
     }
@@ -59,6 +96,7 @@ AuditResult auditConservativeness(const config::ControlModel& model, const MeshG
 
   AuditResult r;
   r.configurations = n;
+  r.near = options.near;
   for (int i = 0; i < n; ++i) {
     const Sample& s = samples[static_cast<size_t>(i)];
     const double excess = s.gap - s.distance;
@@ -87,7 +125,7 @@ std::string formatAudit(const AuditResult& r) {
   out.setf(std::ios::fixed);
   out.precision(2);
   out << "conservativeness audit: " << r.configurations << " random configurations in " << r.seconds << " s\n";
-  out << "  near (true distance < 5 cm): " << r.near_configurations << ", mesh collisions: " << r.collisions
+  out << "  near (true distance < " << 100 * r.near << " cm): " << r.near_configurations << ", mesh collisions: " << r.collisions
       << ", sphere contacts: " << r.sphere_contacts << "\n";
   out << "  violations (sphere gap > true distance + 0.1 mm): " << r.violations << " (" << r.near_violations
       << " near)\n";

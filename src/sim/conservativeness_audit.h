@@ -18,10 +18,16 @@ struct AuditOptions {
   int threads = 2;
   double tolerance = 1e-4;   // [m] gap − distance above this is a violation (0.1 mm, as coverage)
   double near = 0.05;        // [m] configurations with true distance below this are "near"
+  // Every second configuration starts uniform, then a random left sphere and a random right
+  // one are pulled toward each other for at most this many small steps, until their gap is below a random
+  // goal in [-1, 6] cm: concentrates the audit where the arms are near (0: all uniform).
+  // It only decides where to look; the check itself is the same.
+  int near_bias_steps = 60;
 };
 
 struct AuditResult {
   int configurations = 0;
+  double near = 0.05;
   int near_configurations = 0;      // true distance < near
   int collisions = 0;               // true distance <= 0
   int sphere_contacts = 0;          // sphere gap <= 0
@@ -35,8 +41,9 @@ struct AuditResult {
   double seconds = 0;
 };
 
-// Configurations: each joint uniform in its limits ([-π, π] for continuous joints),
-// from a seeded generator per configuration index (independent of the thread count).
+// Configurations: each joint uniform in its limits ([-π, π] for continuous joints), half of
+// them pulled near (see near_bias_steps), from a seeded generator per configuration index
+// (independent of the thread count).
 AuditResult auditConservativeness(const config::ControlModel& model, const MeshGroundTruth& truth,
                                   const AuditOptions& options);
 

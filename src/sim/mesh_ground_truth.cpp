@@ -5,9 +5,11 @@
 #include <fcl/narrowphase/distance.h>
 
 #include <algorithm>
+#include <array>
 #include <limits>
 
 #include "common/error.h"
+#include "sim/coarse_sphere_model.h"
 
 namespace sg::sim {
 namespace {
@@ -27,14 +29,10 @@ std::shared_ptr<Bvh> buildBvh(const robot::Mesh& mesh) {
   return bvh;
 }
 
-// Smallest-enough sphere around the mesh (box center, farthest vertex): the lower bound
-// used to order and prune pairs.
-void boundingSphere(const robot::Mesh& mesh, Eigen::Vector3d& center, double& radius) {
-  const Eigen::AlignedBox3d box = mesh.bounds();
-  center = box.center();
-  radius = 0;
-  for (const auto& v : mesh.vertices) radius = std::max(radius, (v - center).norm());
-}
+// Spheres that together contain a body: a lower bound of its distance to another body
+// (min over sphere pairs of the gap), used to order and prune pairs. Slices along the
+// principal axis keep the bound tight for long links.
+constexpr int kBoundSpheres = 4;
 
 struct PairDistance {
   double distance;
@@ -56,19 +54,14 @@ PairDistance bvhDistance(const Bvh& a, const Eigen::Isometry3d& pose_a, const Bv
 struct MeshGroundTruth::Impl {
   std::vector<ArmBody> bodies;
   std::vector<std::shared_ptr<Bvh>> bvhs;
-  std::vector<Eigen::Vector3d> sphere_centers;  // link frame
-  std::vector<double> sphere_radii;
+  std::vector<std::vector<config::ControlSphere>> bounds;  // per body, link frame
   std::vector<size_t> arm0, arm1;              // body indices per arm
 
   explicit Impl(std::vector<ArmBody> b) : bodies(std::move(b)) {
     for (size_t i = 0; i < bodies.size(); ++i) {
       if (bodies[i].mesh.empty()) continue;
       bvhs.push_back(buildBvh(bodies[i].mesh));
-      Eigen::Vector3d c;
-      double r;
-      boundingSphere(bodies[i].mesh, c, r);
-      sphere_centers.push_back(c);
-      sphere_radii.push_back(r);
+      bounds.push_back(enclosingSliceSpheres(bodies[i].mesh, kBoundSpheres));
       (bodies[i].arm == 0 ? arm0 : arm1).push_back(bvhs.size() - 1);
     }
     // Keep bodies aligned with bvhs (drop empty ones).
@@ -124,11 +117,18 @@ MeshDistance MeshGroundTruth::minimumDistance(const kin::ChainPose& arm0, const 
   // (the simulation is not the real-time loop).
   std::vector<Candidate> candidates;
   candidates.reserve(d.arm0.size() * d.arm1.size());
+  std::array<Eigen::Vector3d, kBoundSpheres> ca, cb;
   for (size_t a : d.arm0) {
-    const Eigen::Vector3d ca = poseOf(a) * d.sphere_centers[a];
+    const auto& sa = d.bounds[a];
+    for (size_t i = 0; i < sa.size(); ++i) ca[i] = poseOf(a) * sa[i].center;
     for (size_t b : d.arm1) {
-      const Eigen::Vector3d cb = poseOf(b) * d.sphere_centers[b];
-      candidates.push_back({(ca - cb).norm() - d.sphere_radii[a] - d.sphere_radii[b], a, b});
+      const auto& sb = d.bounds[b];
+      for (size_t j = 0; j < sb.size(); ++j) cb[j] = poseOf(b) * sb[j].center;
+      double bound = std::numeric_limits<double>::infinity();
+      for (size_t i = 0; i < sa.size(); ++i)
+        for (size_t j = 0; j < sb.size(); ++j)
+          bound = std::min(bound, (ca[i] - cb[j]).norm() - sa[i].radius - sb[j].radius);
+      candidates.push_back({bound, a, b});
     }
   }
   std::sort(candidates.begin(), candidates.end(),

@@ -7,6 +7,8 @@
 #include <optional>
 #include <vector>
 
+#include "kinematics/chain.h"
+
 namespace sg::sim {
 
 using Twist = Eigen::Matrix<double, 6, 1>;  // rows 0-2 linear [m/s], 3-5 angular [rad/s], root frame
@@ -21,7 +23,9 @@ struct PlannerParameters {
 
 struct PlannerGoal {
   std::vector<Eigen::Vector3d> waypoints;        // last one is the target; at least one
-  std::optional<Eigen::Matrix3d> orientation;    // hold this orientation (root frame); none: ω = 0
+  // Hold this orientation (root frame). None: the orientation is free, the planned angular
+  // velocity is the one a position-only motion produces (see positionOnlyTwist).
+  std::optional<Eigen::Matrix3d> orientation;
 };
 
 class NominalPlanner {
@@ -35,11 +39,19 @@ class NominalPlanner {
   const Eigen::Vector3d& target() const { return goal_.waypoints.back(); }
   const Eigen::Vector3d& currentWaypoint() const { return goal_.waypoints[next_]; }
   const PlannerParameters& parameters() const { return parameters_; }
+  bool holdsOrientation() const { return goal_.orientation.has_value(); }
 
  private:
   PlannerGoal goal_;
   PlannerParameters parameters_;
   size_t next_ = 0;
 };
+
+// The twist of the position-only motion q̇ = J_lin⁺ v (damped), with joints resting on a
+// limit and pushed further into it left out: a realizable twist whose linear part is v
+// wherever the free joints can produce it. Given to every controller when the goal leaves
+// the orientation free, so that J_e⁺ of it moves the hand like a position-only planner.
+Twist positionOnlyTwist(const kin::Chain& chain, const Eigen::VectorXd& q, const Eigen::MatrixXd& tip_jacobian,
+                        const Eigen::Vector3d& v, double damping);
 
 }  // namespace sg::sim

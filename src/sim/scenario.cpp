@@ -1,5 +1,6 @@
 #include "sim/scenario.h"
 
+#include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
 #include <random>
@@ -88,14 +89,46 @@ ScenarioSet::ScenarioSet(const config::ControlModel& model, SimulationConfig con
   }
 }
 
+bool ScenarioSet::reachable(int arm, const Eigen::Vector3d& target) const {
+  const kin::Chain& chain = model_->arms[static_cast<size_t>(arm)].chain;
+  PlannerGoal goal;
+  goal.waypoints = {target};
+  if (config_.hold_orientation) goal.orientation = home_tool_[arm].linear();
+  NominalPlanner planner(goal, config_.planner);
+  Eigen::VectorXd q = home_[arm];
+  kin::ChainPose pose(chain.dof());
+  Eigen::MatrixXd jacobian(6, chain.dof());
+  const double dt = 1.0 / model_->controller.rate_hz;
+  const double damping = model_->controller.damping;
+  for (int tick = 0; tick * dt < config_.duration; ++tick) {
+    chain.forward(q, pose);
+    if ((pose.tip.translation() - target).norm() < config_.planner.tolerance) return true;
+    chain.tipJacobian(pose, jacobian);
+    Twist twist = planner.plan(pose.tip);
+    if (!goal.orientation) twist = positionOnlyTwist(chain, q, jacobian, twist.head<3>(), damping);
+    Eigen::MatrixXd gram = jacobian * jacobian.transpose();
+    gram.diagonal().array() += damping * damping;
+    Eigen::VectorXd qdot = jacobian.transpose() * gram.ldlt().solve(twist);
+    double worst = 1.0;
+    for (int k = 0; k < chain.dof(); ++k) {
+      const double limit = chain.joints()[static_cast<size_t>(k)].max_velocity;
+      if (limit > 0) worst = std::max(worst, std::abs(qdot[k]) / limit);
+    }
+    q = clampToLimits(chain, q + qdot / worst * dt);
+  }
+  return false;
+}
+
 Scenario ScenarioSet::withTargets(std::string name, const Eigen::Vector3d& left, const Eigen::Vector3d& right) const {
   Scenario s;
   s.name = std::move(name);
   s.home = home_;
   s.goals[0].waypoints = {left};
   s.goals[1].waypoints = {right};
-  s.goals[0].orientation = home_tool_[0].linear();
-  s.goals[1].orientation = home_tool_[1].linear();
+  if (config_.hold_orientation) {
+    s.goals[0].orientation = home_tool_[0].linear();
+    s.goals[1].orientation = home_tool_[1].linear();
+  }
   return s;
 }
 
@@ -123,8 +156,19 @@ Scenario ScenarioSet::crossing(int variant) const {
   const Eigen::Vector3d up = Eigen::Vector3d::UnitZ() * config_.crossing_offset;
   const double sign = variant == 1 ? 1.0 : variant == 2 ? -1.0 : 0.0;
   // Each arm aims past the middle onto the other's side; the variants pass above/below.
-  return withTargets(name, middle + config_.crossing_depth * across + sign * up,
-                     middle - config_.crossing_depth * across - sign * up);
+  // Arms that cannot reach that far (joint limits) get the deepest reachable target, found
+  // by driving each arm alone: a scenario nobody can complete would measure nothing.
+  Eigen::Vector3d left = middle + sign * up, right = middle - sign * up;
+  for (double fraction : {1.0, 0.75, 0.5, 0.25}) {
+    const double depth = fraction * config_.crossing_depth;
+    const Eigen::Vector3d l = middle + depth * across + sign * up, r = middle - depth * across - sign * up;
+    if (reachable(0, l) && reachable(1, r)) {
+      left = l;
+      right = r;
+      break;
+    }
+  }
+  return withTargets(name, left, right);
 }
 
 Scenario ScenarioSet::random(uint64_t seed, int index) const {
@@ -138,7 +182,7 @@ Scenario ScenarioSet::random(uint64_t seed, int index) const {
     chain.forward(home_[a], home_pose[a]);
   }
   const double clearance = config_.random.clearance;
-  for (int attempt = 0; attempt < 20000; ++attempt) {
+  for (int attempt = 0; attempt < 50000; ++attempt) {
     std::array<Eigen::VectorXd, 2> q;
     for (int a = 0; a < 2; ++a) {
       const kin::Chain& chain = model_->arms[static_cast<size_t>(a)].chain;
@@ -158,12 +202,14 @@ Scenario ScenarioSet::random(uint64_t seed, int index) const {
     if (spheres.evaluate(home_pose[0], home_pose[1]).gap < clearance) continue;
     Scenario s = withTargets("random:" + std::to_string(seed) + "#" + std::to_string(index),
                              target_pose[0].tip.translation(), target_pose[1].tip.translation());
-    s.goals[0].orientation = target_pose[0].tip.linear();
-    s.goals[1].orientation = target_pose[1].tip.linear();
+    if (config_.hold_orientation) {
+      s.goals[0].orientation = target_pose[0].tip.linear();
+      s.goals[1].orientation = target_pose[1].tip.linear();
+    }
     return s;
   }
   throw Error(ErrorKind::Internal, "random scenario", std::to_string(seed) + "#" + std::to_string(index),
-              "no conflicting, collision-free target pair found in 20000 draws (home poses in collision?)");
+              "no conflicting, collision-free target pair found in 50000 draws (home poses in collision?)");
 }
 
 std::vector<Scenario> ScenarioSet::standardSet() const {

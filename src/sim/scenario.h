@@ -41,6 +41,9 @@ class ScenarioSet {
 
   std::vector<Scenario> standardSet() const;  // same_target, crossing:1..N
   std::vector<Scenario> randomBatch(uint64_t seed, int count) const;
+  // Whether arm `arm`, alone, reaches `target` from home with the nominal planner within the
+  // configured duration (joint limits enforced).
+  bool reachable(int arm, const Eigen::Vector3d& target) const;
   // "same_target" | "crossing" (= crossing:1) | "crossing:N" | "random" (seed 1) | "random:SEED".
   // Throws sg::Error(Usage) for anything else.
   Scenario parse(const std::string& spec) const;

@@ -74,8 +74,13 @@ SimulationConfig parseSimulationConfig(const std::string& yaml_text, const std::
   }
   if (!root || root.IsNull()) return config;
   r.checkKeys(root, "",
-              {"duration", "planner", "home", "same_target", "crossing", "crossing_depth", "crossing_offset", "random"});
+              {"duration", "orientation", "planner", "home", "same_target", "crossing", "crossing_depth", "crossing_offset", "random"});
   if (root["duration"]) config.duration = r.number(root["duration"], "duration", true);
+  if (const YAML::Node o = root["orientation"]) {
+    const std::string value = o.IsScalar() ? o.as<std::string>() : "";
+    if (value != "free" && value != "hold") r.fail("orientation", "must be free or hold");
+    config.hold_orientation = value == "hold";
+  }
   if (const YAML::Node p = root["planner"]) {
     r.checkKeys(p, "planner", {"gain", "max_speed", "angular_gain", "max_angular_speed", "tolerance"});
     if (p["gain"]) config.planner.gain = r.number(p["gain"], "planner.gain", true);

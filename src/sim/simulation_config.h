@@ -5,12 +5,13 @@
 //
 //   simulation:
 //     duration: 20                 # [s] per run
+//     orientation: free            # free | hold (home orientation; random: the sampled target's)
 //     planner: {gain: 1.5, max_speed: 0.2, angular_gain: 1.5, max_angular_speed: 0.5, tolerance: 0.01}
 //     home: {left: [0, -0.5, ...], right: [...]}   # joint positions per arm name
 //     same_target: [0.5, 0, 0.3]   # root frame [m]
 //     crossing:                    # explicit variants (replace the derived ones)
 //       - {left: [x, y, z], right: [x, y, z]}
-//     crossing_depth: 0.2          # [m] how far past the middle each crossing target lies
+//     crossing_depth: 0.2          # [m] how far past the middle each crossing target lies (at most)
 //     crossing_offset: 0.1         # [m] vertical offset of the high/low crossing variants
 //     random: {conflict_distance: 0.1, spread: 0.5, clearance: 0.05}
 #include <Eigen/Core>
@@ -30,12 +31,13 @@ struct CrossingTargets {
 
 struct RandomScenarioSettings {
   double conflict_distance = 0.10;  // [m] the two straight EE paths come at least this close
-  double spread = 0.5;              // target joints sampled in home ± spread·(half the joint range)
+  double spread = 1.0;              // target joints sampled in home ± spread·(half the joint range)
   double clearance = 0.05;          // [m] sphere gap required at home and at the targets
 };
 
 struct SimulationConfig {
   double duration = 20.0;
+  bool hold_orientation = false;
   PlannerParameters planner;
   std::map<std::string, std::vector<double>> home;  // arm name → joint positions
   std::optional<Eigen::Vector3d> same_target;

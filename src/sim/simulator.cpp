@@ -60,6 +60,9 @@ RunResult Simulator::run(const Scenario& scenario, SimController& controller, co
       chain.forward(arms[a].q, arms[a].pose);
       chain.tipJacobian(arms[a].pose, arms[a].tip_jacobian);
       arms[a].planned = planners[a].plan(arms[a].pose.tip);
+      if (!planners[a].holdsOrientation())
+        arms[a].planned = positionOnlyTwist(chain, arms[a].q, arms[a].tip_jacobian, arms[a].planned.head<3>(),
+                                            model_->controller.damping);
       sample.q[a] = arms[a].q;
       sample.ee[a] = arms[a].pose.tip.translation();
       sample.target_error[a] = (planners[a].target() - sample.ee[a]).norm();

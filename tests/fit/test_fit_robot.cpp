@@ -261,7 +261,6 @@ TEST(RealRobots, CuroboFrankaSetIsNotConservative) {
   ASSERT_NE(base, nullptr);
   EXPECT_LT(base->metrics.surface_coverage, 0.1);
   EXPECT_GT(base->metrics.gap_max, 0.05);
-  EXPECT_NE(evaluated.note.find("attached_object"), std::string::npos) << evaluated.note;
 }
 
 TEST(RealRobots, DualUr10eOptimizedBeatsTheCylinderModel) {

@@ -11,6 +11,9 @@
 #include "runtime/controller.h"
 #include "runtime/test_models.h"
 
+// GCC cannot see that these new/delete replacements pair malloc with free consistently.
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+
 namespace {
 std::atomic<long> g_allocations{0};
 }
@@ -92,7 +95,9 @@ TEST(RuntimeAllocations, ZeroPerTickInPaperAndGuardedModes) {
       EXPECT_GT(counts.repulsing, 100);
       EXPECT_GT(counts.collisions, 100);
       EXPECT_GT(counts.invalid, 10);
-      if (mode == config::ControllerMode::Guarded) EXPECT_GT(counts.guard_acted, 20);
+      if (mode == config::ControllerMode::Guarded) {
+        EXPECT_GT(counts.guard_acted, 20);
+      }
       std::printf("mode %d options %d: %ld allocations in %d ticks (repulsing %d, guard %d, collision %d)\n",
                   static_cast<int>(mode), options, counts.allocations, counts.ticks, counts.repulsing,
                   counts.guard_acted, counts.collisions);

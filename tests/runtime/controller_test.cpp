@@ -331,10 +331,11 @@ TEST(RuntimeController, RepulsionMovesControlPointsApartWithDistalJointsZero) {
                                         test::sphereCenter(model.arm(a), near.q[static_cast<size_t>(a)], sphere)) /
                                        h;
       const double along = velocity.dot(u);
-      if (a == kLeft)
-        EXPECT_GT(along, 0.0) << rep.transpose() << " frame " << frame << " v " << velocity.transpose();
-      else
-        EXPECT_LT(along, 0.0);
+      if (a == kLeft) {
+        EXPECT_GT(along, 0.0) << "left control point not pushed away from the right one";
+      } else {
+        EXPECT_LT(along, 0.0) << "right control point not pushed away from the left one";
+      }
       // Damped LS: close to the requested v (not more), mostly along ±u.
       EXPECT_LE(velocity.norm(), output.diagnostics.repulsive_speed * (1 + 1e-6));
       EXPECT_GT(std::abs(along), 0.5 * velocity.norm());

@@ -57,7 +57,9 @@ TEST(RuntimeFuzz, MillionRandomInputsGiveBoundedFiniteCommands) {
       ASSERT_EQ(qdot.size(), 7);
       ASSERT_TRUE(qdot.allFinite()) << "tick " << n;
       ASSERT_LE((qdot.cwiseAbs() - controller.model().arm(a).max_velocity).maxCoeff(), 1e-12) << "tick " << n;
-      if (status == Status::InvalidInput) ASSERT_EQ(qdot.norm(), 0.0);
+      if (status == Status::InvalidInput) {
+        ASSERT_EQ(qdot.norm(), 0.0);
+      }
     }
   }
   std::printf("fuzz: ok %ld, repulsing %ld, stopped %ld, predicted collision %ld, invalid %ld\n", statuses[0],

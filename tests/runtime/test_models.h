@@ -82,6 +82,7 @@ inline config::ControlModel makeTwoArmModel(int spheres_per_arm = 10,
   torso.radius = 0.15;
   torso.margin = 0.025;
   model.body.push_back(torso);
+  model.body_links.push_back({"torso", Eigen::Isometry3d::Identity()});
   for (const std::string side : {"left", "right"}) {
     model.ignored_pairs.push_back({side + "_base", side + "_link1", "adjacent"});
     for (int k = 1; k < 7; ++k)

@@ -8,7 +8,7 @@
 #include "config/control_yaml.h"
 #include "runtime/controller.h"
 #include "runtime/test_models.h"
-#include "test_support.h"
+#include "support/test_support.h"
 
 namespace sg::runtime {
 namespace {

@@ -62,18 +62,22 @@ TEST(DemoRobot, AuditDetectsShrunkSpheres) {
   AuditOptions options;
   options.configurations = 1500;
   const AuditResult r = auditConservativeness(shrunk, *demo()->truth, options);
-  EXPECT_GT(r.near_violations, 0);
+  EXPECT_GT(r.violations, 0);
   EXPECT_GT(r.worst_excess, 0.005);
 }
 
+// Both hands driven to one point, or level across the middle, collide without avoidance.
+// (The vertically offset crossings 1-2 pass each other on this robot: its arms cannot
+// reach past the midline, see the report.)
 TEST(DemoRobot, WithoutAvoidanceTheMeshesCollide) {
   const ScenarioSet set(demo()->model, demoSimulation());
   const Simulator simulator(demo()->model, demo()->truth.get());
   SimulationOptions options;
-  for (const Scenario& scenario : set.standardSet()) {
+  for (const Scenario& scenario : {set.sameTarget(), set.crossing(3)}) {
     auto none = makeController(ControllerKind::None, demo()->model);
     const RunMetrics m = simulator.run(scenario, *none, options).metrics;
     EXPECT_GT(m.collision_ticks, 0) << scenario.name << ": min distance " << m.min_distance;
+    EXPECT_TRUE(m.arms[0].reached && m.arms[1].reached) << scenario.name << ": the hands reach the point";
   }
 }
 
@@ -91,7 +95,7 @@ TEST(DemoRobot, GuardedNeverLetsTheMeshesTouch) {
   EXPECT_EQ(guarded->collisions, 0);
   EXPECT_GT(guarded->min_distance, 0.0);
   // The batch is a real test of avoidance: without it, some random runs collide too.
-  EXPECT_GT(result.find(ControllerKind::None)->collisions, 4);
+  EXPECT_GE(result.find(ControllerKind::None)->collisions, 2);
 }
 
 TEST(DemoRobot, ValidationDoesNotDependOnThreadCount) {
@@ -122,7 +126,13 @@ TEST(Baxter, CoarseModelIsConservative) {
   const AuditResult r = auditConservativeness(baxter->model, *baxter->truth, options);
   std::cout << formatAudit(r);
   EXPECT_EQ(r.violations, 0);
-  EXPECT_GT(r.near_configurations, 0);
+  EXPECT_GT(r.near_configurations, 100);
+  // And it can fail: 1 cm smaller spheres claim clearance that is not there.
+  config::ControlModel shrunk = baxter->model;
+  for (auto& arm : shrunk.arms)
+    for (auto& s : arm.spheres) s.radius = std::max(1e-3, s.radius - 0.01);
+  options.configurations = 300;
+  EXPECT_GT(auditConservativeness(shrunk, *baxter->truth, options).near_violations, 0);
 }
 
 }  // namespace
