@@ -13,7 +13,8 @@ arms:
   left:  {base: torso, tip: left_link7, tool: left_tool}
   right: {base: torso, tip: right_link7, tool: right_tool}
 
-body_links: [torso, head]
+# No body spheres: the demo arms' joint limits keep them off the torso and head (checked by
+# tests/cli over the corners of the limit box), so only left-vs-right pairs matter here.
 
 repulsion_threshold: 0.05     # rho [m]: repulsion starts at 5 cm surface distance
 

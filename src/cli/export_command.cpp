@@ -30,11 +30,11 @@ struct ExportOptions {
   unsigned seed = 1;
 };
 
-// A control-point YAML says so in its first keys; anything else is taken for fit's sphere set.
+// A control-point YAML names its format; fit's sphere set names "sphereguard-spheres".
 bool isControlYaml(const std::filesystem::path& path) {
   try {
     const YAML::Node root = YAML::Load(readFile(path));
-    return root.IsMap() && root["format"].IsDefined();
+    return !(root.IsMap() && root["format"].IsScalar() && root["format"].Scalar() == "sphereguard-spheres");
   } catch (const YAML::Exception&) {
     return true;  // let the strict reader report the syntax error with its line
   }

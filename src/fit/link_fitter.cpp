@@ -13,9 +13,17 @@
 #include "fit/coverage_samples.h"
 #include "fit/cylinder_model.h"
 
-// Choice of the center optimizer, on evidence (bench_fit --benchmark_filter=Optimizer, Panda
-// collision meshes, 8 spheres per link, same starts and budget for all):
-//   see the table in the comment of kDefaultOptimizerEvidence below.
+// Choice of the optimizers, on evidence (bench_fit BM_PandaOptimizer and SG_BENCH_JOINT, Panda
+// collision meshes, 8 spheres per link, same starts, samples and budgets; total excess ratio
+// after certification, independent evaluation):
+//   centers (then LD_LBFGS joint): LN_SBPLX 0.502, LN_BOBYQA 0.518, LN_NELDERMEAD 0.491,
+//     LN_COBYLA 0.496, LN_PRAXIS 0.491 — within 5% of each other; BOBYQA's quadratic model
+//     suffers most from the objective's kinks (base_link 1.09 vs 0.81 with SBPLX), COBYLA is
+//     the least even (panda_link6 0.57 vs 0.48). SBPLX is kept: robust on every link.
+//   joint centers+radii refinement (after LN_SBPLX): LD_LBFGS 0.502, LD_MMA 0.486 (MMA wins,
+//     -3%, best or equal on 7 of 10 links: base_link 0.76 vs 0.81, link3 0.39 vs 0.41);
+//     without it the center-only fit reached 0.58 (radii tied to the assignment).
+// Default: LN_SBPLX + LD_MMA.
 namespace sg::fit {
 
 const char* fitMethodName(FitMethod method) {

@@ -28,7 +28,7 @@ const char* jointOptimizerName(JointOptimizer optimizer);
 struct LinkFitOptions {
   FitMethod method = FitMethod::Optimized;
   CenterOptimizer optimizer = CenterOptimizer::Sbplx;
-  JointOptimizer joint = JointOptimizer::Lbfgs;
+  JointOptimizer joint = JointOptimizer::Mma;
   uint64_t seed = 1;
   size_t surface_samples = 1500;    // area-uniform coverage samples (plus vertices and rims)
   size_t volume_points = 20000;     // grid points of the padded box that estimate excess volume

@@ -60,7 +60,16 @@ struct LinkJob {
     seconds += secondsSince(start);
     return trials.emplace(n, std::move(fit)).first->second;
   }
-  double excess(int n) { return trialFor(n).excess_volume; }
+  // Cheap fits are noisy: a count is credited with the best fit of any count up to it
+  // (n spheres can always do what n-1 did).
+  double excess(int n) {
+    double best = trialFor(n).excess_volume;
+    for (int k = 1; k < n; ++k) best = std::min(best, trialFor(k).excess_volume);
+    return best;
+  }
+  // What one more sphere is worth, looking two ahead so a count that gains only with the
+  // next one is not starved.
+  double gain() { return std::max(excess(count) - excess(count + 1), 0.5 * (excess(count) - excess(count + 2))); }
 };
 
 std::string joinNames(const std::vector<std::string>& names) {
@@ -80,12 +89,12 @@ void allocateByNeed(std::vector<LinkJob*> group, int budget, int threads) {
   }
   if (free.empty()) return;
   int left = budget - static_cast<int>(free.size());
-  parallelFor(free.size(), threads, [&](size_t i) { free[i]->excess(2); });
+  parallelFor(free.size(), threads, [&](size_t i) { free[i]->excess(3); });
   while (left > 0) {
     std::vector<std::pair<double, size_t>> gains;
     for (size_t i = 0; i < free.size(); ++i) {
       LinkJob& job = *free[i];
-      gains.emplace_back(job.excess(job.count) - job.excess(job.count + 1), i);
+      gains.emplace_back(job.gain(), i);
     }
     // Largest gain first; ties to the earlier link, so the result does not depend on timing.
     std::sort(gains.begin(), gains.end(), [](const auto& a, const auto& b) {
@@ -98,7 +107,7 @@ void allocateByNeed(std::vector<LinkJob*> group, int budget, int threads) {
       chosen.push_back(free[gains[t].second]);
     }
     left -= static_cast<int>(take);
-    if (left > 0) parallelFor(chosen.size(), threads, [&](size_t i) { chosen[i]->excess(chosen[i]->count + 1); });
+    if (left > 0) parallelFor(chosen.size(), threads, [&](size_t i) { chosen[i]->excess(chosen[i]->count + 2); });
   }
 }
 

@@ -1,7 +1,9 @@
 #pragma once
 // Ground truth for the simulation: the exact minimum distance between the two arms' real
 // link meshes (FCL, one OBBRSS bounding-volume hierarchy per rigid body, built once). A run
-// is judged on the robot's geometry, never on its own spheres.
+// is judged on the robot's geometry, never on its own spheres. The meshes are surfaces:
+// a body wholly inside another without crossing its surface reads as apart, which the
+// simulation cannot reach at its speeds without first crossing (and reporting) a surface.
 #include <Eigen/Geometry>
 #include <memory>
 #include <string>

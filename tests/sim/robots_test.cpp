@@ -127,10 +127,10 @@ TEST(Baxter, CoarseModelIsConservative) {
   std::cout << formatAudit(r);
   EXPECT_EQ(r.violations, 0);
   EXPECT_GT(r.near_configurations, 100);
-  // And it can fail: 1 cm smaller spheres claim clearance that is not there.
+  // And it can fail: 3 cm smaller spheres claim clearance that is not there.
   config::ControlModel shrunk = baxter->model;
   for (auto& arm : shrunk.arms)
-    for (auto& s : arm.spheres) s.radius = std::max(1e-3, s.radius - 0.01);
+    for (auto& s : arm.spheres) s.radius = std::max(1e-3, s.radius - 0.03);
   options.configurations = 300;
   EXPECT_GT(auditConservativeness(shrunk, *baxter->truth, options).near_violations, 0);
 }

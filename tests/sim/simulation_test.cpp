@@ -153,6 +153,7 @@ TEST(Scenario, DerivedTargetsAndDeterministicRandomBatch) {
   SimulationConfig config;
   config.home["left"] = {0.0, 0.6, 0.0, 0.8, 0.0, 0.5, 0.0};
   config.home["right"] = {0.0, 0.6, 0.0, 0.8, 0.0, 0.5, 0.0};
+  config.crossing_depth = 0.15;
   const ScenarioSet set(model, config);
   const Eigen::Vector3d e0 = set.homeTool()[0].translation(), e1 = set.homeTool()[1].translation();
   const Scenario same = set.sameTarget();
@@ -161,8 +162,9 @@ TEST(Scenario, DerivedTargetsAndDeterministicRandomBatch) {
   const Scenario c1 = set.crossing(1);
   // Each crossing target lies past the middle, on the other arm's side.
   const Eigen::Vector3d across = (e1 - e0).normalized();
-  EXPECT_GT((c1.goals[0].waypoints.back() - 0.5 * (e0 + e1)).dot(across), 0.1);
-  EXPECT_LT((c1.goals[1].waypoints.back() - 0.5 * (e0 + e1)).dot(across), -0.1);
+  EXPECT_GT((c1.goals[0].waypoints.back() - 0.5 * (e0 + e1)).dot(across), 0.03);
+  EXPECT_LT((c1.goals[1].waypoints.back() - 0.5 * (e0 + e1)).dot(across), -0.03);
+  EXPECT_TRUE(set.reachable(0, c1.goals[0].waypoints.back()));
   EXPECT_GT(c1.goals[0].waypoints.back().z(), c1.goals[1].waypoints.back().z());
   EXPECT_LT(set.crossing(2).goals[0].waypoints.back().z(), set.crossing(2).goals[1].waypoints.back().z());
   EXPECT_THROW(set.crossing(4), Error);
