@@ -114,6 +114,20 @@ bool linksTouch(const LinkBalls& a, const LinkBalls& b, const std::vector<Eigen:
   return false;
 }
 
+// True when one link is an ancestor of the other (they lie on one branch of the tree).
+bool isAncestor(const robot::RobotModel& robot, const std::string& ancestor, std::string link) {
+  while (true) {
+    if (link == ancestor) return true;
+    const robot::Link& l = robot.link(link);
+    if (l.parent_joint.empty()) return false;
+    link = robot.findJoint(l.parent_joint)->parent_link;
+  }
+}
+
+bool onOneBranch(const robot::RobotModel& robot, const std::string& a, const std::string& b) {
+  return isAncestor(robot, a, b) || isAncestor(robot, b, a);
+}
+
 // Links joined by fixed joints form one rigid body: its representative is the top link.
 std::string rigidRoot(const robot::RobotModel& robot, const std::string& link) { return robot.movingAncestor(link).first; }
 
@@ -171,9 +185,13 @@ std::vector<config::IgnoredPair> generateIgnoredPairs(const robot::RobotModel& r
   for (size_t i = 0; i < n; ++i)
     for (size_t j = i + 1; j < n; ++j)
       if (!decided[i][j] && touches[i][j] == options.pair_samples) add(i, j, "always");
+  // "Never touched in N random poses" is only trusted along one branch of the tree (links
+  // of one arm, or an arm and the body it hangs from). Links on different branches — the two
+  // arms — are exactly the pairs the dual-arm controller exists for: random poses rarely bring
+  // two arms together, so sampling would wrongly ignore every left/right pair.
   for (size_t i = 0; i < n; ++i)
     for (size_t j = i + 1; j < n; ++j)
-      if (!decided[i][j] && near[i][j] == 0) add(i, j, "never");
+      if (!decided[i][j] && near[i][j] == 0 && onOneBranch(robot, balls[i].link, balls[j].link)) add(i, j, "never");
   return pairs;
 }
 
