@@ -133,8 +133,14 @@ TEST(ControlModelBuilder, DualUr10eGetsTwoArmsAndDropsCurobosMisspelledLink) {
     EXPECT_NE(p.link_a, "forarm_link");
     EXPECT_NE(p.link_b, "forarm_link");
   }
-  // The two shoulders are far apart: never touching, and listed so.
-  EXPECT_TRUE(hasPair(built.model, "shoulder_link", "shoulder_link_1", "never"));
+  // Sampling never brings the two shoulders together, but pairs of different arms are what
+  // the dual-arm controller protects: none of them may be ignored as "never".
+  EXPECT_FALSE(hasPair(built.model, "shoulder_link", "shoulder_link_1", "never"));
+  EXPECT_FALSE(hasPair(built.model, "forearm_link", "forearm_link_1", "never"));
+  // Along one arm "never" is still used (e.g. the base against the forearm of the same arm).
+  bool same_arm_never = false;
+  for (const auto& p : built.model.ignored_pairs) same_arm_never = same_arm_never || p.reason == "never";
+  EXPECT_TRUE(same_arm_never);
   const std::string text = sg::config::toControlYamlText(built.model);
   EXPECT_EQ(sg::config::toControlYamlText(sg::config::parseControlYaml(text, "ur.yaml")), text);
 }
