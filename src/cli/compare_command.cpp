@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "cli/commands.h"
+#include "cli/control_model_source.h"
 #include "common/error.h"
 #include "fit/robot_fitter.h"
 #include "fit/sphere_set_io.h"
@@ -45,12 +46,7 @@ void runCompare(const CompareOptions& cmd) {
   std::optional<robot::RobotConfig> config;
   if (!cmd.config.empty()) config = robot::loadRobotConfig(cmd.config);
   robot::LoadOptions load;
-  for (const auto& entry : cmd.package_dirs) {
-    const auto eq = entry.find('=');
-    if (eq == std::string::npos || eq == 0 || eq + 1 == entry.size())
-      throw Error(ErrorKind::Usage, "--package-dir", entry, "expected PKG=DIR");
-    load.package_dirs[entry.substr(0, eq)] = entry.substr(eq + 1);
-  }
+  load.package_dirs = parsePackageDirs(cmd.package_dirs);
   const robot::RobotModel model = robot::RobotModel::load(cmd.urdf, load);
   robot::GeometryKind kind = config ? config->geometry : robot::GeometryKind::Collision;
   if (!cmd.geometry.empty()) kind = robot::parseGeometryKind(cmd.geometry);

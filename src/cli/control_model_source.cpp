@@ -8,6 +8,18 @@
 
 namespace sg::cli {
 
+std::map<std::string, std::filesystem::path> parsePackageDirs(const std::vector<std::string>& entries) {
+  std::map<std::string, std::filesystem::path> dirs;
+  for (const auto& entry : entries) {
+    const auto eq = entry.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == entry.size())
+      throw Error(ErrorKind::Usage, "--package-dir", entry,
+                  "expected PKG=DIR, e.g. baxter_description=/opt/ros/baxter_description");
+    dirs[entry.substr(0, eq)] = entry.substr(eq + 1);
+  }
+  return dirs;
+}
+
 LoadedRobot loadRobotSource(const RobotSource& source) {
   std::optional<robot::RobotConfig> config;
   if (!source.config.empty()) config = robot::loadRobotConfig(source.config);
@@ -15,12 +27,7 @@ LoadedRobot loadRobotSource(const RobotSource& source) {
   if (urdf.empty() && config && config->urdf) urdf = *config->urdf;
   if (urdf.empty()) throw Error(ErrorKind::Usage, "--urdf", "", "needed (the robot config names no urdf)");
   robot::LoadOptions load;
-  for (const auto& entry : source.package_dirs) {
-    const auto eq = entry.find('=');
-    if (eq == std::string::npos || eq == 0 || eq + 1 == entry.size())
-      throw Error(ErrorKind::Usage, "--package-dir", entry, "expected PKG=DIR");
-    load.package_dirs[entry.substr(0, eq)] = entry.substr(eq + 1);
-  }
+  load.package_dirs = parsePackageDirs(source.package_dirs);
   robot::RobotModel model = robot::RobotModel::load(urdf, load);
   if (config) {
     robot::checkRobotConfigAgainst(*config, model);

@@ -1,7 +1,8 @@
 #pragma once
-// Shared by `export` and `import`: loading a robot and its config for buildControlModel,
+// Shared by the commands that load a robot (--urdf, --config, --package-dir): loading a robot and its config for buildControlModel,
 // and printing what a built control model holds.
 #include <filesystem>
+#include <map>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -20,6 +21,9 @@ struct LoadedRobot {
   robot::RobotModel model;
   robot::RobotConfig config;
 };
+
+// The --package-dir PKG=DIR options of every command; throws sg::Error(Usage) on a bad entry.
+std::map<std::string, std::filesystem::path> parsePackageDirs(const std::vector<std::string>& entries);
 
 // Throws sg::Error(Usage) when neither --urdf nor the config names a URDF.
 LoadedRobot loadRobotSource(const RobotSource& source);

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "cli/commands.h"
+#include "cli/control_model_source.h"
 #include "common/atomic_file.h"
 #include "common/error.h"
 #include "fit/robot_fitter.h"
@@ -38,17 +39,6 @@ struct FitCommandOptions {
   std::vector<std::string> package_dirs;
   std::vector<std::string> links;
 };
-
-std::map<std::string, std::filesystem::path> packageDirs(const std::vector<std::string>& entries) {
-  std::map<std::string, std::filesystem::path> dirs;
-  for (const auto& entry : entries) {
-    const auto eq = entry.find('=');
-    if (eq == std::string::npos || eq == 0 || eq + 1 == entry.size())
-      throw Error(ErrorKind::Usage, "--package-dir", entry, "expected PKG=DIR");
-    dirs[entry.substr(0, eq)] = entry.substr(eq + 1);
-  }
-  return dirs;
-}
 
 std::string fixed(double value, int digits) {
   char buffer[64];
@@ -199,7 +189,7 @@ void runFit(const FitCommandOptions& cmd) {
   std::optional<robot::RobotConfig> config;
   if (!cmd.config.empty()) config = robot::loadRobotConfig(cmd.config);
   robot::LoadOptions load;
-  load.package_dirs = packageDirs(cmd.package_dirs);
+  load.package_dirs = parsePackageDirs(cmd.package_dirs);
   const robot::RobotModel model = robot::RobotModel::load(cmd.urdf, load);
   if (config) robot::checkRobotConfigAgainst(*config, model);
 

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "cli/commands.h"
+#include "cli/control_model_source.h"
 #include "common/error.h"
 #include "robot/robot_config.h"
 #include "robot/robot_inspection.h"
@@ -25,17 +26,6 @@ struct InspectOptions {
   std::vector<std::string> package_dirs;
   std::string geometry;  // "" = the config's choice, else collision
 };
-
-std::map<std::string, std::filesystem::path> parsePackageDirs(const std::vector<std::string>& entries) {
-  std::map<std::string, std::filesystem::path> dirs;
-  for (const auto& entry : entries) {
-    const auto eq = entry.find('=');
-    if (eq == std::string::npos || eq == 0 || eq + 1 == entry.size())
-      throw Error(ErrorKind::Usage, "--package-dir", entry, "expected PKG=DIR, e.g. baxter_description=/opt/ros/baxter_description");
-    dirs[entry.substr(0, eq)] = entry.substr(eq + 1);
-  }
-  return dirs;
-}
 
 void runInspect(const InspectOptions& options) {
   std::optional<robot::RobotConfig> config;

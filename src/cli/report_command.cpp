@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "cli/commands.h"
+#include "cli/control_model_source.h"
 #include "common/error.h"
 #include "fit/sphere_set_io.h"
 #include "report/report.h"
@@ -36,17 +37,6 @@ struct ReportOptions {
   uint64_t seed = 1;
   int threads = 0;
 };
-
-std::map<std::string, std::filesystem::path> packageDirs(const std::vector<std::string>& entries) {
-  std::map<std::string, std::filesystem::path> dirs;
-  for (const auto& entry : entries) {
-    const auto eq = entry.find('=');
-    if (eq == std::string::npos || eq == 0 || eq + 1 == entry.size())
-      throw Error(ErrorKind::Usage, "--package-dir", entry, "expected PKG=DIR");
-    dirs[entry.substr(0, eq)] = entry.substr(eq + 1);
-  }
-  return dirs;
-}
 
 // The configuration of the whole-robot picture: the config's simulation home pose when
 // there is one (and --pose is not zero), else all joints at zero.
@@ -87,7 +77,7 @@ void runReport(const ReportOptions& options) {
   if (urdf.empty()) throw Error(ErrorKind::Usage, "--urdf", "", "required (or a config with `urdf:`)");
 
   robot::LoadOptions load;
-  load.package_dirs = packageDirs(options.package_dirs);
+  load.package_dirs = parsePackageDirs(options.package_dirs);
   const robot::RobotModel model = robot::RobotModel::load(urdf, load);
   robot::GeometryKind geometry = config ? config->geometry : robot::GeometryKind::Collision;
   if (!options.geometry.empty()) geometry = robot::parseGeometryKind(options.geometry);
