@@ -24,7 +24,12 @@ controller: {rate_hz: 50, v_max: 0.25, alpha: 6, damping: 0.05, mode: guarded, b
 
 # Home: both hands in front of the torso, elbows bent, the tool frames about 0.35 m apart
 # (the arms mirror each other, so the same joint values give a symmetric pose).
+# The limits that keep the arms off the torso let a hand reach only 2-3 cm past the
+# sagittal plane in front of the chest, so the crossing targets lie just past it and the
+# high/low variants differ by 3 cm: the forearms must still pass through each other.
 simulation:
+  crossing_depth: 0.05
+  crossing_offset: 0.03
   home:
     left:  [0.45, 0.1, -0.2, 1.6, 0.0, -0.4, 0.0]
     right: [0.45, 0.1, -0.2, 1.6, 0.0, -0.4, 0.0]

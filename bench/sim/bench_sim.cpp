@@ -120,15 +120,17 @@ void BM_SimulatedRun(benchmark::State& state) {
 }
 BENCHMARK(BM_SimulatedRun)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(3);
 
-// validate on two threads: the standard set plus a 16-run random batch for all four
-// controllers; `batch200_s` extrapolates linearly to the default 200-run batch.
+// validate on two threads: the standard set plus a random batch (second argument) for all
+// four controllers. The demo runs the default 200-run batch itself; Baxter a smaller one,
+// and `batch200_s` extrapolates linearly to 200 (`sphereguard validate` prints the wall time
+// of a real 200-run batch too).
 void BM_ValidateBatch(benchmark::State& state) {
   BenchRobot* r = pick(static_cast<int>(state.range(0)));
   if (r == nullptr) {
     state.SkipWithError("SPHEREGUARD_ROBOTS not set");
     return;
   }
-  constexpr int kBatch = 16;
+  const int kBatch = static_cast<int>(state.range(1));
   std::vector<sim::Scenario> scenarios = r->scenarios->standardSet();
   const size_t standard = scenarios.size();
   for (auto& s : r->scenarios->randomBatch(1, kBatch)) scenarios.push_back(std::move(s));
@@ -147,7 +149,7 @@ void BM_ValidateBatch(benchmark::State& state) {
   state.SetLabel(std::string(r->robot.name()) + ", " + std::to_string(standard) + "+" + std::to_string(kBatch) +
                  " scenarios x 4 controllers, 2 threads");
 }
-BENCHMARK(BM_ValidateBatch)->Arg(0)->Arg(1)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+BENCHMARK(BM_ValidateBatch)->Args({0, 200})->Args({1, 24})->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 
 }  // namespace
 

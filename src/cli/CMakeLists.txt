@@ -12,7 +12,9 @@ add_executable(sphereguard
   control_model_source.cpp
   sim_command.cpp
   validate_command.cpp
-  report_command.cpp)
+  report_command.cpp
+  report_writer.cpp
+  tune_command.cpp)
 target_link_libraries(sphereguard PRIVATE CLI11::CLI11 sphereguard::common sphereguard::robot sphereguard::fit
   sphereguard::config sphereguard::sim sphereguard::report)
 # The executable sits at build/sphereguard, where the README and scripts expect it.

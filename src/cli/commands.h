@@ -17,6 +17,7 @@ void registerImportCommand(CLI::App& app);
 void registerSimCommand(CLI::App& app);
 void registerValidateCommand(CLI::App& app);
 void registerReportCommand(CLI::App& app);
+void registerTuneCommand(CLI::App& app);
 
 // Exit status of the subcommand that ran (callbacks set it; 0 unless they say otherwise).
 int& commandExitStatus();

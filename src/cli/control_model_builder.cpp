@@ -11,6 +11,7 @@
 #include "common/error.h"
 #include "config/control_yaml.h"
 #include "config/source_hash.h"
+#include "sim/controller_settings.h"
 
 namespace sg::cli {
 namespace {
@@ -195,14 +196,6 @@ std::vector<config::IgnoredPair> generateIgnoredPairs(const robot::RobotModel& r
   return pairs;
 }
 
-config::ControllerMode controllerMode(const robot::RobotConfig& config) {
-  config::ControllerMode mode = config::ControllerMode::Guarded;
-  if (!config::parseControllerMode(config.controller.mode, mode))
-    throw Error(ErrorKind::RobotConfig, config.file.string(), "controller.mode",
-                "unknown controller mode '" + config.controller.mode + "' (expected paper or guarded)");
-  return mode;
-}
-
 }  // namespace
 
 config::ControlModel buildControlModel(const robot::RobotModel& robot, const robot::RobotConfig& config,
@@ -288,18 +281,7 @@ config::ControlModel buildControlModel(const robot::RobotModel& robot, const rob
   for (const auto& arm : model.arms)
     if (arm.spheres.empty()) warn(options, "arm " + arm.name + " has no spheres: the controller cannot protect it");
 
-  const auto& c = config.controller;
-  model.controller.rate_hz = c.rate_hz;
-  model.controller.v_max = c.v_max;
-  model.controller.alpha = c.alpha;
-  model.controller.rho = config.repulsion_threshold;
-  model.controller.damping = c.damping;
-  model.controller.mode = controllerMode(config);
-  model.controller.beta_guard = c.beta_guard;
-  model.controller.null_space_repulsion = c.null_space_repulsion;
-  model.controller.all_active_pairs = c.all_active_pairs;
-  model.controller.intra_arm_pairs = c.intra_arm_pairs;
-  model.controller.body_pairs = c.body_pairs;
+  model.controller = sim::controllerParameters(config);
 
   for (const auto& link : spheres.links) {
     if (link.spheres.empty()) continue;

@@ -4,7 +4,11 @@
 #include <map>
 #include <optional>
 
+#include <yaml-cpp/yaml.h>
+
+#include "common/atomic_file.h"
 #include "common/error.h"
+#include "fit/sphere_set_io.h"
 
 namespace sg::cli {
 
@@ -18,6 +22,30 @@ std::map<std::string, std::filesystem::path> parsePackageDirs(const std::vector<
     dirs[entry.substr(0, eq)] = entry.substr(eq + 1);
   }
   return dirs;
+}
+
+bool isControlYaml(const std::filesystem::path& path) {
+  try {
+    const YAML::Node root = YAML::Load(readFile(path));
+    return !(root.IsMap() && root["format"].IsScalar() && root["format"].Scalar() == "sphereguard-spheres");
+  } catch (const YAML::Exception&) {
+    return true;  // let the strict reader report the syntax error with its line
+  }
+}
+
+void acceptFitSphereSets(sim::SimSetupOptions& setup) {
+  setup.is_control_yaml = isControlYaml;
+  setup.build_model = [](const robot::RobotModel& robot, const robot::RobotConfig* config,
+                         const std::filesystem::path& spheres) {
+    const fit::SphereSet set = fit::readOurSpheres(spheres);
+    std::vector<std::string> warnings;
+    BuildOptions build;
+    build.warnings = &warnings;
+    config::ControlModel model =
+        buildControlModel(robot, config ? *config : proposeRobotConfig(robot), set, build);
+    printWarnings(warnings);
+    return model;
+  };
 }
 
 LoadedRobot loadRobotSource(const RobotSource& source) {

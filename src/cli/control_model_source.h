@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "cli/control_model_builder.h"
+#include "sim/sim_setup.h"
 
 namespace sg::cli {
 
@@ -27,6 +28,14 @@ std::map<std::string, std::filesystem::path> parsePackageDirs(const std::vector<
 
 // Throws sg::Error(Usage) when neither --urdf nor the config names a URDF.
 LoadedRobot loadRobotSource(const RobotSource& source);
+
+// A control-point YAML names its format; fit's sphere set names "sphereguard-spheres".
+bool isControlYaml(const std::filesystem::path& path);
+
+// sim, validate, audit and tune accept fit's spheres.yaml as well as a control-point YAML:
+// this sets the setup's callbacks that build the control model from it (with the config's
+// arms, or arms proposed from the URDF), printing the builder's warnings.
+void acceptFitSphereSets(sim::SimSetupOptions& setup);
 
 // "arm left: 7 joints, 24 spheres; body: 3 spheres; ignored pairs: 12 adjacent, ..."
 void printModelSummary(std::ostream& out, const config::ControlModel& model);

@@ -2,7 +2,6 @@
 // read (cuRobo collision_spheres, a spherized URDF), from a control-point YAML or from the
 // sphere set `fit` wrote.
 #include <CLI/CLI.hpp>
-#include <yaml-cpp/yaml.h>
 
 #include <iostream>
 #include <memory>
@@ -29,16 +28,6 @@ struct ExportOptions {
   int pair_samples = 1000;
   unsigned seed = 1;
 };
-
-// A control-point YAML names its format; fit's sphere set names "sphereguard-spheres".
-bool isControlYaml(const std::filesystem::path& path) {
-  try {
-    const YAML::Node root = YAML::Load(readFile(path));
-    return !(root.IsMap() && root["format"].IsScalar() && root["format"].Scalar() == "sphereguard-spheres");
-  } catch (const YAML::Exception&) {
-    return true;  // let the strict reader report the syntax error with its line
-  }
-}
 
 config::ControlModel loadModel(const ExportOptions& options, std::vector<std::string>& warnings) {
   if (isControlYaml(options.spheres)) {

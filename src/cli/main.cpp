@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
   sg::cli::registerSimCommand(app);
   sg::cli::registerValidateCommand(app);
   sg::cli::registerReportCommand(app);
+  sg::cli::registerTuneCommand(app);
 
   try {
     app.parse(argc, argv);

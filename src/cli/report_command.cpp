@@ -12,12 +12,11 @@
 
 #include "cli/commands.h"
 #include "cli/control_model_source.h"
+#include "cli/report_writer.h"
 #include "common/error.h"
 #include "fit/sphere_set_io.h"
-#include "report/report.h"
 #include "robot/robot_config.h"
 #include "robot/robot_model.h"
-#include "sim/simulation_config.h"
 
 namespace sg::cli {
 
@@ -37,37 +36,6 @@ struct ReportOptions {
   uint64_t seed = 1;
   int threads = 0;
 };
-
-// The configuration of the whole-robot picture: the config's simulation home pose when
-// there is one (and --pose is not zero), else all joints at zero.
-std::map<std::string, double> pictureJoints(const ReportOptions& options, const std::optional<robot::RobotConfig>& config,
-                                            const robot::RobotModel& model, std::string& label) {
-  label = "zero configuration";
-  if (options.pose == "zero" || !config) {
-    if (options.pose == "home" && !config)
-      throw Error(ErrorKind::Usage, "--pose", "home", "needs --config with a simulation.home pose");
-    return {};
-  }
-  const sim::SimulationConfig simulation = sim::parseSimulationConfig(config->simulation_yaml, config->file.string());
-  std::map<std::string, double> joints;
-  for (const auto& arm : config->arms) {
-    const auto home = simulation.home.find(arm.name);
-    if (home == simulation.home.end()) continue;
-    const kin::Chain chain = model.chain(arm.base, arm.tip, arm.tool);
-    if (static_cast<int>(home->second.size()) != chain.dof())
-      throw Error(ErrorKind::RobotConfig, config->file.string(), "simulation.home." + arm.name,
-                  "has " + std::to_string(home->second.size()) + " values, the arm has " + std::to_string(chain.dof()) +
-                      " joints");
-    for (int j = 0; j < chain.dof(); ++j) joints[chain.joints()[j].name] = home->second[j];
-  }
-  if (joints.empty()) {
-    if (options.pose == "home")
-      throw Error(ErrorKind::Usage, "--pose", "home", config->file.string() + " has no simulation.home pose");
-    return {};
-  }
-  label = "home configuration";
-  return joints;
-}
 
 void runReport(const ReportOptions& options) {
   std::optional<robot::RobotConfig> config;
@@ -91,17 +59,18 @@ void runReport(const ReportOptions& options) {
     if (compare_label.empty()) compare_label = options.compare_format == "curobo" ? "cuRobo" : options.compare_format;
   }
 
-  std::cout << "report: evaluating the sphere sets on " << model.name() << "'s " << robot::geometryKindName(geometry)
-            << " geometry..." << std::endl;
-  report::FitReportInput input =
-      report::prepareFitReport(model, geometry, std::move(ours), std::move(compare), compare_label, options.seed,
-                               options.threads);
-  input.joint_values = pictureJoints(options, config, model, input.configuration_label);
-  if (config && !config->robot.empty()) input.title = config->robot + " sphere model";
-
-  const std::filesystem::path report_dir = std::filesystem::path(options.out) / "report";
-  const report::ReportFiles files = report::writeFitReport(input, report_dir);
-  std::cout << "report: wrote " << files.images.size() << " images and " << files.index.string() << "\n";
+  FitReportRequest request;
+  request.model = &model;
+  request.config = config ? &*config : nullptr;
+  request.geometry = geometry;
+  request.ours = std::move(ours);
+  request.compare = std::move(compare);
+  request.compare_label = compare_label;
+  request.pose = options.pose;
+  request.seed = options.seed;
+  request.threads = options.threads;
+  request.out = options.out;
+  writeFitReportFor(request);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "cli/commands.h"
+#include "cli/control_model_source.h"
 #include "common/atomic_file.h"
 #include "common/error.h"
 #include "sim/scenario.h"
@@ -63,7 +64,8 @@ void registerSimCommand(CLI::App& app) {
       "Example:\n"
       "  sphereguard sim --spheres output/demo/spheres.yaml --urdf meshes/demo_dual_arm/demo_dual_arm.urdf \\\n"
       "    --config configs/demo.yaml --scenario crossing:2 --controller guarded --csv crossing2.csv");
-  cmd->add_option("--spheres", options->setup.spheres, "Control-point YAML (sphereguard export)")
+  acceptFitSphereSets(options->setup);
+  cmd->add_option("--spheres", options->setup.spheres, "Control-point YAML (sphereguard export) or fit's spheres.yaml")
       ->check(CLI::ExistingFile);
   cmd->add_option("--urdf", options->setup.urdf, "The robot's URDF (its meshes are the ground truth)")
       ->required()

@@ -9,6 +9,8 @@
 #include <string>
 
 #include "cli/commands.h"
+#include "cli/control_model_source.h"
+#include "cli/report_writer.h"
 #include "common/atomic_file.h"
 #include "common/error.h"
 #include "sim/conservativeness_audit.h"
@@ -26,10 +28,14 @@ struct ValidateOptions {
   int threads = 2;
   std::string json;
   double duration = 0;
+  std::string out;        // report folder ("" = the folder of --spheres)
+  bool no_report = false;
 };
 
 void addSetupOptions(CLI::App* cmd, sim::SimSetupOptions& setup) {
-  cmd->add_option("--spheres", setup.spheres, "Control-point YAML (sphereguard export)")->check(CLI::ExistingFile);
+  acceptFitSphereSets(setup);
+  cmd->add_option("--spheres", setup.spheres, "Control-point YAML (sphereguard export) or fit's spheres.yaml")
+      ->check(CLI::ExistingFile);
   cmd->add_option("--urdf", setup.urdf, "The robot's URDF (its meshes are the ground truth)")
       ->required()
       ->check(CLI::ExistingFile);
@@ -67,6 +73,11 @@ void runValidate(const ValidateOptions& options) {
     writeFileAtomically(options.json, sim::validationJson(result));
     std::cout << "results: " << options.json << "\n";
   }
+  if (!options.no_report) {
+    // The pictures of the standard scenarios for every controller, beside any fit section.
+    const std::filesystem::path out = options.out.empty() ? defaultReportOut(options.setup.spheres) : std::filesystem::path(options.out);
+    writeSimReportFor(setup, set.standardSet(), v.controllers, v.simulation, out);
+  }
   const sim::ControllerSummary* guarded = result.find(sim::ControllerKind::Guarded);
   if (guarded != nullptr && guarded->collisions > 0) {
     std::string first;
@@ -103,7 +114,8 @@ void registerValidateCommand(CLI::App& app) {
       "target pairs for every controller (none, paper, guarded, apf), on a pool of threads with results\n"
       "independent of the thread count, and judge each run against the robot's real link meshes.\n"
       "Prints the comparison table (one row per controller) and exits with code 12 when the guarded\n"
-      "controller let the real meshes touch in any run.\n\n"
+      "controller let the real meshes touch in any run. Draws the standard scenarios into the report\n"
+      "(OUT/report/index.html, simulation section) unless --no-report.\n\n"
       "Example:\n"
       "  sphereguard validate --spheres output/demo/spheres.yaml --urdf meshes/demo_dual_arm/demo_dual_arm.urdf \\\n"
       "    --config configs/demo.yaml --batch 200 --json output/demo/validate.json");
@@ -113,6 +125,8 @@ void registerValidateCommand(CLI::App& app) {
   cmd->add_option("--threads", options->threads, "Worker threads")->capture_default_str();
   cmd->add_option("--json", options->json, "Write the summary and every run's metrics as JSON");
   cmd->add_option("--duration", options->duration, "Simulated seconds per run (default: the config's, 20)");
+  cmd->add_option("--out", options->out, "Folder of the report, OUT/report/ (default: the folder of --spheres)");
+  cmd->add_flag("--no-report", options->no_report, "Do not draw the simulation report");
   cmd->callback([options] { runValidate(*options); });
 
   auto audit = std::make_shared<AuditCommandOptions>();

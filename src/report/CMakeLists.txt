@@ -27,7 +27,8 @@ add_library(sphereguard_report
   robot_figure.cpp
   sim_figures.cpp
   html.cpp
-  report.cpp)
+  report.cpp
+  tuning_report.cpp)
 add_library(sphereguard::report ALIAS sphereguard_report)
 target_link_libraries(sphereguard_report PUBLIC sphereguard::sim sphereguard::fit sphereguard::robot sphereguard::config
   sphereguard::common Eigen3::Eigen

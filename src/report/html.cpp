@@ -92,9 +92,10 @@ std::string htmlFigure(const std::string& image_relative, const std::string& cap
 }
 
 std::filesystem::path writeIndex(const std::filesystem::path& report_dir, const std::string& title) {
-  std::string fit, sim;
+  std::string fit, sim, tuning;
   if (std::filesystem::exists(report_dir / kFitSectionFile)) fit = readFile(report_dir / kFitSectionFile);
   if (std::filesystem::exists(report_dir / kSimSectionFile)) sim = readFile(report_dir / kSimSectionFile);
+  if (std::filesystem::exists(report_dir / kTuningSectionFile)) tuning = readFile(report_dir / kTuningSectionFile);
   std::string page = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
                      "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n<title>" +
                      htmlEscape(title) + "</title>\n<style>" + kCss + "</style>\n</head>\n<body>\n";
@@ -104,7 +105,8 @@ std::filesystem::path writeIndex(const std::filesystem::path& report_dir, const 
   if (!fit.empty())
     page += "<a href=\"#fit-summary\">Sphere model</a><a href=\"#robot\">Robot</a><a href=\"#links\">Links</a>";
   if (!sim.empty()) page += "<a href=\"#simulation\">Simulation</a>";
-  page += "</nav>\n<main>\n" + fit + sim + "</main>\n</body>\n</html>\n";
+  if (!tuning.empty()) page += "<a href=\"#tuning\">Tuning</a>";
+  page += "</nav>\n<main>\n" + fit + sim + tuning + "</main>\n</body>\n</html>\n";
   const auto path = report_dir / kIndexFile;
   writeFileAtomically(path, page);
   return path;

@@ -29,8 +29,9 @@ std::string htmlFigure(const std::string& image_relative, const std::string& cap
 inline constexpr const char* kIndexFile = "index.html";
 inline constexpr const char* kFitSectionFile = "fit.section.html";
 inline constexpr const char* kSimSectionFile = "simulation.section.html";
+inline constexpr const char* kTuningSectionFile = "tuning.section.html";
 
-// Rewrites report_dir/index.html from the section fragments present (fit first).
+// Rewrites report_dir/index.html from the section fragments present (fit, simulation, tuning).
 std::filesystem::path writeIndex(const std::filesystem::path& report_dir, const std::string& title);
 
 // A name safe as a file name on every system ("left/link 3" → "left_link_3").

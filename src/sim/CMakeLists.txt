@@ -3,6 +3,13 @@
 # pkg-config, whose flags would force -std=c++11.
 find_package(fcl REQUIRED)
 find_package(nlohmann_json REQUIRED)
+# The tuner's derivative-free search (NLopt's C API, only inside tuner.cpp).
+find_package(NLopt REQUIRED CONFIG)
+if(TARGET NLopt::nlopt)
+  set(SG_SIM_NLOPT_TARGET NLopt::nlopt)
+else()
+  set(SG_SIM_NLOPT_TARGET NLopt::nlopt_cxx)
+endif()
 add_library(sphereguard_sim
   trace.cpp
   mesh_ground_truth.cpp
@@ -18,11 +25,14 @@ add_library(sphereguard_sim
   validation.cpp
   conservativeness_audit.cpp
   coarse_sphere_model.cpp
-  sim_setup.cpp)
+  sim_setup.cpp
+  controller_settings.cpp
+  tuning_config.cpp
+  tuner.cpp)
 add_library(sphereguard::sim ALIAS sphereguard_sim)
 target_link_libraries(sphereguard_sim PUBLIC sphereguard::runtime sphereguard::robot sphereguard::config
   sphereguard::kinematics sphereguard::common Threads::Threads
-  PRIVATE fcl yaml-cpp nlohmann_json::nlohmann_json)
+  PRIVATE fcl yaml-cpp nlohmann_json::nlohmann_json ${SG_SIM_NLOPT_TARGET})
 target_include_directories(sphereguard_sim PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/sphereguard>)

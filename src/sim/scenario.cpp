@@ -159,7 +159,7 @@ Scenario ScenarioSet::crossing(int variant) const {
   // Arms that cannot reach that far (joint limits) get the deepest reachable target, found
   // by driving each arm alone: a scenario nobody can complete would measure nothing.
   Eigen::Vector3d left = middle + sign * up, right = middle - sign * up;
-  for (double fraction : {1.0, 0.75, 0.5, 0.25}) {
+  for (double fraction : {1.0, 0.75, 0.5, 0.35, 0.25, 0.15, 0.1}) {
     const double depth = fraction * config_.crossing_depth;
     const Eigen::Vector3d l = middle + depth * across + sign * up, r = middle - depth * across - sign * up;
     if (reachable(0, l) && reachable(1, r)) {

@@ -3,6 +3,7 @@
 #include "common/error.h"
 #include "config/control_yaml.h"
 #include "sim/coarse_sphere_model.h"
+#include "sim/controller_settings.h"
 
 namespace sg::sim {
 
@@ -20,20 +21,13 @@ SimSetup loadSimSetup(const SimSetupOptions& options) {
         options.geometry.empty() ? setup.robot_config->geometry : robot::parseGeometryKind(options.geometry);
     setup.model = coarseSphereModel(setup.robot, setup.robot_config->arms, kind, options.coarse_spheres,
                                     setup.robot_config->repulsion_threshold);
-    const auto& c = setup.robot_config->controller;
-    auto& p = setup.model.controller;
-    p.rate_hz = c.rate_hz;
-    p.v_max = c.v_max;
-    p.alpha = c.alpha;
-    p.damping = c.damping;
-    p.beta_guard = c.beta_guard;
-    p.null_space_repulsion = c.null_space_repulsion;
-    p.all_active_pairs = c.all_active_pairs;
-    p.intra_arm_pairs = c.intra_arm_pairs;
-    p.body_pairs = c.body_pairs;
+    setup.model.controller = controllerParameters(*setup.robot_config);
   } else {
     if (options.spheres.empty()) throw Error(ErrorKind::Usage, "--spheres", "", "a control-point YAML is required");
-    setup.model = config::readControlYaml(options.spheres);
+    if (options.build_model && options.is_control_yaml && !options.is_control_yaml(options.spheres))
+      setup.model = options.build_model(setup.robot, setup.robot_config ? &*setup.robot_config : nullptr, options.spheres);
+    else
+      setup.model = config::readControlYaml(options.spheres);
   }
   if (setup.model.arms.size() < 2)
     throw Error(ErrorKind::ControlYaml, options.spheres.string(), "arms",

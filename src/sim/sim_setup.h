@@ -2,6 +2,7 @@
 // Everything `sim`, `validate` and `audit` load before they run: the control-point model,
 // the robot's meshes for the ground truth, and the config's `simulation:` section.
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -22,6 +23,11 @@ struct SimSetupOptions {
   std::string geometry;            // "" = the control model's (collision | visual)
   int coarse_spheres = 0;          // > 0: build a coarse mesh-slice model instead of reading --spheres
   std::map<std::string, std::filesystem::path> package_dirs;
+  // When set and `spheres` is not a control-point YAML (fit's spheres.yaml), builds the
+  // control model from it (the CLI passes its builder: sim sits below it and cannot).
+  std::function<bool(const std::filesystem::path&)> is_control_yaml;
+  std::function<config::ControlModel(const robot::RobotModel&, const robot::RobotConfig*, const std::filesystem::path&)>
+      build_model;
 };
 
 struct SimSetup {

@@ -3,3 +3,4 @@
 sg_add_test(test_sim_ground_truth SOURCES ground_truth_test.cpp LIBS sphereguard::sim)
 sg_add_test(test_sim_core SOURCES simulation_test.cpp LIBS sphereguard::sim)
 sg_add_test(test_sim_robots SOURCES robots_test.cpp LIBS sphereguard::sim)
+sg_add_test(test_sim_tuner SOURCES tuner_test.cpp LIBS sphereguard::sim)

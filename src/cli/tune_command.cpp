@@ -1,0 +1,181 @@
+// `sphereguard tune`: ρ, α, V_max and the per-link margins chosen by optimizing over a batch
+// of simulated conflicting scenarios, checked on a held-out batch, written as a tuned
+// control-point YAML.
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "cli/commands.h"
+#include "cli/control_model_source.h"
+#include "cli/report_writer.h"
+#include "common/error.h"
+#include "config/control_yaml.h"
+#include "report/tuning_report.h"
+#include "sim/scenario.h"
+#include "sim/sim_setup.h"
+#include "sim/tuner.h"
+#include "sim/tuning_config.h"
+
+namespace sg::cli {
+namespace {
+
+struct TuneOptions {
+  sim::SimSetupOptions setup;
+  std::string out;
+  std::optional<int> batch, holdout_batch, evaluations;
+  uint64_t seed = 1;
+  std::optional<uint64_t> holdout_seed;
+  std::optional<double> clearance;
+  std::string algorithm;
+  int threads = 2;
+  double duration = 0;
+  std::string report_out;
+  bool no_report = false;
+};
+
+sim::TuningConfig tuningConfig(const TuneOptions& options, const sim::SimSetup& setup) {
+  sim::TuningConfig config;
+  if (setup.robot_config)
+    config = sim::parseTuningConfig(setup.robot_config->tuning_yaml, setup.robot_config->file.string());
+  if (options.batch) config.batch = *options.batch;
+  if (options.holdout_batch) config.holdout_batch = *options.holdout_batch;
+  if (options.evaluations) config.evaluations = *options.evaluations;
+  if (options.clearance) config.clearance = *options.clearance;
+  if (!options.algorithm.empty()) {
+    const auto algorithm = sim::tuningAlgorithmFromName(options.algorithm);
+    if (!algorithm) throw Error(ErrorKind::Usage, "--algorithm", options.algorithm, "expected cobyla, sbplx or neldermead");
+    config.algorithm = *algorithm;
+  }
+  if (config.batch < 1) throw Error(ErrorKind::Usage, "--batch", std::to_string(config.batch), "must be >= 1");
+  if (config.holdout_batch < 0)
+    throw Error(ErrorKind::Usage, "--holdout-batch", std::to_string(config.holdout_batch), "must be >= 0");
+  if (config.evaluations < 1)
+    throw Error(ErrorKind::Usage, "--evaluations", std::to_string(config.evaluations), "must be >= 1");
+  if (config.clearance < 0) throw Error(ErrorKind::Usage, "--clearance", std::to_string(config.clearance), "must be >= 0");
+  return config;
+}
+
+void printComparison(const std::string& batch, const sim::BatchScore& defaults, const sim::BatchScore& tuned) {
+  std::cout << "  " << batch << "\n    defaults: " << sim::formatScore(defaults) << "\n    tuned:    "
+            << sim::formatScore(tuned) << "\n";
+}
+
+void runTune(const TuneOptions& options) {
+  if (options.threads < 1) throw Error(ErrorKind::Usage, "--threads", std::to_string(options.threads), "must be >= 1");
+  const sim::SimSetup setup = sim::loadSimSetup(options.setup);
+  sim::TuningOptions tuning;
+  tuning.config = tuningConfig(options, setup);
+  tuning.threads = options.threads;
+  tuning.simulation.duration = options.duration > 0 ? options.duration : setup.simulation.duration;
+  tuning.simulation.planner = setup.simulation.planner;
+  tuning.simulation.metrics.tolerance = setup.simulation.planner.tolerance;
+
+  // Scenarios are drawn once from the untuned model (they depend on the radii, which tuning
+  // does not change), so every evaluation sees the same batch.
+  const sim::ScenarioSet set(setup.model, setup.simulation);
+  std::vector<sim::Scenario> training = set.standardSet();
+  for (auto& s : set.randomBatch(options.seed, tuning.config.batch)) training.push_back(std::move(s));
+  const uint64_t holdout_seed = options.holdout_seed.value_or(options.seed + 1000003);
+  if (holdout_seed == options.seed)
+    throw Error(ErrorKind::Usage, "--holdout-seed", std::to_string(holdout_seed), "must differ from --seed");
+  const std::vector<sim::Scenario> holdout = set.randomBatch(holdout_seed, tuning.config.holdout_batch);
+
+  const auto groups = sim::marginGroups(setup.model);
+  std::cout << "tune: " << training.size() << " training scenarios (" << set.standardSet().size() << " standard + "
+            << tuning.config.batch << " random, seed " << options.seed << "), " << holdout.size()
+            << " held-out (seed " << holdout_seed << "); controller "
+            << config::controllerModeName(setup.model.controller.mode) << ", " << tuning.config.evaluations
+            << " evaluations of " << sim::tuningAlgorithmName(tuning.config.algorithm) << " over rho, alpha, v_max and "
+            << groups.size() << " margin scales; required: no contact, clearance >= "
+            << tuning.config.clearance * 1000 << " mm" << std::endl;
+  const int budget = tuning.config.evaluations;
+  tuning.progress = [budget](const sim::TuningEvaluation& e) {
+    char head[48];
+    std::snprintf(head, sizeof head, "  eval %3d/%d ", e.index, budget);
+    std::cout << head << sim::formatParameters(e.parameters) << "\n      -> " << sim::formatScore(e.score)
+              << (e.score.feasible ? "" : "  [infeasible]") << (e.best_so_far ? "  [best]" : "") << std::endl;
+  };
+  const sim::TuningResult result = sim::tune(setup.model, setup.truth.get(), training, tuning);
+  const config::ControlModel tuned = sim::applyParameters(setup.model, result.groups, result.best);
+
+  std::cout << "\ntune: " << result.algorithm << " stopped after " << result.evaluations.size() << " evaluations ("
+            << result.stop_reason << "), " << result.wall_seconds << " s\n";
+  std::cout << "  defaults: " << sim::formatParameters(result.initial) << "\n  tuned:    "
+            << sim::formatParameters(result.best) << "\n";
+  if (!result.best_score.feasible)
+    std::cout << "warning: no evaluated setting met the constraints on the training batch; the least violating is "
+                 "written\n";
+  std::cout << "checking on the held-out batch..." << std::endl;
+  const sim::BatchScore holdout_default = sim::evaluateBatch(setup.model, setup.truth.get(), holdout, tuning);
+  const sim::BatchScore holdout_tuned = sim::evaluateBatch(tuned, setup.truth.get(), holdout, tuning);
+  printComparison("training (" + std::to_string(training.size()) + " scenarios):", result.initial_score, result.best_score);
+  printComparison("held-out (" + std::to_string(holdout.size()) + " scenarios, never seen by the search):",
+                  holdout_default, holdout_tuned);
+
+  config::writeControlYaml(options.out, tuned);
+  std::cout << "wrote the tuned control-point YAML: " << options.out << "\n";
+  if (!options.no_report) {
+    report::TuningReportInput input;
+    input.result = &result;
+    input.holdout_default = holdout_default;
+    input.holdout_tuned = holdout_tuned;
+    input.holdout_runs = static_cast<int>(holdout.size());
+    input.clearance = tuning.config.clearance;
+    input.title = setup.model.robot_name + " tuning";
+    const std::filesystem::path out = options.report_out.empty() ? defaultReportOut(options.out) : std::filesystem::path(options.report_out);
+    const report::ReportFiles files = report::writeTuningReport(input, out / "report");
+    std::cout << "report: " << files.index.string() << "\n";
+  }
+  if (holdout_tuned.collisions > 0 || !holdout_tuned.feasible)
+    throw Error(ErrorKind::Validation, options.out, "held-out batch",
+                "the tuned setting missed the constraints (" + sim::formatScore(holdout_tuned) + ")");
+}
+
+}  // namespace
+
+void registerTuneCommand(CLI::App& app) {
+  auto options = std::make_shared<TuneOptions>();
+  auto* cmd = app.add_subcommand("tune", "Choose rho, alpha, V_max and the margins by optimizing over simulated scenarios");
+  cmd->description(
+      "Search the repulsion threshold rho, the sigmoid's alpha and V_max and one margin scale per link\n"
+      "position (the k-th link of every arm shares one) with a derivative-free NLopt algorithm, within\n"
+      "the bounds of the config's tuning: section. Each evaluation simulates the training batch (the\n"
+      "standard scenarios plus --batch random ones) with the model's controller, judged on the real\n"
+      "meshes. Objective: the mean time each arm takes to reach its target (an arm that does not\n"
+      "reach counts the whole run plus its remaining travel). Constraint: no mesh contact and a true\n"
+      "clearance of at least --clearance in every run. The result is checked on a held-out batch (other\n"
+      "seed) beside the defaults, and written as a control-point YAML the runtime loads unchanged.\n"
+      "Exits with code 12 when the tuned setting misses the constraints on the held-out batch.\n\n"
+      "Example:\n"
+      "  sphereguard tune --spheres output/demo/control_points.yaml --urdf meshes/demo_dual_arm/demo_dual_arm.urdf \\\n"
+      "    --config configs/demo.yaml --out output/demo/tuned.yaml --batch 30 --seed 1");
+  acceptFitSphereSets(options->setup);
+  cmd->add_option("--spheres", options->setup.spheres, "Control-point YAML (sphereguard export) or fit's spheres.yaml")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--urdf", options->setup.urdf, "The robot's URDF (its meshes are the ground truth)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--config", options->setup.config, "Robot config: simulation and tuning sections")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--out", options->out, "The tuned control-point YAML (written atomically)")->required();
+  cmd->add_option("--batch", options->batch, "Random training scenarios (default: the config's, 30)");
+  cmd->add_option("--seed", options->seed, "Seed of the training batch")->capture_default_str();
+  cmd->add_option("--holdout-batch", options->holdout_batch, "Held-out scenarios (default: the config's, 30)");
+  cmd->add_option("--holdout-seed", options->holdout_seed, "Seed of the held-out batch (default: seed + 1000003)");
+  cmd->add_option("--evaluations", options->evaluations, "Batches the search may simulate (default: the config's, 60)");
+  cmd->add_option("--clearance", options->clearance, "Minimum true mesh distance required [m] (default 0.01)");
+  cmd->add_option("--algorithm", options->algorithm, "cobyla (default) | sbplx | neldermead");
+  cmd->add_option("--threads", options->threads, "Worker threads")->capture_default_str();
+  cmd->add_option("--duration", options->duration, "Simulated seconds per run (default: the config's, 20)");
+  cmd->add_option("--geometry", options->setup.geometry, "Ground-truth geometry: collision | visual (default: the model's)");
+  cmd->add_option("--report-out", options->report_out, "Folder of the report, OUT/report/ (default: the folder of --out)");
+  cmd->add_flag("--no-report", options->no_report, "Do not draw the tuning report");
+  cmd->callback([options] { runTune(*options); });
+}
+
+}  // namespace sg::cli

@@ -1,0 +1,49 @@
+#pragma once
+// The `tuning:` section of a robot config (configs/*.yaml), kept there as YAML text by
+// robot::RobotConfig::tuning_yaml: the bounds `sphereguard tune` searches within and what it
+// requires of every tuned setting. Every key is optional.
+//
+//   tuning:
+//     rho: [0.02, 0.10]          # repulsion threshold ρ [m]
+//     alpha: [2, 12]             # sigmoid shape factor α
+//     v_max: [0.1, 0.5]          # sigmoid amplitude V_max [m/s]
+//     margin_scale: [0.5, 2.0]   # per-link factor on the margins (m_i = m_i⁰ · ρ/ρ⁰ · s_link)
+//     clearance: 0.01            # [m] minimum true mesh distance over the whole batch
+//     batch: 30                  # random scenarios the optimizer sees
+//     holdout_batch: 30          # differently seeded scenarios it never sees
+//     evaluations: 60            # simulated batches the optimizer may spend
+//     algorithm: cobyla          # cobyla | sbplx | neldermead
+#include <optional>
+#include <string>
+
+namespace sg::sim {
+
+struct Interval {
+  double lo = 0, hi = 0;
+};
+
+struct TuningBounds {
+  Interval rho{0.02, 0.10};
+  Interval alpha{2.0, 12.0};
+  Interval v_max{0.10, 0.50};
+  Interval margin_scale{0.5, 2.0};
+};
+
+enum class TuningAlgorithm { Cobyla, Sbplx, NelderMead };
+const char* tuningAlgorithmName(TuningAlgorithm algorithm);
+std::optional<TuningAlgorithm> tuningAlgorithmFromName(const std::string& name);
+
+struct TuningConfig {
+  TuningBounds bounds;
+  double clearance = 0.01;
+  int batch = 30;
+  int holdout_batch = 30;
+  int evaluations = 60;
+  TuningAlgorithm algorithm = TuningAlgorithm::Cobyla;
+};
+
+// Parses the section's YAML text ("" gives the defaults). Unknown keys, bad values and
+// empty or inverted intervals throw sg::Error(RobotConfig) "FILE: tuning.KEY: what".
+TuningConfig parseTuningConfig(const std::string& yaml_text, const std::string& file_label);
+
+}  // namespace sg::sim
