@@ -16,9 +16,12 @@ arms:
   left:  {base: torso, tip: left_hand, tool: left_gripper}
   right: {base: torso, tip: right_hand, tool: right_gripper}
 
-# Static links covered by body spheres: the torso (collision mesh) and the head (its
-# collision geometry is a 1 mm sphere; the visual H0.DAE is the real shape).
-body_links: [torso, head]
+# No body spheres. The torso's collision mesh is one rigid body with the pedestal (fixed
+# joints), and a small sphere budget wraps both in a sphere of about 1 m radius that every
+# arm sphere sits inside at home: with body pairs on, the controller then repels from the
+# start and no arm moves (validate: 0% success, measured). The head's collision geometry is
+# a 1 mm placeholder sphere. The controller's job here is arm against arm; add
+# `body_links: [torso]` with `fit: {link_spheres: {torso: 12}}` to guard the torso too.
 
 repulsion_threshold: 0.05     # rho [m]: repulsion starts at 5 cm surface distance
 # margin: 0.025               # default rho/2

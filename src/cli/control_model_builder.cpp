@@ -286,6 +286,7 @@ config::ControlModel buildControlModel(const robot::RobotModel& robot, const rob
   for (const auto& link : spheres.links) {
     if (link.spheres.empty()) continue;
     const fit::Metrics& m = link.metrics;
+    if (m.n == 0) continue;  // never measured (an imported set): no zeros posing as metrics
     config::LinkMetrics out;
     out.link = link.link;
     out.n = static_cast<int>(link.spheres.size());

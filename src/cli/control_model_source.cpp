@@ -33,11 +33,18 @@ bool isControlYaml(const std::filesystem::path& path) {
   }
 }
 
+fit::SphereSet readFitSpheres(const std::filesystem::path& spheres) {
+  fit::SphereSet set = fit::readOurSpheres(spheres);
+  const std::filesystem::path metrics = spheres.parent_path() / "metrics.json";
+  if (std::filesystem::is_regular_file(metrics)) fit::readMetricsJson(metrics, set);
+  return set;
+}
+
 void acceptFitSphereSets(sim::SimSetupOptions& setup) {
   setup.is_control_yaml = isControlYaml;
   setup.build_model = [](const robot::RobotModel& robot, const robot::RobotConfig* config,
                          const std::filesystem::path& spheres) {
-    const fit::SphereSet set = fit::readOurSpheres(spheres);
+    const fit::SphereSet set = readFitSpheres(spheres);
     std::vector<std::string> warnings;
     BuildOptions build;
     build.warnings = &warnings;

@@ -32,6 +32,9 @@ LoadedRobot loadRobotSource(const RobotSource& source);
 // A control-point YAML names its format; fit's sphere set names "sphereguard-spheres".
 bool isControlYaml(const std::filesystem::path& path);
 
+// fit's spheres.yaml with the metrics of the metrics.json beside it (when there is one).
+fit::SphereSet readFitSpheres(const std::filesystem::path& spheres);
+
 // sim, validate, audit and tune accept fit's spheres.yaml as well as a control-point YAML:
 // this sets the setup's callbacks that build the control model from it (with the config's
 // arms, or arms proposed from the URDF), printing the builder's warnings.

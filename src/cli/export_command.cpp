@@ -38,7 +38,7 @@ config::ControlModel loadModel(const ExportOptions& options, std::vector<std::st
       warnings.push_back(*warning);
     return model;
   }
-  const fit::SphereSet set = fit::readOurSpheres(options.spheres);
+  const fit::SphereSet set = readFitSpheres(options.spheres);
   const LoadedRobot robot = loadRobotSource(options.robot);
   BuildOptions build;
   build.pair_samples = options.pair_samples;

@@ -229,4 +229,43 @@ std::string metricsJson(const SphereSet& set) {
   return j.dump(2) + "\n";
 }
 
+namespace {
+
+void metricsFromJson(const nlohmann::json& j, Metrics& m) {
+  auto number = [&](const char* key, double& value) {
+    if (j.contains(key) && j[key].is_number()) value = j[key].get<double>();
+  };
+  if (j.contains("n") && j["n"].is_number_integer()) m.n = j["n"].get<int>();
+  number("surface_coverage", m.surface_coverage);
+  number("gap_max", m.gap_max);
+  number("gap_p95", m.gap_p95);
+  number("volume_ratio", m.volume_ratio);
+  number("excess_ratio", m.excess_ratio);
+  number("protrusion_max", m.protrusion_max);
+  number("fit_seconds", m.fit_seconds);
+  number("certified_gap_bound", m.certified_gap_bound);
+  number("certification_growth", m.certification_growth);
+  number("geometry_volume", m.geometry_volume);
+  number("union_volume", m.union_volume);
+  number("excess_volume", m.excess_volume);
+  number("surface_area", m.surface_area);
+}
+
+}  // namespace
+
+void readMetricsJson(const std::filesystem::path& path, SphereSet& set) {
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(readFile(path));
+  } catch (const nlohmann::json::exception& e) {
+    throw Error(ErrorKind::Io, path.string(), "metrics", std::string("is not valid JSON: ") + e.what());
+  }
+  if (!j.is_object() || !j.contains("links") || !j["links"].is_object())
+    throw Error(ErrorKind::Io, path.string(), "links", "missing: not a metrics.json written by sphereguard fit");
+  for (auto& link : set.links)
+    if (j["links"].contains(link.link) && j["links"][link.link].is_object())
+      metricsFromJson(j["links"][link.link], link.metrics);
+  if (j.contains("total") && j["total"].is_object()) metricsFromJson(j["total"], set.total);
+}
+
 }  // namespace sg::fit

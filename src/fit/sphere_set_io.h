@@ -25,5 +25,9 @@ SphereSet readSphereSet(const std::filesystem::path& path, SphereSetFormat forma
 
 // metrics.json: {"links": {LINK: {metric: value, ...}}, "total": {...}}, names as DESIGN.md §2.2.
 std::string metricsJson(const SphereSet& set);
+// Fills each link's (and the total's) metrics from a metrics.json that `fit` wrote beside
+// its spheres.yaml; links it does not list keep theirs. Throws sg::Error(Io) naming the
+// file when it is not such a file.
+void readMetricsJson(const std::filesystem::path& path, SphereSet& set);
 
 }  // namespace sg::fit
