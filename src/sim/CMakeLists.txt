@@ -27,6 +27,7 @@ add_library(sphereguard_sim
   coarse_sphere_model.cpp
   sim_setup.cpp
   controller_settings.cpp
+  config_section_reader.cpp
   tuning_config.cpp
   tuner.cpp)
 add_library(sphereguard::sim ALIAS sphereguard_sim)

@@ -6,72 +6,13 @@
 #include <set>
 
 #include "common/error.h"
+#include "sim/config_section_reader.h"
 
 namespace sg::sim {
-namespace {
-
-struct Reader {
-  std::string file;
-
-  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
-    throw Error(ErrorKind::RobotConfig, file, "simulation." + key, what);
-  }
-
-  void checkKeys(const YAML::Node& node, const std::string& prefix, const std::set<std::string>& allowed) const {
-    if (!node.IsMap()) fail(prefix.empty() ? std::string("") : prefix, "must be a mapping");
-    for (const auto& kv : node) {
-      const std::string key = kv.first.as<std::string>();
-      if (!allowed.count(key)) fail(prefix.empty() ? key : prefix + "." + key, "unknown key");
-    }
-  }
-
-  double number(const YAML::Node& node, const std::string& key, bool positive) const {
-    double value = 0;
-    try {
-      value = node.as<double>();
-    } catch (const YAML::Exception&) {
-      fail(key, "must be a number");
-    }
-    if (!std::isfinite(value)) fail(key, "must be finite");
-    if (positive && value <= 0) fail(key, "must be > 0");
-    if (!positive && value < 0) fail(key, "must be >= 0");
-    return value;
-  }
-
-  std::vector<double> numbers(const YAML::Node& node, const std::string& key) const {
-    if (!node.IsSequence()) fail(key, "must be a list of numbers");
-    std::vector<double> out;
-    for (size_t i = 0; i < node.size(); ++i) {
-      double value = 0;
-      try {
-        value = node[i].as<double>();
-      } catch (const YAML::Exception&) {
-        fail(key + "[" + std::to_string(i) + "]", "must be a number");
-      }
-      if (!std::isfinite(value)) fail(key + "[" + std::to_string(i) + "]", "must be finite");
-      out.push_back(value);
-    }
-    return out;
-  }
-
-  Eigen::Vector3d point(const YAML::Node& node, const std::string& key) const {
-    const std::vector<double> v = numbers(node, key);
-    if (v.size() != 3) fail(key, "must be [x, y, z]");
-    return {v[0], v[1], v[2]};
-  }
-};
-
-}  // namespace
-
 SimulationConfig parseSimulationConfig(const std::string& yaml_text, const std::string& file_label) {
   SimulationConfig config;
-  Reader r{file_label};
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    r.fail("", std::string("not valid YAML: ") + e.what());
-  }
+  const ConfigSectionReader r{file_label, "simulation"};
+  const YAML::Node root = r.load(yaml_text);
   if (!root || root.IsNull()) return config;
   r.checkKeys(root, "",
               {"duration", "orientation", "planner", "home", "same_target", "crossing", "crossing_depth", "crossing_offset", "random"});
