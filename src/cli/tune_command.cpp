@@ -29,7 +29,7 @@ struct TuneOptions {
   std::optional<int> batch, holdout_batch, evaluations;
   uint64_t seed = 1;
   std::optional<uint64_t> holdout_seed;
-  std::optional<double> clearance;
+  std::optional<double> clearance, training_clearance;
   std::string algorithm;
   int threads = 2;
   double duration = 0;
@@ -45,6 +45,7 @@ sim::TuningConfig tuningConfig(const TuneOptions& options, const sim::SimSetup& 
   if (options.holdout_batch) config.holdout_batch = *options.holdout_batch;
   if (options.evaluations) config.evaluations = *options.evaluations;
   if (options.clearance) config.clearance = *options.clearance;
+  if (options.training_clearance) config.training_clearance = *options.training_clearance;
   if (!options.algorithm.empty()) {
     const auto algorithm = sim::tuningAlgorithmFromName(options.algorithm);
     if (!algorithm) throw Error(ErrorKind::Usage, "--algorithm", options.algorithm, "expected cobyla, sbplx or neldermead");
@@ -56,6 +57,9 @@ sim::TuningConfig tuningConfig(const TuneOptions& options, const sim::SimSetup& 
   if (config.evaluations < 1)
     throw Error(ErrorKind::Usage, "--evaluations", std::to_string(config.evaluations), "must be >= 1");
   if (config.clearance < 0) throw Error(ErrorKind::Usage, "--clearance", std::to_string(config.clearance), "must be >= 0");
+  if (config.searchClearance() < config.clearance)
+    throw Error(ErrorKind::Usage, "--training-clearance", std::to_string(config.searchClearance()),
+                "must be >= --clearance");
   return config;
 }
 
@@ -91,7 +95,8 @@ void runTune(const TuneOptions& options) {
             << config::controllerModeName(setup.model.controller.mode) << ", " << tuning.config.evaluations
             << " evaluations of " << sim::tuningAlgorithmName(tuning.config.algorithm) << " over rho, alpha, v_max and "
             << groups.size() << " margin scales; required: no contact, clearance >= "
-            << tuning.config.clearance * 1000 << " mm" << std::endl;
+            << tuning.config.clearance * 1000 << " mm (the search demands " << tuning.config.searchClearance() * 1000
+            << " mm on its batch)" << std::endl;
   const int budget = tuning.config.evaluations;
   tuning.progress = [budget](const sim::TuningEvaluation& e) {
     char head[48];
@@ -147,7 +152,8 @@ void registerTuneCommand(CLI::App& app) {
       "standard scenarios plus --batch random ones) with the model's controller, judged on the real\n"
       "meshes. Objective: the mean time each arm takes to reach its target (an arm that does not\n"
       "reach counts the whole run plus its remaining travel). Constraint: no mesh contact and a true\n"
-      "clearance of at least --clearance in every run. The result is checked on a held-out batch (other\n"
+      "clearance in every run (the search demands --training-clearance, twice --clearance by default, on\n"
+      "its batch so that the result keeps --clearance on others). The result is checked on a held-out batch (other\n"
       "seed) beside the defaults, and written as a control-point YAML the runtime loads unchanged.\n"
       "Exits with code 12 when the tuned setting misses the constraints on the held-out batch.\n\n"
       "Example:\n"
@@ -169,6 +175,8 @@ void registerTuneCommand(CLI::App& app) {
   cmd->add_option("--holdout-seed", options->holdout_seed, "Seed of the held-out batch (default: seed + 1000003)");
   cmd->add_option("--evaluations", options->evaluations, "Batches the search may simulate (default: the config's, 60)");
   cmd->add_option("--clearance", options->clearance, "Minimum true mesh distance required [m] (default 0.01)");
+  cmd->add_option("--training-clearance", options->training_clearance,
+                  "What the search demands on its own batch [m] (default: twice --clearance)");
   cmd->add_option("--algorithm", options->algorithm, "cobyla (default) | sbplx | neldermead");
   cmd->add_option("--threads", options->threads, "Worker threads")->capture_default_str();
   cmd->add_option("--duration", options->duration, "Simulated seconds per run (default: the config's, 20)");

@@ -249,6 +249,10 @@ BatchScore evaluateBatch(const config::ControlModel& model, const MeshGroundTrut
 TuningResult tune(const config::ControlModel& base, const MeshGroundTruth* truth, const std::vector<Scenario>& training,
                   const TuningOptions& options) {
   if (training.empty()) throw Error(ErrorKind::Usage, "tune", "--batch", "the training batch is empty");
+  // The search demands the (larger) search clearance on its own batch, so that the tuned
+  // setting keeps the required one on batches it never saw.
+  TuningOptions search_options = options;
+  search_options.config.clearance = options.config.searchClearance();
   const auto start = std::chrono::steady_clock::now();
   TuningResult result;
   result.groups = marginGroups(base);
@@ -258,7 +262,7 @@ TuningResult tune(const config::ControlModel& base, const MeshGroundTruth* truth
   search.base = &base;
   search.truth = truth;
   search.training = &training;
-  search.options = &options;
+  search.options = &search_options;
   search.result = &result;
   search.coordinates.bounds = {b.rho, b.alpha, b.v_max};
   search.coordinates.bounds.insert(search.coordinates.bounds.end(), result.groups.size(), b.margin_scale);

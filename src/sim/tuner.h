@@ -5,7 +5,7 @@
 // arm needs to reach its target, an arm that never reaches counting as the whole run plus
 // the time its remaining distance would take (so reaching more targets and reaching them
 // sooner both lower it). Constraint: no mesh collision and a minimum true clearance over the
-// whole batch. The best feasible setting seen is kept, so the result is never worse on the
+// whole batch (the config's search clearance: twice the required one by default). The best feasible setting seen is kept, so the result is never worse on the
 // training batch than the starting point when that was feasible.
 #include <functional>
 #include <limits>

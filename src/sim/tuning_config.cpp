@@ -50,7 +50,7 @@ TuningConfig parseTuningConfig(const std::string& yaml_text, const std::string& 
   const ConfigSectionReader r{file_label, "tuning"};
   const YAML::Node root = r.load(yaml_text);
   if (!root || root.IsNull()) return config;
-  r.checkKeys(root, "", {"rho", "alpha", "v_max", "margin_scale", "clearance", "batch", "holdout_batch", "evaluations",
+  r.checkKeys(root, "", {"rho", "alpha", "v_max", "margin_scale", "clearance", "training_clearance", "batch", "holdout_batch", "evaluations",
                          "algorithm"});
   if (root["rho"]) config.bounds.rho = interval(r, root["rho"], "rho");
   if (root["alpha"]) config.bounds.alpha = interval(r, root["alpha"], "alpha");
@@ -59,6 +59,8 @@ TuningConfig parseTuningConfig(const std::string& yaml_text, const std::string& 
   if (root["clearance"]) {
     config.clearance = r.number(root["clearance"], "clearance", false);
   }
+  if (root["training_clearance"])
+    config.training_clearance = r.number(root["training_clearance"], "training_clearance", false);
   if (root["batch"]) config.batch = count(r, root["batch"], "batch", 1);
   if (root["holdout_batch"]) config.holdout_batch = count(r, root["holdout_batch"], "holdout_batch", 0);
   if (root["evaluations"]) config.evaluations = count(r, root["evaluations"], "evaluations", 1);

@@ -9,6 +9,9 @@
 //     v_max: [0.1, 0.5]          # sigmoid amplitude V_max [m/s]
 //     margin_scale: [0.5, 2.0]   # per-link factor on the margins (m_i = m_i⁰ · ρ/ρ⁰ · s_link)
 //     clearance: 0.01            # [m] minimum true mesh distance over the whole batch
+//     training_clearance: 0.02   # [m] what the search demands on its own batch (default 2 x
+//                                #     clearance: a setting tuned to just meet the clearance on the
+//                                #     batch it saw misses it on others, as measured on Baxter)
 //     batch: 30                  # random scenarios the optimizer sees
 //     holdout_batch: 30          # differently seeded scenarios it never sees
 //     evaluations: 60            # simulated batches the optimizer may spend
@@ -36,6 +39,8 @@ std::optional<TuningAlgorithm> tuningAlgorithmFromName(const std::string& name);
 struct TuningConfig {
   TuningBounds bounds;
   double clearance = 0.01;
+  std::optional<double> training_clearance;
+  double searchClearance() const { return training_clearance.value_or(2 * clearance); }
   int batch = 30;
   int holdout_batch = 30;
   int evaluations = 60;
