@@ -17,6 +17,7 @@
 
 #include "cli/commands.h"
 #include "cli/control_model_source.h"
+#include "cli/report_writer.h"
 #include "common/atomic_file.h"
 #include "common/error.h"
 #include "fit/robot_fitter.h"
@@ -36,6 +37,7 @@ struct FitCommandOptions {
   std::optional<uint64_t> seed;
   int threads = 0;
   bool mirror = false;
+  bool no_report = false;
   std::vector<std::string> package_dirs;
   std::vector<std::string> links;
 };
@@ -211,6 +213,16 @@ void runFit(const FitCommandOptions& cmd) {
   writeFitOutputs(cmd.out, set);
   std::cout << "wrote " << (std::filesystem::path(cmd.out) / "spheres.yaml").string() << " and "
             << (std::filesystem::path(cmd.out) / "metrics.json").string() << "\n";
+  if (cmd.no_report) return;
+  FitReportRequest request;
+  request.model = &model;
+  request.config = config ? &*config : nullptr;
+  request.geometry = options.geometry;
+  request.ours = set;
+  request.seed = options.seed;
+  request.threads = options.threads;
+  request.out = cmd.out;
+  writeFitReportFor(request);
 }
 
 }  // namespace
@@ -222,7 +234,8 @@ void registerFitCommand(CLI::App& app) {
       "Fit a conservative sphere model to every arm link (and body link) of a robot:\n"
       "every surface point of the link's geometry is inside a sphere (certified without\n"
       "sampling), and the volume of the spheres outside the geometry is minimized.\n"
-      "Writes DIR/spheres.yaml (link → spheres, in each link's frame) and DIR/metrics.json.\n\n"
+      "Writes DIR/spheres.yaml (link → spheres, in each link's frame), DIR/metrics.json and the\n"
+      "report DIR/report/index.html (unless --no-report).\n\n"
       "Examples:\n"
       "  sphereguard fit --urdf panda/franka_panda.urdf --out output/panda --spheres-per-link 8\n"
       "  sphereguard fit --urdf baxter.urdf --config configs/baxter.yaml --out output/baxter --mirror");
@@ -243,6 +256,7 @@ void registerFitCommand(CLI::App& app) {
   cmd->add_flag("--mirror", options->mirror, "Fit one arm and mirror it onto the other when they are mirror images");
   cmd->add_option("--package-dir", options->package_dirs, "Where a ROS package lives: PKG=DIR (repeatable)");
   cmd->add_option("--links", options->links, "Fit only these links (comma-separated)")->delimiter(',');
+  cmd->add_flag("--no-report", options->no_report, "Do not draw the report (DIR/report/index.html)");
   cmd->callback([options] { runFit(*options); });
 }
 
