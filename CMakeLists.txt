@@ -24,6 +24,12 @@ if(SPHEREGUARD_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
+if(SPHEREGUARD_FUZZ)
+  # libFuzzer's coverage instrumentation (and the sanitizers) in every library the fuzz
+  # targets link, not only in the targets themselves; fuzz/ adds -fsanitize=fuzzer's main.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(GNUInstallDirs)

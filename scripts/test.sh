@@ -13,6 +13,8 @@ cmake_args=()
 if [ "${1:-}" = "--sanitize" ]; then
   build_dir=$root/build-sanitize
   cmake_args=(-DSPHEREGUARD_SANITIZE=ON -DSPHEREGUARD_BUILD_BENCHMARKS=OFF)
+  # Known leaks inside third-party libraries (see the file); ours are still reported.
+  export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$root/scripts/lsan_suppressions.txt:print_suppressions=0}
   shift
 fi
 if [ -z "${SPHEREGUARD_ROBOTS:-}" ] && [ -d "$root/../shared/robots" ]; then

@@ -37,6 +37,7 @@ struct FitCommandOptions {
   std::optional<uint64_t> seed;
   int threads = 0;
   bool mirror = false;
+  bool allow_missing_meshes = false;
   bool no_report = false;
   std::vector<std::string> package_dirs;
   std::vector<std::string> links;
@@ -187,6 +188,53 @@ fit::RobotFitOptions robotFitOptions(const FitCommandOptions& cmd, const robot::
   return options;
 }
 
+// Before any fitting, what would leave part of a fitted link uncovered without a word: an
+// element of its body that did not load (a missing or broken mesh file, a primitive of bad
+// size), and a link the user named (--links, fit.links, body_links) that has no geometry.
+// --allow-missing-meshes turns unloadable mesh files into warnings (Baxter's visual torso).
+void requireFittableGeometry(const FitCommandOptions& cmd, const robot::RobotModel& model,
+                             const std::optional<robot::RobotConfig>& config, const fit::RobotFitOptions& options,
+                             std::vector<std::string>& warnings) {
+  std::vector<std::string> bodies;
+  auto addBody = [&](const std::string& link) {
+    const std::string body = model.movingAncestor(link).first;
+    if (std::find(bodies.begin(), bodies.end(), body) == bodies.end()) bodies.push_back(body);
+  };
+  for (const auto& arm : options.arms)
+    for (const auto& link : arm.links) addBody(link);
+  for (const auto& link : options.body_links) addBody(link);
+  for (const auto& body : bodies)
+    for (const auto& name : model.rigidBodyLinks(body))
+      for (const auto& element : model.link(name).geometry(options.geometry).elements) {
+        if (element.error.empty()) continue;
+        const bool mesh = element.shape == robot::GeometryElement::Shape::Mesh;
+        if (mesh && cmd.allow_missing_meshes)
+          warnings.push_back(element.error + " (fitted without it: --allow-missing-meshes)");
+        else
+          throw Error(mesh ? ErrorKind::Mesh : ErrorKind::Geometry,
+                      element.error + (mesh ? " (--allow-missing-meshes fits the link without it)" : ""));
+      }
+
+  std::vector<std::pair<std::string, std::string>> named;  // link, where it was named
+  for (const auto& link : cmd.links) named.emplace_back(link, "--links");
+  if (config) {
+    for (const auto& link : config->fit.links) named.emplace_back(link, config->file.string() + " fit.links");
+    for (const auto& link : config->body_links) named.emplace_back(link, config->file.string() + " body_links");
+  }
+  for (const auto& [link, where] : named) {
+    const std::string body = model.movingAncestor(link).first;
+    if (!model.rigidBodyMesh(body, options.geometry).empty()) continue;
+    bool failed_to_load = false;  // already a warning above
+    for (const auto& name : model.rigidBodyLinks(body))
+      for (const auto& element : model.link(name).geometry(options.geometry).elements)
+        failed_to_load = failed_to_load || !element.error.empty();
+    if (!failed_to_load)
+      throw Error(ErrorKind::Geometry, model.urdfPath().string(), "link '" + link + "'",
+                  std::string("has no ") + robot::geometryKindName(options.geometry) + " geometry to fit (named in " +
+                      where + ")");
+  }
+}
+
 void runFit(const FitCommandOptions& cmd) {
   std::optional<robot::RobotConfig> config;
   if (!cmd.config.empty()) config = robot::loadRobotConfig(cmd.config);
@@ -197,6 +245,9 @@ void runFit(const FitCommandOptions& cmd) {
 
   std::vector<std::string> said;
   const fit::RobotFitOptions options = robotFitOptions(cmd, model, config, said);
+  std::vector<std::string> warnings;
+  requireFittableGeometry(cmd, model, config, options, warnings);
+  printWarnings(warnings);
   for (const auto& line : said) std::cout << line << "\n";
   std::cout << "fitting " << robot::geometryKindName(options.geometry) << " geometry, method "
             << fit::fitMethodName(options.method) << ", seed " << options.seed << ", " << options.threads
@@ -235,7 +286,9 @@ void registerFitCommand(CLI::App& app) {
       "every surface point of the link's geometry is inside a sphere (certified without\n"
       "sampling), and the volume of the spheres outside the geometry is minimized.\n"
       "Writes DIR/spheres.yaml (link → spheres, in each link's frame), DIR/metrics.json and the\n"
-      "report DIR/report/index.html (unless --no-report).\n\n"
+      "report DIR/report/index.html (unless --no-report).\n"
+      "A fitted link whose mesh file is missing or broken fails the fit (exit 4; --allow-missing-meshes\n"
+      "fits it without that mesh), and so does geometry that is flat or encloses no volume (exit 5).\n\n"
       "Examples:\n"
       "  sphereguard fit --urdf panda/franka_panda.urdf --out output/panda --spheres-per-link 8\n"
       "  sphereguard fit --urdf baxter.urdf --config configs/baxter.yaml --out output/baxter --mirror");
@@ -254,6 +307,8 @@ void registerFitCommand(CLI::App& app) {
   cmd->add_option("--seed", options->seed, "Seed of every sample set (same seed → same spheres.yaml)");
   cmd->add_option("--threads", options->threads, "Worker threads (default: all cores); the result does not depend on it");
   cmd->add_flag("--mirror", options->mirror, "Fit one arm and mirror it onto the other when they are mirror images");
+  cmd->add_flag("--allow-missing-meshes", options->allow_missing_meshes,
+                "Fit a link whose mesh file is missing or unreadable without it (warns); by default that fails, exit 4");
   cmd->add_option("--package-dir", options->package_dirs, "Where a ROS package lives: PKG=DIR (repeatable)");
   cmd->add_option("--links", options->links, "Fit only these links (comma-separated)")->delimiter(',');
   cmd->add_flag("--no-report", options->no_report, "Do not draw the report (DIR/report/index.html)");

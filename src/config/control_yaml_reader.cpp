@@ -2,6 +2,10 @@
 #include <cmath>
 #include <map>
 #include <set>
+#include <sstream>
+#include <vector>
+
+#include <yaml-cpp/eventhandler.h>
 
 #include "common/atomic_file.h"
 #include "common/error.h"
@@ -346,18 +350,46 @@ bool parseControllerMode(std::string_view name, ControllerMode& mode) {
   return false;
 }
 
+namespace {
+
+// Where the file's first two documents start; only the events that matter are recorded.
+class DocumentStarts : public YAML::EventHandler {
+ public:
+  void OnDocumentStart(const YAML::Mark& mark) override { marks.push_back(mark); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+  std::vector<YAML::Mark> marks;
+};
+
+}  // namespace
+
 ControlModel parseControlYaml(std::string_view text, const std::string& file_label) {
   const Source source{file_label};
-  std::vector<YAML::Node> documents;
+  const std::string yaml(text);
+  YAML::Node document;
   try {
-    documents = YAML::LoadAll(std::string(text));
+    // Count the documents with at most two parser steps instead of YAML::LoadAll: on some
+    // malformed input (a stray ',' at the top level, found by fuzz/control_yaml_fuzzer)
+    // yaml-cpp 0.7's parser reports a document without consuming anything, and LoadAll
+    // loops forever, allocating.
+    std::istringstream stream(yaml);
+    YAML::Parser parser(stream);
+    DocumentStarts starts;
+    if (parser.HandleNextDocument(starts)) parser.HandleNextDocument(starts);
+    if (starts.marks.empty()) fail(source, YAML::Mark::null_mark(), "", "empty file: not a control-point YAML");
+    if (starts.marks.size() > 1) fail(source, starts.marks[1], "", "more than one YAML document");
+    document = YAML::Load(yaml);
   } catch (const YAML::Exception& e) {
     fail(source, e.mark, "(syntax)", "malformed YAML: " + e.msg);
   }
-  if (documents.empty()) fail(source, YAML::Mark::null_mark(), "", "empty file: not a control-point YAML");
-  if (documents.size() > 1) fail(source, documents[1].Mark(), "", "more than one YAML document");
   try {
-    return readDocument(source, documents.front());
+    return readDocument(source, document);
   } catch (const YAML::Exception& e) {  // defensive: our accessors should never let one through
     fail(source, e.mark, "", "unexpected YAML structure: " + e.msg);
   }

@@ -5,6 +5,8 @@
 #include <chrono>
 #include <cmath>
 #include <exception>
+#include <filesystem>
+#include <limits>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -38,7 +40,7 @@ struct LinkJob {
   int count = 0;                 // allocated
   bool fixed_count = false;      // set by an override
   double seconds = 0;            // time spent on this link's fits
-  std::string skip_reason;       // non-empty: no usable geometry
+  std::string skip_reason;       // non-empty: no geometry (nothing to cover)
   int mirror_of = -1;            // index of the job whose spheres are mirrored here
   MirrorPair mirror_pair;
   MirrorPlane mirror_plane;
@@ -152,9 +154,26 @@ geometry::MeshShape linkShape(const robot::RobotModel& model, const std::string&
   triangles.vertices = mesh.vertices;
   triangles.triangles = mesh.triangles;
   if (triangles.empty())
-    throw Error(ErrorKind::Geometry, model.urdfPath().string(), "link " + link,
+    throw Error(ErrorKind::Geometry, model.urdfPath().string(), "link '" + link + "'",
                 std::string("has no ") + robot::geometryKindName(kind) + " geometry");
-  return geometry::MeshShape::build(triangles, link);
+  try {
+    return geometry::MeshShape::build(triangles, link);
+  } catch (const Error& e) {
+    // Name the URDF and what the body is made of, not only the link: the user has to find
+    // the file whose mesh is flat or encloses no volume.
+    std::string sources;
+    for (const auto& name : model.rigidBodyLinks(link))
+      for (const auto& element : model.link(name).geometry(kind).elements)
+        if (!element.source.empty())
+          sources += (sources.empty() ? "" : ", ") +
+                     (element.shape == robot::GeometryElement::Shape::Mesh
+                          ? std::filesystem::path(element.source).filename().string()
+                          : element.source);
+    std::string what = e.what();
+    if (what.rfind(link + ": ", 0) == 0) what.erase(0, link.size() + 2);
+    throw Error(e.kind(), model.urdfPath().string(),
+                "link '" + link + "' " + robot::geometryKindName(kind) + " geometry (" + sources + ")", what);
+  }
 }
 
 SphereSet fitRobot(const robot::RobotModel& model, const RobotFitOptions& options, const LinkProgress& progress) {
@@ -181,11 +200,14 @@ SphereSet fitRobot(const robot::RobotModel& model, const RobotFitOptions& option
   std::mutex report_mutex;
   parallelFor(jobs.size(), options.threads, [&](size_t i) {
     LinkJob& job = jobs[i];
-    try {
-      job.shape.emplace(linkShape(model, job.link, options.geometry));
-    } catch (const Error& e) {
-      job.skip_reason = e.what();
+    // A body without geometry has nothing to cover and is skipped (and said); geometry that
+    // is there but unusable (flat, enclosing no volume) must not silently go uncovered:
+    // linkShape's sg::Error(Geometry) ends the fit.
+    if (model.rigidBodyMesh(job.link, options.geometry).empty()) {
+      job.skip_reason = std::string("has no ") + robot::geometryKindName(options.geometry) + " geometry";
+      return;
     }
+    job.shape.emplace(linkShape(model, job.link, options.geometry));
   });
   std::vector<std::string> skipped;
   for (auto& job : jobs)
@@ -350,9 +372,9 @@ SphereSet fitRobot(const robot::RobotModel& model, const RobotFitOptions& option
   for (size_t i = 0; i < jobs.size(); ++i)
     if (done[i]) result.links.push_back(std::move(finished[i]));
   if (result.links.empty())
-    throw Error(ErrorKind::Fit, model.urdfPath().string(), "fit",
-                "no link has usable geometry" + (skipped.empty() ? std::string() : ": " + joinNames(skipped)));
-  if (!skipped.empty()) note << "skipped (no usable geometry): " << joinNames(skipped) << ". ";
+    throw Error(ErrorKind::Geometry, model.urdfPath().string(), "fit",
+                "no link to fit has geometry" + (skipped.empty() ? std::string() : ": " + joinNames(skipped)));
+  if (!skipped.empty()) note << "skipped (no geometry): " << joinNames(skipped) << ". ";
   result.note = note.str();
   result.total = totalMetrics(result.links);
   result.total.fit_seconds = secondsSince(start);

@@ -47,9 +47,10 @@ std::vector<std::string> armBodies(const robot::RobotModel& model, const std::st
 
 using LinkProgress = std::function<void(const LinkSpheres&)>;
 
-// Links without usable geometry are skipped and named in the result's note. Throws
-// sg::Error(Fit) when no link can be fitted. `progress` is called (serialized) as each
-// link finishes.
+// Links without geometry are skipped and named in the result's note. Throws
+// sg::Error(Geometry) naming the URDF and link when a link's geometry is there but unusable
+// (flat, encloses no volume), or when no link has geometry at all. `progress` is called
+// (serialized) as each link finishes.
 SphereSet fitRobot(const robot::RobotModel& model, const RobotFitOptions& options, const LinkProgress& progress = {});
 
 // The link's geometry as a MeshShape (rigidBodyMesh of the moving body).

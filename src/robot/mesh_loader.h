@@ -9,6 +9,7 @@
 // has no triangles, or has non-finite vertices.
 #include <filesystem>
 #include <string>
+#include <string_view>
 
 #include "robot/mesh.h"
 
@@ -23,5 +24,10 @@ struct MeshReadResult {
   std::string problem;  // "" when the mesh loaded
 };
 MeshReadResult readMeshFile(const std::filesystem::path& path);
+
+// The same from a file's bytes in memory; `format` is the extension it would have, without
+// the dot ("stl", "obj", "dae"). readMeshFile reads the file and comes here: side files
+// (an OBJ's .mtl, textures) are never opened, since only the positions matter.
+MeshReadResult readMeshBytes(std::string_view bytes, const std::string& format);
 
 }  // namespace sg::robot

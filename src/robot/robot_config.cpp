@@ -247,15 +247,19 @@ void checkRobotConfigAgainst(const RobotConfig& config, const RobotModel& model)
   auto requireLink = [&](const std::string& link, const std::string& key) {
     if (!model.findLink(link)) r.fail(key, "no link '" + link + "' in " + model.urdfPath().string());
   };
+  // An arm that does not build is its own kind of error (exit code Arm, not RobotConfig),
+  // still named by the config file and key.
+  const std::string file = config.file.string();
   for (const auto& arm : config.arms) {
     const std::string key = "arms." + arm.name;
-    requireLink(arm.base, key + ".base");
-    requireLink(arm.tip, key + ".tip");
-    if (!arm.tool.empty()) requireLink(arm.tool, key + ".tool");
+    const std::pair<const std::string*, const char*> parts[] = {{&arm.base, ".base"}, {&arm.tip, ".tip"}, {&arm.tool, ".tool"}};
+    for (const auto& [link, part] : parts)
+      if (!link->empty() && !model.findLink(*link))
+        throw Error(ErrorKind::Arm, file, key + part, "no link '" + *link + "' in " + model.urdfPath().string());
     try {
       (void)model.chain(arm.base, arm.tip, arm.tool);
     } catch (const Error& e) {
-      r.fail(key, e.what());
+      throw Error(ErrorKind::Arm, file, key, e.what());
     }
   }
   for (size_t i = 0; i < config.body_links.size(); ++i) requireLink(config.body_links[i], "body_links[" + std::to_string(i) + "]");

@@ -104,7 +104,8 @@ RobotConfig loadRobotConfig(const std::filesystem::path& path);
 RobotConfig parseRobotConfig(const std::string& yaml, const std::filesystem::path& file);
 
 // Checks the config's link names against a loaded robot (arms build as chains, body/margin/
-// fit links exist). Throws sg::Error(RobotConfig) naming the key.
+// fit links exist). Throws sg::Error(Arm) for an arm whose base, tip or tool link does not
+// exist or that is not a chain, sg::Error(RobotConfig) for the other keys; both name the key.
 void checkRobotConfigAgainst(const RobotConfig& config, const RobotModel& model);
 
 }  // namespace sg::robot

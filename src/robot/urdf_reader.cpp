@@ -70,6 +70,11 @@ XmlTree checkStructure(const std::string& xml, const std::string& file) {
         throw Error(ErrorKind::Urdf, file, element, std::string(tag) + " link " + inQuotes(link) + " is not defined");
       return std::string(link);
     };
+    // urdfdom says this too, but without naming the joint's line.
+    const char* type = e->Attribute("type");
+    if ((type != nullptr && (std::string(type) == "revolute" || std::string(type) == "prismatic")) &&
+        e->FirstChildElement("limit") == nullptr)
+      throw Error(ErrorKind::Urdf, file, element, std::string("a ") + type + " joint needs <limit lower upper velocity effort>");
     const std::string parent = linkAttr("parent");
     const std::string child = linkAttr("child");
     if (parent == child) throw Error(ErrorKind::Urdf, file, element, "joins link " + inQuotes(child) + " to itself (joint loop)");
@@ -233,6 +238,12 @@ UrdfDescription parseUrdf(const std::string& xml, const std::string& file) {
     for (const auto& joint_name : tree.child_joints_of_link.count(link_name) ? tree.child_joints_of_link.at(link_name)
                                                                                 : std::vector<std::string>{}) {
       const auto urdf_joint = model->getJoint(joint_name);
+      // urdfdom reads the XML with its own parser; where it understands a name differently
+      // (an entity, a stray '&'), its model no longer matches the structure checked above.
+      if (!urdf_joint || urdf_joint->parent_link_name != link_name ||
+          urdf_joint->child_link_name != tree.child_of_joint.at(joint_name))
+        throw Error(ErrorKind::Urdf, file, "joint " + inQuotes(joint_name),
+                    "urdfdom reads this joint differently (check the names for '&', '<' or entities)");
       Joint joint;
       joint.name = joint_name;
       joint.kind = toJointKind(urdf_joint->type);

@@ -168,19 +168,20 @@ TEST(RobotConfig, CheckAgainstModelNamesTheKey) {
   LoadOptions options;
   options.load_meshes = false;
   const RobotModel model = RobotModel::load(urdf, options);
-  auto expectKey = [&](const std::string& yaml, const std::string& key) {
+  auto expectKey = [&](const std::string& yaml, const std::string& key, ErrorKind kind) {
     try {
       checkRobotConfigAgainst(parseRobotConfig(yaml, "p.yaml"), model);
       ADD_FAILURE() << yaml;
     } catch (const Error& e) {
-      EXPECT_EQ(e.kind(), ErrorKind::RobotConfig);
+      EXPECT_EQ(e.kind(), kind) << e.what();
       EXPECT_EQ(std::string(e.what()).rfind("p.yaml: " + key + ": ", 0), 0u) << e.what();
     }
   };
-  expectKey("arms: {arm: {base: panda_link0, tip: panda_hnd}}", "arms.arm.tip");
-  expectKey("arms: {arm: {base: panda_link7, tip: panda_link0}}", "arms.arm");
-  expectKey("arms: {arm: {base: panda_link0, tip: panda_hand}}\nbody_links: [table]", "body_links[0]");
-  expectKey("arms: {arm: {base: panda_link0, tip: panda_hand}}\nfit: {link_spheres: {l9: 3}}", "fit.link_spheres.l9");
+  expectKey("arms: {arm: {base: panda_link0, tip: panda_hnd}}", "arms.arm.tip", ErrorKind::Arm);
+  expectKey("arms: {arm: {base: panda_link7, tip: panda_link0}}", "arms.arm", ErrorKind::Arm);
+  expectKey("arms: {arm: {base: panda_link0, tip: panda_hand}}\nbody_links: [table]", "body_links[0]", ErrorKind::RobotConfig);
+  expectKey("arms: {arm: {base: panda_link0, tip: panda_hand}}\nfit: {link_spheres: {l9: 3}}", "fit.link_spheres.l9",
+            ErrorKind::RobotConfig);
 }
 
 }  // namespace

@@ -284,7 +284,7 @@ TEST(UrdfParsing, TwoRootsAndLoopsNameTheElements) {
                   "'zz' is not defined");
   expectUrdfError(R"(<robot name='x'><link name='a'/><link name='b'/>
     <joint name='j1' type='revolute'><parent link='a'/><child link='b'/></joint></robot>)",
-                  "j1");  // revolute without <limit>: urdfdom's complaint, captured
+                  "j1");  // revolute without <limit>, named with its line before urdfdom sees it
 }
 
 TEST(UrdfParsing, MissingUrdfFileIsAnIoError) {

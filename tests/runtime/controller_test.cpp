@@ -120,6 +120,51 @@ TEST(RuntimeController, PredictedCollisionDropsThePlanAndRepulsesAtVmax) {
   EXPECT_NEAR(s.right(), -0.25 / kDamped, 1e-12);
 }
 
+// Overlapping spheres (β ≤ 0) in either mode: the status says so, the command is the
+// repulsion alone (whatever the plan asks), finite, and in guarded mode it never closes the
+// touching pair's gap further.
+TEST(RuntimeController, OverlapIsReportedAndAnswersWithRepulsionOnlyInBothModes) {
+  Sliders guarded(config::ControllerMode::Guarded);
+  EXPECT_EQ(guarded.run(-0.4, 0, linear(0, -1, 0), linear(0, 1, 0)), Status::PredictedCollision);
+  EXPECT_NEAR(guarded.left(), 0.25 / kDamped, 1e-12);
+  EXPECT_NEAR(guarded.right(), -0.25 / kDamped, 1e-12);
+
+  for (auto mode : {config::ControllerMode::Paper, config::ControllerMode::Guarded}) {
+    const ControllerModel model(test::makeTwoArmModel(10, mode));
+    Controller controller(model);
+    Input input = controller.makeInput();
+    Output output = controller.makeOutput();
+    std::mt19937_64 rng(23);
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    int overlaps = 0;
+    for (int attempt = 0; attempt < 20000 && overlaps < 200; ++attempt) {
+      for (int a = 0; a < 2; ++a) {
+        input.arms[static_cast<size_t>(a)].q = test::randomConfiguration(model.arm(a), rng);
+        input.arms[static_cast<size_t>(a)].twist.setZero();
+      }
+      if (controller.update(input, output) != Status::PredictedCollision) continue;
+      ++overlaps;
+      ASSERT_LE(output.diagnostics.beta_min, 0.0);
+      const std::array<JointVector, 2> at_rest{output.qdot[0], output.qdot[1]};
+      for (int a = 0; a < 2; ++a)
+        for (int c = 0; c < 6; ++c) input.arms[static_cast<size_t>(a)].twist[c] = unit(rng);
+      ASSERT_EQ(controller.update(input, output), Status::PredictedCollision);
+      for (int a = 0; a < 2; ++a) {
+        ASSERT_TRUE(output.qdot[static_cast<size_t>(a)].allFinite());
+        EXPECT_EQ(output.qdot[static_cast<size_t>(a)], at_rest[static_cast<size_t>(a)]) << "the plan changed the command";
+      }
+      const SpherePair pair = output.diagnostics.pair;
+      if (mode != config::ControllerMode::Guarded || pair.arm_b != kRight) continue;
+      // First-order rate of the touching pair's gap under the command.
+      const double h = 1e-7;
+      const std::array<JointVector, 2> q{input.arms[0].q, input.arms[1].q};
+      const std::array<JointVector, 2> moved{q[0] + h * output.qdot[0], q[1] + h * output.qdot[1]};
+      EXPECT_GE((test::pairGap(model, pair, moved) - test::pairGap(model, pair, q)) / h, -1e-6);
+    }
+    EXPECT_GE(overlaps, 50) << "too few overlapping configurations to say anything";
+  }
+}
+
 TEST(RuntimeController, VelocityAndPositionLimits) {
   Sliders s;
   s.run(0, 0, linear(0, 5, 0), linear(0, -5, 0));

@@ -1,0 +1,3 @@
+<robot name="x">
+  <link name="a">
+</robot>

@@ -1,0 +1,70 @@
+// Atomic outputs: a `fit` killed (SIGKILL, no chance to clean up) while it is fitting leaves
+// the previous spheres.yaml and metrics.json byte for byte, and nothing else that looks like
+// an output. Outputs are written by writeFileAtomically: a hidden temporary
+// ".NAME.tmp<pid>-<random>" in the output folder, renamed over NAME once complete.
+#include <gtest/gtest.h>
+#include <poll.h>
+
+#include <algorithm>
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "common/atomic_file.h"
+#include "reliability/cli_runner.h"
+#include "support/test_support.h"
+
+namespace sg::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(InterruptedFit, KilledMidFitLeavesThePreviousOutputs) {
+  TempDir dir;
+  const fs::path out = dir.path() / "out";
+  const std::string previous_spheres = "# previous spheres.yaml: must survive\nformat: sphereguard-spheres\n";
+  const std::string previous_metrics = "{\"previous\": true}\n";
+  writeFileAtomically(out / "spheres.yaml", previous_spheres);
+  writeFileAtomically(out / "metrics.json", previous_metrics);
+
+  int pipe_fds[2];
+  ASSERT_EQ(pipe(pipe_fds), 0);
+  const pid_t pid = spawnCli({"fit", "--urdf", demoUrdf().string(), "--config", (sourceDir() / "configs/demo.yaml").string(),
+                              "--out", out.string(), "--threads", "1"},
+                             {}, dir.path() / "fit.stderr", pipe_fds[1]);
+  close(pipe_fds[1]);
+
+  // Wait for the first finished link ("  left_link1   n= 2  excess ..."): fitting is under way.
+  std::string printed;
+  bool fitting = false;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(20);  // a hang guard, not a timing
+  while (!fitting && std::chrono::steady_clock::now() < deadline) {
+    pollfd fd{pipe_fds[0], POLLIN, 0};
+    if (poll(&fd, 1, 1000) <= 0) continue;
+    char buffer[4096];
+    const ssize_t n = read(pipe_fds[0], buffer, sizeof buffer);
+    if (n <= 0) break;  // the fit ended (or failed) before any link was done
+    printed.append(buffer, static_cast<size_t>(n));
+    fitting = printed.find(" n=") != std::string::npos;
+  }
+  kill(pid, SIGKILL);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  close(pipe_fds[0]);
+  ASSERT_TRUE(fitting) << "no link finished before the fit ended:\n" << printed << readFile(dir.path() / "fit.stderr");
+  ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) << "the fit was not killed mid-fit:\n" << printed;
+
+  EXPECT_EQ(readFile(out / "spheres.yaml"), previous_spheres);
+  EXPECT_EQ(readFile(out / "metrics.json"), previous_metrics);
+  // Nothing else in the output folder: no new output, no visible partial file, and (killed
+  // before writing began) no hidden temporary either.
+  std::vector<std::string> names;
+  for (const auto& entry : fs::directory_iterator(out)) names.push_back(entry.path().filename().string());
+  std::sort(names.begin(), names.end());
+  EXPECT_EQ(names, (std::vector<std::string>{"metrics.json", "spheres.yaml"}));
+}
+
+}  // namespace
+}  // namespace sg::test
