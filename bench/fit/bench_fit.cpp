@@ -1,11 +1,18 @@
-// Whole-robot fits on the real robots (env SPHEREGUARD_ROBOTS): the Panda at 8 spheres per
-// link (collision OBJ) and Baxter at 10 spheres per arm (visual DAE), plus a comparison of
-// NLopt's local optimizers on the Panda's links (counters: excess ratio per link).
+// Whole-robot fits: the demo robot (in the tree) and the real robots of SPHEREGUARD_ROBOTS
+// (skipped without it), optimized and with the paper's cylinder model at the same sphere
+// counts; the Panda's frontier (spheres per link 4, 8, 16, 32) and its budget spread by need;
+// NLopt's center searches compared on the Panda.
+//
+// Counters: excess_ratio, coverage, certified_gap_bound_mm, spheres (totals), excess:LINK and
+// n:LINK per link, cpu_seconds (all threads of the process during the fit) and load_average
+// (the machine is shared: wall time alone says little about the fit).
 #include <benchmark/benchmark.h>
+#include <sys/resource.h>
 
 #include <cstdlib>
 #include <filesystem>
-#include <iostream>
+#include <fstream>
+#include <functional>
 #include <optional>
 #include <set>
 #include <string>
@@ -15,7 +22,13 @@
 
 namespace {
 
-std::optional<std::filesystem::path> robotFile(const char* relative) {
+using sg::fit::FitMethod;
+using sg::fit::SphereBudget;
+using sg::robot::GeometryKind;
+
+std::optional<std::filesystem::path> robotFile(const std::string& relative) {
+  if (relative.rfind("demo:", 0) == 0)
+    return std::filesystem::path(SPHEREGUARD_SOURCE_DIR) / relative.substr(5);
   const char* dir = std::getenv("SPHEREGUARD_ROBOTS");
   if (dir == nullptr) return std::nullopt;
   std::filesystem::path p = std::filesystem::path(dir) / relative;
@@ -23,15 +36,32 @@ std::optional<std::filesystem::path> robotFile(const char* relative) {
   return p;
 }
 
+double processCpuSeconds() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  auto seconds = [](const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec); };
+  return seconds(usage.ru_utime) + seconds(usage.ru_stime);
+}
+
+double loadAverage() {
+  std::ifstream in("/proc/loadavg");
+  double one_minute = 0;
+  in >> one_minute;
+  return one_minute;
+}
+
 // Every moving body with geometry, the arms as `inspect` proposes them.
-sg::fit::RobotFitOptions optionsFor(const sg::robot::RobotModel& model, sg::robot::GeometryKind kind) {
+sg::fit::RobotFitOptions optionsFor(const sg::robot::RobotModel& model, GeometryKind kind) {
   sg::fit::RobotFitOptions options;
   options.geometry = kind;
-  // Development knobs: the optimizer's budget and sample counts.
-  if (const char* e = std::getenv("SG_BENCH_EVALS")) options.link.evaluations_per_variable = std::atoi(e);
+  // Development knobs: the seed, the optimizer's starts, budgets and sample counts.
+  if (const char* e = std::getenv("SG_BENCH_SEED")) options.seed = std::strtoull(e, nullptr, 10);
+  if (const char* e = std::getenv("SG_BENCH_STARTS")) options.link.starts = std::atoi(e);
+  if (const char* e = std::getenv("SG_BENCH_REFINED")) options.link.refined_starts = std::atoi(e);
+  if (const char* e = std::getenv("SG_BENCH_SWAPS")) options.link.swaps = std::atoi(e);
   if (const char* e = std::getenv("SG_BENCH_JOINT")) options.link.joint = static_cast<sg::fit::JointOptimizer>(std::atoi(e));
-  if (const char* e = std::getenv("SG_BENCH_CENTER")) options.link.optimizer = static_cast<sg::fit::CenterOptimizer>(std::atoi(e));
   if (const char* e = std::getenv("SG_BENCH_SURFACE")) options.link.surface_samples = std::atoi(e);
+  if (const char* e = std::getenv("SG_BENCH_LATTICE")) options.link.refine_samples = std::atoi(e);
   if (const char* e = std::getenv("SG_BENCH_VOLUME")) options.link.volume_points = std::atoi(e);
   std::set<std::string> in_arms;
   int index = 0;
@@ -50,99 +80,95 @@ sg::fit::RobotFitOptions optionsFor(const sg::robot::RobotModel& model, sg::robo
   return options;
 }
 
-void report(benchmark::State& state, const sg::fit::SphereSet& set) {
+// Fits `urdf` (relative to SPHEREGUARD_ROBOTS, or "demo:" + a path in the source tree) once
+// per iteration with the given budget; `adjust` changes the options further.
+void fitRobotBenchmark(benchmark::State& state, const std::string& urdf, GeometryKind kind, SphereBudget budget,
+                       int count, FitMethod method, const std::function<void(sg::fit::RobotFitOptions&)>& adjust = {}) {
+  const auto path = robotFile(urdf);
+  if (!path) {
+    state.SkipWithError("SPHEREGUARD_ROBOTS not set or robot missing");
+    return;
+  }
+  const auto model = sg::robot::RobotModel::load(*path);
+  auto options = optionsFor(model, kind);
+  options.budget = budget;
+  options.count = count;
+  options.method = method;
+  if (adjust) adjust(options);
+  sg::fit::SphereSet set;
+  double cpu = 0;
+  for (auto _ : state) {
+    const double cpu_before = processCpuSeconds();
+    set = sg::fit::fitRobot(model, options);
+    cpu += processCpuSeconds() - cpu_before;
+  }
+  state.counters["cpu_seconds"] = cpu / static_cast<double>(state.iterations());
+  state.counters["load_average"] = loadAverage();
   state.counters["excess_ratio"] = set.total.excess_ratio;
   state.counters["coverage"] = set.total.surface_coverage;
   state.counters["certified_gap_bound_mm"] = set.total.certified_gap_bound * 1000;
   state.counters["spheres"] = set.total.n;
-  for (const auto& link : set.links) state.counters["excess:" + link.link] = link.metrics.excess_ratio;
-}
-
-void BM_PandaPerLink8(benchmark::State& state) {
-  auto urdf = robotFile("panda/franka_panda.urdf");
-  if (!urdf) {
-    state.SkipWithError("SPHEREGUARD_ROBOTS not set");
-    return;
+  for (const auto& link : set.links) {
+    state.counters["excess:" + link.link] = link.metrics.excess_ratio;
+    state.counters["n:" + link.link] = link.metrics.n;
   }
-  const auto model = sg::robot::RobotModel::load(*urdf);
-  auto options = optionsFor(model, sg::robot::GeometryKind::Collision);
-  options.budget = sg::fit::SphereBudget::PerLink;
-  options.count = 8;
-  options.method = state.range(0) == 0 ? sg::fit::FitMethod::Optimized : sg::fit::FitMethod::Cylinder;
-  sg::fit::SphereSet set;
-  for (auto _ : state) set = sg::fit::fitRobot(model, options);
-  report(state, set);
+  state.SetLabel(method == FitMethod::Cylinder ? "cylinder" : "optimized");
 }
-BENCHMARK(BM_PandaPerLink8)->Arg(0)->Arg(1)->Unit(benchmark::kSecond)->Iterations(1);
 
+FitMethod methodArg(int64_t arg) { return arg == 0 ? FitMethod::Optimized : FitMethod::Cylinder; }
+
+// The Panda's frontier: range(0) spheres on every link, range(1) 0 optimized / 1 cylinder.
+void BM_PandaPerLink(benchmark::State& state) {
+  fitRobotBenchmark(state, "panda/franka_panda.urdf", GeometryKind::Collision, SphereBudget::PerLink,
+                    static_cast<int>(state.range(0)), methodArg(state.range(1)));
+}
+BENCHMARK(BM_PandaPerLink)
+    ->ArgsProduct({{4, 8, 16, 32}, {0, 1}})
+    ->ArgNames({"per_link", "cylinder"})
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1);
+
+// 88 spheres (8 per link on average) spread over the Panda's links by need.
 void BM_PandaTotal88(benchmark::State& state) {
-  auto urdf = robotFile("panda/franka_panda.urdf");
-  if (!urdf) {
-    state.SkipWithError("SPHEREGUARD_ROBOTS not set");
-    return;
-  }
-  const auto model = sg::robot::RobotModel::load(*urdf);
-  auto options = optionsFor(model, sg::robot::GeometryKind::Collision);
-  options.budget = sg::fit::SphereBudget::Total;
-  options.count = 88;
-  sg::fit::SphereSet set;
-  for (auto _ : state) set = sg::fit::fitRobot(model, options);
-  report(state, set);
+  fitRobotBenchmark(state, "panda/franka_panda.urdf", GeometryKind::Collision, SphereBudget::Total, 88,
+                    methodArg(state.range(0)));
 }
-BENCHMARK(BM_PandaTotal88)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_PandaTotal88)->Arg(0)->Arg(1)->ArgName("cylinder")->Unit(benchmark::kSecond)->Iterations(1);
 
-void BM_BaxterVisualPerArm10(benchmark::State& state) {
-  auto urdf = robotFile("baxter/baxter_description/urdf/baxter.urdf");
-  if (!urdf) {
-    state.SkipWithError("SPHEREGUARD_ROBOTS not set");
-    return;
-  }
-  const auto model = sg::robot::RobotModel::load(*urdf);
-  auto options = optionsFor(model, sg::robot::GeometryKind::Visual);
-  options.budget = sg::fit::SphereBudget::PerArm;
-  options.count = 10;
-  options.method = state.range(0) == 0 ? sg::fit::FitMethod::Optimized : sg::fit::FitMethod::Cylinder;
-  sg::fit::SphereSet set;
-  for (auto _ : state) set = sg::fit::fitRobot(model, options);
-  report(state, set);
+// The other robots at the paper's budget (10 spheres per arm) and at 8 per link; range(0)
+// 0 optimized / 1 cylinder.
+void BM_Robot(benchmark::State& state, const char* urdf, GeometryKind kind, SphereBudget budget, int count) {
+  fitRobotBenchmark(state, urdf, kind, budget, count, methodArg(state.range(0)));
 }
-BENCHMARK(BM_BaxterVisualPerArm10)->Arg(0)->Arg(1)->Unit(benchmark::kSecond)->Iterations(1);
+constexpr const char* kDemo = "demo:meshes/demo_dual_arm/demo_dual_arm.urdf";
+constexpr const char* kBaxter = "baxter/baxter_description/urdf/baxter.urdf";
+constexpr const char* kUr10e = "dual_ur10e/dual_ur10e.urdf";
+#define SG_ROBOT_BENCHMARK(name, urdf, kind, budget, count)                                   \
+  BENCHMARK_CAPTURE(BM_Robot, name, urdf, GeometryKind::kind, SphereBudget::budget, count) \
+      ->Arg(0)                                                                             \
+      ->Arg(1)                                                                             \
+      ->ArgName("cylinder")                                                                \
+      ->Unit(benchmark::kSecond)                                                           \
+      ->Iterations(1)
+SG_ROBOT_BENCHMARK(demo_10_per_arm, kDemo, Collision, PerArm, 10);
+SG_ROBOT_BENCHMARK(demo_8_per_link, kDemo, Collision, PerLink, 8);
+SG_ROBOT_BENCHMARK(baxter_visual_10_per_arm, kBaxter, Visual, PerArm, 10);
+SG_ROBOT_BENCHMARK(baxter_visual_8_per_link, kBaxter, Visual, PerLink, 8);
+SG_ROBOT_BENCHMARK(baxter_collision_10_per_arm, kBaxter, Collision, PerArm, 10);
+SG_ROBOT_BENCHMARK(baxter_collision_8_per_link, kBaxter, Collision, PerLink, 8);
+SG_ROBOT_BENCHMARK(dual_ur10e_10_per_arm, kUr10e, Collision, PerArm, 10);
+SG_ROBOT_BENCHMARK(dual_ur10e_8_per_link, kUr10e, Collision, PerLink, 8);
+#undef SG_ROBOT_BENCHMARK
 
-void BM_DualUr10ePerArm10(benchmark::State& state) {
-  auto urdf = robotFile("dual_ur10e/dual_ur10e.urdf");
-  if (!urdf) {
-    state.SkipWithError("SPHEREGUARD_ROBOTS not set");
-    return;
-  }
-  const auto model = sg::robot::RobotModel::load(*urdf);
-  auto options = optionsFor(model, sg::robot::GeometryKind::Collision);
-  options.budget = sg::fit::SphereBudget::PerArm;
-  options.count = 10;
-  options.method = state.range(0) == 0 ? sg::fit::FitMethod::Optimized : sg::fit::FitMethod::Cylinder;
-  sg::fit::SphereSet set;
-  for (auto _ : state) set = sg::fit::fitRobot(model, options);
-  report(state, set);
+// The derivative-free center search as one more start (range(0): CenterOptimizer; 5 = none,
+// the default), Panda at 8 spheres per link.
+void BM_PandaCenterSearch(benchmark::State& state) {
+  const auto optimizer = static_cast<sg::fit::CenterOptimizer>(state.range(0));
+  fitRobotBenchmark(state, "panda/franka_panda.urdf", GeometryKind::Collision, SphereBudget::PerLink, 8,
+                    FitMethod::Optimized, [&](sg::fit::RobotFitOptions& options) { options.link.optimizer = optimizer; });
+  state.SetLabel(sg::fit::centerOptimizerName(optimizer));
 }
-BENCHMARK(BM_DualUr10ePerArm10)->Arg(0)->Arg(1)->Unit(benchmark::kSecond)->Iterations(1);
-
-// NLopt's local optimizers on the Panda at 8 spheres per link, same starts and budget.
-void BM_PandaOptimizer(benchmark::State& state) {
-  auto urdf = robotFile("panda/franka_panda.urdf");
-  if (!urdf) {
-    state.SkipWithError("SPHEREGUARD_ROBOTS not set");
-    return;
-  }
-  const auto model = sg::robot::RobotModel::load(*urdf);
-  auto options = optionsFor(model, sg::robot::GeometryKind::Collision);
-  options.budget = sg::fit::SphereBudget::PerLink;
-  options.count = 8;
-  options.link.optimizer = static_cast<sg::fit::CenterOptimizer>(state.range(0));
-  state.SetLabel(sg::fit::centerOptimizerName(options.link.optimizer));
-  sg::fit::SphereSet set;
-  for (auto _ : state) set = sg::fit::fitRobot(model, options);
-  report(state, set);
-}
-BENCHMARK(BM_PandaOptimizer)->DenseRange(0, 4)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_PandaCenterSearch)->DenseRange(0, 5)->Unit(benchmark::kSecond)->Iterations(1);
 
 }  // namespace
 

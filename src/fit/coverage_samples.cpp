@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <set>
 #include <utility>
 
 namespace sg::fit {
@@ -48,6 +49,46 @@ std::vector<Eigen::Vector3d> coverageSamples(const geometry::MeshShape& shape, s
     for (int i = 1; i < pieces; ++i) samples.push_back(a + (b - a) * (static_cast<double>(i) / pieces));
   }
   return samples;
+}
+
+std::vector<Eigen::Vector3d> surfaceLattice(const geometry::TriangleMesh& surface, double spacing) {
+  std::vector<Eigen::Vector3d> points = surface.vertices;
+  if (!(spacing > 0)) return points;
+  std::set<std::pair<int, int>> edges;
+  for (const auto& t : surface.triangles)
+    for (int e = 0; e < 3; ++e) edges.emplace(std::min(t[e], t[(e + 1) % 3]), std::max(t[e], t[(e + 1) % 3]));
+  for (const auto& edge : edges) {
+    const Eigen::Vector3d& a = surface.vertices[static_cast<size_t>(edge.first)];
+    const Eigen::Vector3d& b = surface.vertices[static_cast<size_t>(edge.second)];
+    const int pieces = static_cast<int>(std::ceil((b - a).norm() / spacing));
+    for (int i = 1; i < pieces; ++i) points.push_back(a + (b - a) * (static_cast<double>(i) / pieces));
+  }
+  // Interior: rows parallel to the longest edge, at most `spacing` apart, each split into
+  // pieces no longer than the spacing (a sliver gets few rows, not a square grid).
+  for (const auto& t : surface.triangles) {
+    int base = 0;
+    double longest = 0;
+    for (int e = 0; e < 3; ++e) {
+      const double len = (surface.vertices[static_cast<size_t>(t[(e + 1) % 3])] - surface.vertices[static_cast<size_t>(t[e])]).norm();
+      if (len > longest) {
+        longest = len;
+        base = e;
+      }
+    }
+    const Eigen::Vector3d& a = surface.vertices[static_cast<size_t>(t[base])];
+    const Eigen::Vector3d& b = surface.vertices[static_cast<size_t>(t[(base + 1) % 3])];
+    const Eigen::Vector3d& c = surface.vertices[static_cast<size_t>(t[(base + 2) % 3])];
+    if (!(longest > 0)) continue;
+    const double height = (b - a).cross(c - a).norm() / longest;
+    const int rows = static_cast<int>(std::ceil(height / spacing));
+    for (int row = 1; row < rows; ++row) {
+      const double h = static_cast<double>(row) / rows;
+      const Eigen::Vector3d p = a + h * (c - a), q = b + h * (c - b);
+      const int pieces = static_cast<int>(std::ceil((q - p).norm() / spacing));
+      for (int i = 1; i < pieces; ++i) points.push_back(p + (q - p) * (static_cast<double>(i) / pieces));
+    }
+  }
+  return points;
 }
 
 double unionGap(const Eigen::Vector3d& p, const std::vector<Sphere>& spheres, int& nearest) {

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <random>
 
 #include <Eigen/Eigenvalues>
@@ -13,17 +14,28 @@
 #include "fit/coverage_samples.h"
 #include "fit/cylinder_model.h"
 
-// Choice of the optimizers, on evidence (bench_fit BM_PandaOptimizer and SG_BENCH_JOINT, Panda
-// collision meshes, 8 spheres per link, same starts, samples and budgets; total excess ratio
-// after certification, independent evaluation):
-//   centers (then LD_LBFGS joint): LN_SBPLX 0.502, LN_BOBYQA 0.518, LN_NELDERMEAD 0.491,
-//     LN_COBYLA 0.496, LN_PRAXIS 0.491 — within 5% of each other; BOBYQA's quadratic model
-//     suffers most from the objective's kinks (base_link 1.09 vs 0.81 with SBPLX), COBYLA is
-//     the least even (panda_link6 0.57 vs 0.48). SBPLX is kept: robust on every link.
-//   joint centers+radii refinement (after LN_SBPLX): LD_LBFGS 0.502, LD_MMA 0.486 (MMA wins,
-//     -3%, best or equal on 7 of 10 links: base_link 0.76 vs 0.81, link3 0.39 vs 0.41);
-//     without it the center-only fit reached 0.58 (radii tied to the assignment).
-// Default: LN_SBPLX + LD_MMA.
+// Choice of the method, on evidence (runs of the whole Panda, collision meshes, 8 spheres per
+// link, every body with geometry; total excess ratio after certification, independent
+// evaluation; "mean" over seeds 1-4 where the differences were within one seed's spread):
+//   - before: a derivative-free center search (LN_SBPLX; BOBYQA, Nelder-Mead, COBYLA and
+//     PRAXIS within 5% of it) with radii from the coverage requirement, then one LD_MMA joint
+//     refinement (LD_LBFGS 3% worse): 0.486, of which 0.05 was the certification's growth.
+//   - the joint refinement's last rounds on a lattice of the surface (every vertex, every
+//     edge) and a penalty continued to μ = 1e7: the joint result had left 1.5-2 mm gaps that
+//     the final cover closed at 0.05 of excess, now 0.2-0.4 mm (40,000 random samples instead
+//     of the lattice left holes, and gaps of up to 0.5 mm next to the edges). An augmented
+//     Lagrangian on the same points did worse (0.415 vs 0.403): single points pin a radius,
+//     their multipliers grow slowly, and MMA stops on the kinks.
+//   - the joint refinement from every start (cylinder model, k-means++) instead of from the
+//     center search's best: 0.416 vs 0.453; the center search as one more start cost three
+//     times the time for no gain, so it is off.
+//   - screening the starts with the coarse rounds and refining the best on the lattice: the
+//     same result as refining all, at half the time; then two swaps (move the smallest
+//     sphere to where the surface is most spread out, refine): mean 0.419 -> 0.414; 8 k-means
+//     starts, 3 refined and a 40,000-point grid: mean 0.405 (12 starts: 0.405; an 80,000-point
+//     grid: 0.423; the coarse rounds on a grid of a quarter of the points: 0.406 at 30% less
+//     time, an eighth: 0.413).
+// Default: 8 k-means++ starts + the cylinder model, LD_MMA, best 3 refined, 2 swaps.
 namespace sg::fit {
 
 const char* fitMethodName(FitMethod method) {
@@ -43,6 +55,7 @@ const char* centerOptimizerName(CenterOptimizer optimizer) {
     case CenterOptimizer::NelderMead: return "LN_NELDERMEAD";
     case CenterOptimizer::Cobyla: return "LN_COBYLA";
     case CenterOptimizer::Praxis: return "LN_PRAXIS";
+    case CenterOptimizer::None: return "none";
   }
   return "?";
 }
@@ -61,13 +74,12 @@ namespace {
 
 nlopt_algorithm nloptAlgorithm(CenterOptimizer optimizer) {
   switch (optimizer) {
-    case CenterOptimizer::Sbplx: return NLOPT_LN_SBPLX;
     case CenterOptimizer::Bobyqa: return NLOPT_LN_BOBYQA;
     case CenterOptimizer::NelderMead: return NLOPT_LN_NELDERMEAD;
     case CenterOptimizer::Cobyla: return NLOPT_LN_COBYLA;
     case CenterOptimizer::Praxis: return NLOPT_LN_PRAXIS;
+    default: return NLOPT_LN_SBPLX;
   }
-  return NLOPT_LN_SBPLX;
 }
 
 // Points as three flat arrays: the inner loops run over tens of thousands of them.
@@ -81,17 +93,100 @@ struct PointArrays {
   }
 };
 
+// A run of exterior points from one block of the grid, with a sphere around their
+// positions: a sphere is tested against that before any of the points.
+struct ExteriorBlock {
+  size_t begin = 0, end = 0;
+  double x = 0, y = 0, z = 0, radius = 0;
+};
+
+// The spheres that reach into a block (with the ramp's half width), written to `reach`;
+// true instead when one sphere holds the whole block deeper than the half width, so that
+// every point of it counts fully (and carries no gradient).
+bool spheresReaching(const ExteriorBlock& block, const double* c, const double* r, int k, double half,
+                     std::vector<int>& reach) {
+  reach.clear();
+  for (int i = 0; i < k; ++i) {
+    const double outer = r[i] + half + block.radius;
+    if (outer <= 0) continue;
+    const double dx = c[3 * i] - block.x, dy = c[3 * i + 1] - block.y, dz = c[3 * i + 2] - block.z;
+    const double d2 = dx * dx + dy * dy + dz * dz;
+    if (d2 >= outer * outer) continue;
+    const double inner = r[i] - half - block.radius;
+    if (inner > 0 && d2 <= inner * inner) return true;
+    reach.push_back(i);
+  }
+  return false;
+}
+
+// The padded box's grid points outside the solid, block by block, that estimate the
+// union's excess volume.
+struct ExteriorGrid {
+  PointArrays points;
+  std::vector<ExteriorBlock> blocks;
+  double cell = 0;         // grid spacing
+  double cell_volume = 0;
+  double ramp = 0;         // width over which a point passes from outside to inside a sphere
+};
+
+ExteriorGrid buildExteriorGrid(const geometry::MeshShape& shape, const Eigen::AlignedBox3d& box, size_t points) {
+  ExteriorGrid grid;
+  const Eigen::Vector3d size = box.sizes();
+  grid.cell = std::cbrt(size.prod() / static_cast<double>(std::max<size_t>(points, 1000)));
+  const Eigen::Vector3i cells = (size / grid.cell).array().ceil().cast<int>().max(1);
+  grid.cell_volume = grid.cell * grid.cell * grid.cell;
+  // A ramp of one cell: 1.26-2 cells blurred the optimum, and a finer grid with its
+  // narrower ramp made the objective rougher (both no better on the Panda).
+  grid.ramp = grid.cell;
+  std::vector<Eigen::Vector3d> all;
+  all.reserve(static_cast<size_t>(cells.prod()));
+  for (int ix = 0; ix < cells.x(); ++ix)
+    for (int iy = 0; iy < cells.y(); ++iy)
+      for (int iz = 0; iz < cells.z(); ++iz)
+        all.push_back(box.min() + grid.cell * Eigen::Vector3d(ix + 0.5, iy + 0.5, iz + 0.5));
+  const std::vector<uint8_t> inside = geometry::insideMany(shape, all);
+  // Blocks of 4×4×4 cells: small enough that most spheres miss most blocks.
+  constexpr int kBlock = 4;
+  for (int bx = 0; bx < cells.x(); bx += kBlock)
+    for (int by = 0; by < cells.y(); by += kBlock)
+      for (int bz = 0; bz < cells.z(); bz += kBlock) {
+        ExteriorBlock block;
+        block.begin = grid.points.size();
+        Eigen::AlignedBox3d bounds;
+        for (int ix = bx; ix < std::min(bx + kBlock, cells.x()); ++ix)
+          for (int iy = by; iy < std::min(by + kBlock, cells.y()); ++iy)
+            for (int iz = bz; iz < std::min(bz + kBlock, cells.z()); ++iz) {
+              const size_t j = (static_cast<size_t>(ix) * cells.y() + iy) * cells.z() + iz;
+              if (inside[j]) continue;
+              grid.points.push(all[j]);
+              bounds.extend(all[j]);
+            }
+        block.end = grid.points.size();
+        if (block.end == block.begin) continue;
+        const Eigen::Vector3d center = bounds.center();
+        block.x = center.x();
+        block.y = center.y();
+        block.z = center.z();
+        block.radius = 0.5 * bounds.sizes().norm();
+        grid.blocks.push_back(block);
+      }
+  return grid;
+}
+
 }  // namespace
 
 struct LinkFitter::Impl {
   const geometry::MeshShape* shape = nullptr;
   LinkFitOptions options;
   LinkCylinder cylinder;
-  std::vector<Eigen::Vector3d> sample_points;
+  std::vector<Eigen::Vector3d> sample_points;  // coverage samples (area, vertices, rims)
   PointArrays samples;
-  PointArrays exterior;       // grid points of the padded box outside the solid
-  double cell = 0;            // grid spacing
-  double cell_volume = 0;
+  double sample_area = 0;                      // surface area each coverage sample stands for
+  std::vector<Eigen::Vector3d> lattice_points; // the last joint rounds' cover (options.refine_samples)
+  PointArrays lattice;
+  double lattice_area = 0;
+  ExteriorGrid grid;          // estimates excess volume (options.volume_points)
+  ExteriorGrid coarse_grid;   // the same at a quarter of the points, for the coarse joint rounds
   Eigen::AlignedBox3d box;    // where centers may go
   double scale = 1;           // link size (box diagonal)
 };
@@ -163,47 +258,88 @@ struct RadiusSolver {
   }
 };
 
+// The grid only spans the padded box; what a sphere puts beyond a face of the box is
+// counted as the cap it pushes through that face (π h²(3r − h)/3 for a cap of height h;
+// caps through two faces overlap at the box's edges, and caps of several spheres overlap,
+// so this overcounts a little where it matters at all: few spheres on a slender link).
+// `grad` (4k values, centers then radii, may be null) receives its derivatives.
+double beyondBoxVolume(const Eigen::AlignedBox3d& box, const double* c, const double* r, int k, double* grad) {
+  double total = 0;
+  for (int i = 0; i < k; ++i) {
+    if (!(r[i] > 0)) continue;
+    for (int d = 0; d < 3; ++d)
+      for (const int side : {-1, 1}) {
+        const double face = side > 0 ? box.max()[d] : box.min()[d];
+        const double h = std::min(2 * r[i], side * (c[3 * i + d] - face) + r[i]);
+        if (h <= 0) continue;
+        total += std::numbers::pi * h * h * (3 * r[i] - h) / 3;
+        if (grad != nullptr) {
+          // dV/dh = π h (2r − h) (the cap's base disk), dh/dc = side, dh/dr = 1, ∂V/∂r = π h².
+          const double base = std::numbers::pi * h * (2 * r[i] - h);
+          grad[3 * i + d] += side * base;
+          grad[3 * k + i] += base + std::numbers::pi * h * h;
+        }
+      }
+  }
+  return total;
+}
+
 // Excess volume of the union on the exterior grid, each point counted by how much of its
 // cell the union overlaps (a linear ramp over one cell), so the objective is continuous in
-// the centers and radii instead of stepping as a sphere crosses a grid point.
-double exteriorVolume(const LinkFitter::Impl& impl, const double* centers, const double* radii, int k) {
-  const double h = impl.cell, half = 0.5 * impl.cell;
-  double outer2[64], inner2[64], outer[64];
-  std::vector<double> o2, i2, o;
-  double* out2 = outer2;
-  double* in2 = inner2;
-  double* out = outer;
-  if (k > 64) {
-    o2.resize(static_cast<size_t>(k));
-    i2.resize(static_cast<size_t>(k));
-    o.resize(static_cast<size_t>(k));
-    out2 = o2.data();
-    in2 = i2.data();
-    out = o.data();
-  }
-  for (int i = 0; i < k; ++i) {
-    out[i] = radii[i] + half;
-    out2[i] = out[i] * out[i];
-    const double inner = radii[i] - half;
-    in2[i] = inner > 0 ? inner * inner : -1.0;
-  }
-  const PointArrays& e = impl.exterior;
-  double total = 0;
-  for (size_t j = 0; j < e.size(); ++j) {
-    double m = 0;
-    for (int i = 0; i < k; ++i) {
-      const double dx = e.x[j] - centers[3 * i], dy = e.y[j] - centers[3 * i + 1], dz = e.z[j] - centers[3 * i + 2];
-      const double d2 = dx * dx + dy * dy + dz * dz;
-      if (d2 >= out2[i]) continue;
-      if (d2 <= in2[i]) {
-        m = 1;
-        break;
-      }
-      m = std::max(m, (out[i] - std::sqrt(d2)) / h);
+// the centers and radii instead of stepping as a sphere crosses a grid point; plus what
+// the spheres put beyond the grid's box. The union's membership is taken from the sphere
+// that reaches a point deepest (its ramp carries the gradient). `grad` (4k values, may be
+// null) is added to; `reach` is scratch.
+double excessVolume(const LinkFitter::Impl& impl, const ExteriorGrid& grid, const double* c, const double* r, int k,
+                    double* grad, std::vector<int>& reach) {
+  const double h = grid.ramp, inv_h = 1.0 / h, half = 0.5 * h, w = grid.cell_volume;
+  const PointArrays& e = grid.points;
+  double excess = 0;
+  for (const ExteriorBlock& block : grid.blocks) {
+    if (spheresReaching(block, c, r, k, half, reach)) {
+      excess += static_cast<double>(block.end - block.begin);
+      continue;
     }
-    total += m;
+    if (reach.empty()) continue;
+    for (size_t j = block.begin; j < block.end; ++j) {
+      double m = 0, md = 0;
+      int arg = -1;
+      for (const int i : reach) {
+        const double dx = e.x[j] - c[3 * i], dy = e.y[j] - c[3 * i + 1], dz = e.z[j] - c[3 * i + 2];
+        const double d2 = dx * dx + dy * dy + dz * dz;
+        const double outer = r[i] + half, inner = r[i] - half;
+        if (outer <= 0 || d2 >= outer * outer) continue;
+        if (inner >= 0 && d2 <= inner * inner) {  // deeper than the ramp: fully inside
+          m = 1;
+          arg = -1;
+          break;
+        }
+        const double d = std::sqrt(d2);
+        const double mi = (outer - d) * inv_h;
+        if (mi > m) {
+          m = mi;
+          md = d;
+          arg = i;
+        }
+      }
+      excess += m;
+      if (grad != nullptr && arg >= 0) {
+        const double g = w / h;
+        grad[3 * k + arg] += g;
+        if (md > 1e-15) {
+          grad[3 * arg] += g * (e.x[j] - c[3 * arg]) / md;
+          grad[3 * arg + 1] += g * (e.y[j] - c[3 * arg + 1]) / md;
+          grad[3 * arg + 2] += g * (e.z[j] - c[3 * arg + 2]) / md;
+        }
+      }
+    }
   }
-  return total * impl.cell_volume;
+  return excess * w + beyondBoxVolume(impl.box, c, r, k, grad);
+}
+
+double exteriorVolume(const LinkFitter::Impl& impl, const double* centers, const double* radii, int k) {
+  std::vector<int> reach;
+  return excessVolume(impl, impl.grid, centers, radii, k, nullptr, reach);
 }
 
 struct Objective {
@@ -253,80 +389,69 @@ double refine(Objective& objective, std::vector<double>& x, CenterOptimizer opti
   return value;
 }
 
-// Joint refinement of centers and radii: F = excess(c, r) + μ Σ_j a·max(0, gap_j)², where
-// gap_j = min_i(‖s_j − c_i‖ − r_i) and a the area per sample. With radii free the optimizer
-// can trade a little gap for a lot of volume; raising μ round by round drives the gaps to
-// a few micrometres, and the exact cover is restored afterwards by growing radii.
+// Joint refinement of centers and radii: F = excess(c, r) + μ/2 Σ_j a·max(0, gap_j)², where
+// gap_j = min_i(‖s_j − c_i‖ − r_i) and a the area per point. With radii free the optimizer
+// can trade a little gap for a lot of volume; raising μ round by round leaves gaps of a
+// few tenths of a millimetre at isolated points, and the exact cover is restored
+// afterwards by growing radii.
 struct JointObjective {
   const LinkFitter::Impl& impl;
   int k;
   double mu = 1;
-  double sample_area = 0;
+  const ExteriorGrid* grid = nullptr;    // the excess volume's grid this round
+  const PointArrays* samples = nullptr;  // the points that must be covered this round
+  double sample_area = 0;                // area each of them stands for
+  std::vector<int> last_cover;           // per point, the sphere that covered it last (a hint)
+  std::vector<int> reach;                // scratch: the spheres reaching into a block
   int evaluations = 0;
-  JointObjective(const LinkFitter::Impl& i, int spheres)
-      : impl(i), k(spheres), sample_area(i.shape->area() / std::max<size_t>(1, i.samples.size())) {}
+  JointObjective(const LinkFitter::Impl& i, int spheres) : impl(i), k(spheres) {}
+
+  void use(const PointArrays& points, double area) {
+    samples = &points;
+    sample_area = area;
+    last_cover.assign(points.size(), 0);
+  }
 
   double operator()(const double* x, double* grad) {
     ++evaluations;
     const double* c = x;
     const double* r = x + 3 * k;
     if (grad != nullptr) std::fill(grad, grad + 4 * k, 0.0);
-    // Excess on the exterior grid, the union's membership taken from the sphere that
-    // reaches a point deepest (its ramp carries the gradient).
-    const double h = impl.cell, half = 0.5 * h, w = impl.cell_volume;
-    const PointArrays& e = impl.exterior;
-    double excess = 0;
-    for (size_t j = 0; j < e.size(); ++j) {
-      double m = 0, md = 0;
-      int arg = -1;
-      for (int i = 0; i < k; ++i) {
-        const double dx = e.x[j] - c[3 * i], dy = e.y[j] - c[3 * i + 1], dz = e.z[j] - c[3 * i + 2];
-        const double d2 = dx * dx + dy * dy + dz * dz;
-        const double outer = r[i] + half;
-        if (outer <= 0 || d2 >= outer * outer) continue;
-        const double d = std::sqrt(d2);
-        const double mi = (outer - d) / h;
-        if (mi >= 1) {
-          m = 1;
-          arg = -1;
-          break;
-        }
-        if (mi > m) {
-          m = mi;
-          md = d;
-          arg = i;
-        }
-      }
-      excess += m;
-      if (grad != nullptr && arg >= 0) {
-        const double g = w / h;
-        grad[3 * k + arg] += g;
-        if (md > 1e-15) {
-          grad[3 * arg] += g * (e.x[j] - c[3 * arg]) / md;
-          grad[3 * arg + 1] += g * (e.y[j] - c[3 * arg + 1]) / md;
-          grad[3 * arg + 2] += g * (e.z[j] - c[3 * arg + 2]) / md;
-        }
-      }
-    }
-    double value = excess * w;
-    const PointArrays& s = impl.samples;
+    double value = excessVolume(impl, *grid, c, r, k, grad, reach);
+    const PointArrays& s = *samples;
     const double weight = mu * sample_area;
     for (size_t j = 0; j < s.size(); ++j) {
+      // Most points are inside some sphere: try the one that held the point last time
+      // first, and take square roots only for the spheres that can still beat the best gap.
+      const int hint = last_cover[j];
+      {
+        const double dx = s.x[j] - c[3 * hint], dy = s.y[j] - c[3 * hint + 1], dz = s.z[j] - c[3 * hint + 2];
+        if (r[hint] > 0 && dx * dx + dy * dy + dz * dz <= r[hint] * r[hint]) continue;
+      }
       double best = std::numeric_limits<double>::infinity(), best_d = 0;
       int arg = 0;
+      bool covered = false;
       for (int i = 0; i < k; ++i) {
         const double dx = s.x[j] - c[3 * i], dy = s.y[j] - c[3 * i + 1], dz = s.z[j] - c[3 * i + 2];
-        const double d = std::sqrt(dx * dx + dy * dy + dz * dz);
+        const double d2 = dx * dx + dy * dy + dz * dz;
+        if (r[i] > 0 && d2 <= r[i] * r[i]) {
+          last_cover[j] = i;
+          covered = true;
+          break;
+        }
+        const double reach = best + r[i];  // d - r_i < best  ⇔  d < reach
+        if (reach <= 0 || d2 >= reach * reach) continue;
+        const double d = std::sqrt(d2);
         if (d - r[i] < best) {
           best = d - r[i];
           best_d = d;
           arg = i;
         }
       }
-      if (best <= 0) continue;
-      value += weight * best * best;
+      if (covered) continue;
+      value += 0.5 * weight * best * best;
       if (grad != nullptr) {
-        const double g = 2 * weight * best;
+        const double g = weight * best;
         grad[3 * k + arg] -= g;
         if (best_d > 1e-15) {
           grad[3 * arg] -= g * (s.x[j] - c[3 * arg]) / best_d;
@@ -352,59 +477,131 @@ nlopt_algorithm nloptJointAlgorithm(JointOptimizer optimizer) {
   }
 }
 
-// Grows radii so every optimizer sample is covered (each sample grows the sphere that
-// needs the least growth).
-void coverSamples(const LinkFitter::Impl& impl, std::vector<Sphere>& spheres) {
-  for (const auto& p : impl.sample_points) {
+// min_i(‖p_j − c_i‖ − r_i) for x = (3k centers, k radii).
+double flatGap(const PointArrays& points, size_t j, const double* x, int k) {
+  double best = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < k; ++i) {
+    const double dx = points.x[j] - x[3 * i], dy = points.y[j] - x[3 * i + 1], dz = points.z[j] - x[3 * i + 2];
+    best = std::min(best, std::sqrt(dx * dx + dy * dy + dz * dz) - x[3 * k + i]);
+  }
+  return best;
+}
+
+// The points whose gap exceeds -margin: while the union moves by less than the margin
+// only they can come uncovered, so only they need to enter the objective.
+PointArrays nearBoundary(const PointArrays& points, const std::vector<double>& x, int k, double margin) {
+  PointArrays near;
+  for (size_t j = 0; j < points.size(); ++j)
+    if (flatGap(points, j, x.data(), k) > -margin) near.push({points.x[j], points.y[j], points.z[j]});
+  return near;
+}
+
+// Grows radii so every point is covered (each point grows the sphere that needs the least
+// growth).
+void coverPoints(const std::vector<Eigen::Vector3d>& points, std::vector<Sphere>& spheres) {
+  for (const auto& p : points) {
     int nearest = -1;
     const double gap = unionGap(p, spheres, nearest);
     if (gap > 0) spheres[static_cast<size_t>(nearest)].radius += gap;
   }
 }
 
-std::vector<Sphere> jointRefine(const LinkFitter::Impl& impl, const std::vector<Sphere>& start, int& evaluations,
-                                double effort = 1.0) {
-  const int k = static_cast<int>(start.size());
-  std::vector<double> x(static_cast<size_t>(4 * k));
-  for (int i = 0; i < k; ++i) {
-    for (int d = 0; d < 3; ++d) x[static_cast<size_t>(3 * i + d)] = start[static_cast<size_t>(i)].center[d];
-    x[static_cast<size_t>(3 * k + i)] = start[static_cast<size_t>(i)].radius;
+std::vector<double> flatSpheres(const std::vector<Sphere>& spheres) {
+  const size_t k = spheres.size();
+  std::vector<double> x(4 * k);
+  for (size_t i = 0; i < k; ++i) {
+    for (int d = 0; d < 3; ++d) x[3 * i + static_cast<size_t>(d)] = spheres[i].center[d];
+    x[3 * k + i] = spheres[i].radius;
   }
-  JointObjective objective(impl, k);
-  const unsigned dim = static_cast<unsigned>(x.size());
-  std::vector<double> lower(dim), upper(dim);
-  for (unsigned d = 0; d < dim; ++d) {
-    const bool center = d < 3u * static_cast<unsigned>(k);
-    lower[d] = center ? impl.box.min()[d % 3] : 0.0;
-    upper[d] = center ? impl.box.max()[d % 3] : impl.scale;
-    x[d] = std::clamp(x[d], lower[d], upper[d]);
-  }
-  // μ in 1/m: at μ the optimizer leaves gaps of about 1/(2μ); the last round's are ~5 µm.
-  for (double mu : {1e2, 1e3, 1e4, 1e5}) {
-    objective.mu = mu;
-    nlopt_opt opt = nlopt_create(nloptJointAlgorithm(impl.options.joint), dim);
-    nlopt_set_lower_bounds(opt, lower.data());
-    nlopt_set_upper_bounds(opt, upper.data());
-    nlopt_set_min_objective(opt, nloptJointObjective, &objective);
-    nlopt_set_maxeval(opt, std::max(20, static_cast<int>(effort * (60 + 10 * static_cast<int>(dim)))));
-    nlopt_set_ftol_rel(opt, 1e-7);
-    double value = 0;
-    std::vector<double> trial = x;
-    const nlopt_result result = nlopt_optimize(opt, trial.data(), &value);
-    nlopt_destroy(opt);
-    if (result > 0 || result == NLOPT_ROUNDOFF_LIMITED) x = trial;
-  }
-  evaluations += objective.evaluations;
-  std::vector<Sphere> spheres(static_cast<size_t>(k));
-  for (int i = 0; i < k; ++i) {
-    spheres[static_cast<size_t>(i)].center = Eigen::Vector3d(x[3 * i], x[3 * i + 1], x[3 * i + 2]);
-    spheres[static_cast<size_t>(i)].radius = x[static_cast<size_t>(3 * k + i)];
-  }
-  coverSamples(impl, spheres);
+  return x;
+}
+
+std::vector<Sphere> unflatSpheres(const std::vector<double>& x) {
+  const size_t k = x.size() / 4;
+  std::vector<Sphere> spheres(k);
+  for (size_t i = 0; i < k; ++i) spheres[i] = {Eigen::Vector3d(x[3 * i], x[3 * i + 1], x[3 * i + 2]), x[3 * k + i]};
   return spheres;
 }
 
-std::vector<double> flatten(const std::vector<Sphere>& spheres) {
+// A sphere that lost all its points to its neighbours adds nothing.
+void dropEmpty(std::vector<Sphere>& spheres) {
+  spheres.erase(std::remove_if(spheres.begin(), spheres.end(), [](const Sphere& s) { return !(s.radius > 0); }),
+                spheres.end());
+}
+
+// The joint refinement in two stages over one state x (3k centers, then k radii): the
+// coarse rounds move the spheres far and see the coverage samples; the lattice rounds move
+// them little and see the lattice points near the union's boundary. μ in 1/m.
+class JointRefinement {
+ public:
+  JointRefinement(const LinkFitter::Impl& impl, const std::vector<Sphere>& start, double effort)
+      : impl_(impl), k_(static_cast<int>(start.size())), x_(flatSpheres(start)), objective_(impl, k_) {
+    const unsigned dim = static_cast<unsigned>(x_.size());
+    lower_.resize(dim);
+    upper_.resize(dim);
+    for (unsigned d = 0; d < dim; ++d) {
+      const bool center = d < 3u * static_cast<unsigned>(k_);
+      lower_[d] = center ? impl.box.min()[d % 3] : 0.0;
+      upper_[d] = center ? impl.box.max()[d % 3] : impl.scale;
+      x_[d] = std::clamp(x_[d], lower_[d], upper_[d]);
+    }
+    budget_ = std::max(20, static_cast<int>(effort * (impl.options.joint_evaluations + 10 * static_cast<int>(dim))));
+  }
+
+  void coarse() {
+    objective_.grid = &impl_.coarse_grid;
+    objective_.use(impl_.samples, impl_.sample_area);
+    for (double mu : {2e2, 2e3, 2e4}) run(mu);
+  }
+
+  void fine() {
+    // Half a grid cell: the last rounds move the boundary by less than that.
+    objective_.grid = &impl_.grid;
+    const double margin = 0.5 * impl_.grid.ramp;
+    for (double mu : {1e5, 1e6, 1e7}) {
+      const PointArrays near = nearBoundary(impl_.lattice, x_, k_, margin);
+      objective_.use(near, impl_.lattice_area);
+      run(mu);
+    }
+    objective_.samples = nullptr;
+  }
+
+  // The spheres, covering every coverage sample (and, after fine(), every lattice point).
+  std::vector<Sphere> covered(bool lattice) const {
+    std::vector<Sphere> spheres = unflatSpheres(x_);
+    dropEmpty(spheres);
+    coverPoints(impl_.sample_points, spheres);
+    if (lattice) coverPoints(impl_.lattice_points, spheres);
+    return spheres;
+  }
+  int evaluations() const { return objective_.evaluations; }
+
+ private:
+  void run(double mu) {
+    objective_.mu = mu;
+    const unsigned dim = static_cast<unsigned>(x_.size());
+    nlopt_opt opt = nlopt_create(nloptJointAlgorithm(impl_.options.joint), dim);
+    nlopt_set_lower_bounds(opt, lower_.data());
+    nlopt_set_upper_bounds(opt, upper_.data());
+    nlopt_set_min_objective(opt, nloptJointObjective, &objective_);
+    nlopt_set_maxeval(opt, budget_);
+    nlopt_set_ftol_rel(opt, 1e-7);
+    double value = 0;
+    std::vector<double> trial = x_;
+    const nlopt_result result = nlopt_optimize(opt, trial.data(), &value);
+    nlopt_destroy(opt);
+    if (result > 0 || result == NLOPT_ROUNDOFF_LIMITED) x_ = trial;
+  }
+
+  const LinkFitter::Impl& impl_;
+  int k_;
+  std::vector<double> x_, lower_, upper_;
+  JointObjective objective_;
+  int budget_ = 20;
+};
+
+// The centers of a sphere set, 3 coordinates each.
+std::vector<double> flatCenters(const std::vector<Sphere>& spheres) {
   std::vector<double> x;
   for (const auto& s : spheres) x.insert(x.end(), {s.center.x(), s.center.y(), s.center.z()});
   return x;
@@ -497,7 +694,62 @@ std::vector<double> splitStart(const LinkFitter::Impl& impl, const std::vector<S
   Sphere added;
   added.center = widest_mean - offset * widest_axis;
   spheres.push_back(added);
-  return flatten(spheres);
+  return flatCenters(spheres);
+}
+
+// Whether every center of `a` has one of `b` within `tolerance` and back (any order).
+bool sameCenters(const std::vector<double>& a, const std::vector<double>& b, double tolerance) {
+  if (a.size() != b.size()) return false;
+  auto covers = [tolerance](const std::vector<double>& from, const std::vector<double>& to) {
+    for (size_t i = 0; i < from.size(); i += 3) {
+      bool near = false;
+      for (size_t j = 0; j < to.size() && !near; j += 3)
+        near = Eigen::Vector3d(from[i] - to[j], from[i + 1] - to[j + 1], from[i + 2] - to[j + 2]).norm() <= tolerance;
+      if (!near) return false;
+    }
+    return true;
+  };
+  return covers(a, b) && covers(b, a);
+}
+
+// Spheres at the given centers with the smallest radii that cover the coverage samples
+// (`bias` as in RadiusSolver::solve).
+std::vector<Sphere> coveringSpheres(const LinkFitter::Impl& impl, const std::vector<double>& centers,
+                                    const double* bias = nullptr) {
+  const int k = static_cast<int>(centers.size() / 3);
+  RadiusSolver solver(impl.samples, k);
+  const std::vector<double>& radii = solver.solve(centers.data(), bias);
+  std::vector<Sphere> spheres;
+  for (int i = 0; i < k; ++i)
+    spheres.push_back({Eigen::Vector3d(centers[3 * i], centers[3 * i + 1], centers[3 * i + 2]), radii[static_cast<size_t>(i)]});
+  return spheres;
+}
+
+// The derivative-free center search: the best centers over the starts (and a restart from
+// them), with the radii its assignment gives.
+std::vector<Sphere> centerSearch(const LinkFitter::Impl& impl, std::vector<std::vector<double>> starts, int n,
+                                 double effort, int& evaluations) {
+  Objective objective(impl, n);
+  for (auto& x : starts) x.resize(static_cast<size_t>(4 * n), 0.0);  // biases start at 0
+  const int budget = std::max(20, static_cast<int>(effort * impl.options.evaluations_per_variable * 4 * n));
+  // A step of about a sphere's spacing lets the simplex explore before it contracts.
+  const double step = std::max(impl.cylinder.length / n, impl.cylinder.radius) * 0.3 + 1e-6;
+  std::vector<double> best;
+  double best_value = std::numeric_limits<double>::infinity();
+  for (auto& x : starts) {
+    const double value = refine(objective, x, impl.options.optimizer, budget, step);
+    if (value < best_value) {
+      best_value = value;
+      best = x;
+    }
+  }
+  // A restart from the best point with a smaller step: simplex methods stall on the
+  // objective's kinks, and a fresh simplex often moves on.
+  std::vector<double> x = best;
+  if (refine(objective, x, impl.options.optimizer, budget / 2, step * 0.25) < best_value) best = x;
+  evaluations += objective.evaluations;
+  const std::vector<double> centers(best.begin(), best.begin() + 3 * n);
+  return coveringSpheres(impl, centers, best.data() + 3 * n);
 }
 
 }  // namespace
@@ -510,6 +762,17 @@ LinkFitter::LinkFitter(const geometry::MeshShape& shape, const LinkFitOptions& o
   impl.cylinder = measureLinkCylinder(shape);
   impl.sample_points = coverageSamples(shape, options.surface_samples, options.seed);
   for (const auto& p : impl.sample_points) impl.samples.push(p);
+  impl.sample_area = shape.area() / static_cast<double>(std::max<size_t>(1, impl.sample_points.size()));
+  if (options.refine_samples > 0) {
+    // An equilateral lattice of spacing s has one point per (√3/2)s² of area.
+    const double spacing =
+        std::sqrt(2.0 * shape.area() / (std::sqrt(3.0) * static_cast<double>(options.refine_samples)));
+    impl.lattice_points = surfaceLattice(shape.surface(), spacing);
+  } else {
+    impl.lattice_points = impl.sample_points;
+  }
+  for (const auto& p : impl.lattice_points) impl.lattice.push(p);
+  impl.lattice_area = shape.area() / static_cast<double>(std::max<size_t>(1, impl.lattice_points.size()));
 
   const Eigen::AlignedBox3d bounds = shape.bounds();
   const Eigen::Vector3d extent = bounds.sizes();
@@ -518,19 +781,8 @@ LinkFitter::LinkFitter(const geometry::MeshShape& shape, const LinkFitOptions& o
   const double padding = 0.15 * extent.maxCoeff() + 1e-6;
   impl.box = Eigen::AlignedBox3d(bounds.min() - Eigen::Vector3d::Constant(padding),
                                  bounds.max() + Eigen::Vector3d::Constant(padding));
-  const Eigen::Vector3d size = impl.box.sizes();
-  impl.cell = std::cbrt(size.prod() / static_cast<double>(std::max<size_t>(options.volume_points, 1000)));
-  const Eigen::Vector3i cells = (size / impl.cell).array().ceil().cast<int>().max(1);
-  impl.cell_volume = impl.cell * impl.cell * impl.cell;
-  std::vector<Eigen::Vector3d> grid;
-  grid.reserve(static_cast<size_t>(cells.prod()));
-  for (int ix = 0; ix < cells.x(); ++ix)
-    for (int iy = 0; iy < cells.y(); ++iy)
-      for (int iz = 0; iz < cells.z(); ++iz)
-        grid.push_back(impl.box.min() + impl.cell * Eigen::Vector3d(ix + 0.5, iy + 0.5, iz + 0.5));
-  const std::vector<uint8_t> inside = geometry::insideMany(shape, grid);
-  for (size_t j = 0; j < grid.size(); ++j)
-    if (!inside[j]) impl.exterior.push(grid[j]);
+  impl.grid = buildExteriorGrid(shape, impl.box, options.volume_points);
+  impl.coarse_grid = buildExteriorGrid(shape, impl.box, options.volume_points / 4);
 }
 
 LinkFitter::~LinkFitter() = default;
@@ -541,7 +793,7 @@ const std::vector<Eigen::Vector3d>& LinkFitter::samples() const { return impl_->
 const geometry::MeshShape& LinkFitter::shape() const { return *impl_->shape; }
 
 double LinkFitter::estimatedExcess(const std::vector<Sphere>& spheres) const {
-  const std::vector<double> x = flatten(spheres);
+  const std::vector<double> x = flatCenters(spheres);
   std::vector<double> r;
   for (const auto& s : spheres) r.push_back(s.radius);
   return exteriorVolume(*impl_, x.data(), r.data(), static_cast<int>(spheres.size()));
@@ -558,104 +810,102 @@ LinkFit LinkFitter::fit(int n, const std::vector<Sphere>* warm_start, double eff
     return result;
   }
 
-  Objective objective(impl, n);
+  // Starts: the paper's cylinder model, k-means++ clusterings of the surface (fewer for the
+  // cheap fits that compare counts), and a split of a fit with one sphere fewer.
   std::vector<std::vector<double>> starts;
-  starts.push_back(flatten(cylinderModel(impl.cylinder, n)));
-  if (n > 1) starts.push_back(kMeansCenters(impl.sample_points, n, impl.options.seed));
+  starts.push_back(flatCenters(cylinderModel(impl.cylinder, n)));
+  const int clusterings =
+      n > 1 ? std::max(1, static_cast<int>(std::lround(impl.options.starts * std::min(1.0, effort)))) : 0;
+  for (int s = 0; s < clusterings; ++s) {
+    std::vector<double> centers =
+        kMeansCenters(impl.sample_points, n, impl.options.seed + static_cast<uint64_t>(s) * 0x9E3779B97F4A7C15ull);
+    // Few spheres, few distinct clusterings: refining the same start twice is wasted.
+    const bool seen = std::any_of(starts.begin(), starts.end(), [&](const std::vector<double>& other) {
+      return sameCenters(centers, other, 0.02 * impl.scale);
+    });
+    if (!seen) starts.push_back(std::move(centers));
+  }
   if (warm_start != nullptr && static_cast<int>(warm_start->size()) == n - 1 && n > 1)
     starts.push_back(splitStart(impl, *warm_start));
-
-  for (auto& x : starts) x.resize(static_cast<size_t>(4 * n), 0.0);  // biases start at 0
-
-  const int budget = std::max(20, static_cast<int>(effort * impl.options.evaluations_per_variable * 4 * n));
-  // A step of about a sphere's spacing lets the simplex explore before it contracts.
-  const double step = std::max(impl.cylinder.length / n, impl.cylinder.radius) * 0.3 + 1e-6;
-  std::vector<double> best;
-  double best_value = std::numeric_limits<double>::infinity();
-  for (auto& x : starts) {
-    const double value = refine(objective, x, impl.options.optimizer, budget, step);
-    if (value < best_value) {
-      best_value = value;
-      best = x;
-    }
+  std::vector<std::vector<Sphere>> candidates;
+  for (const auto& centers : starts) candidates.push_back(coveringSpheres(impl, centers));
+  result.method = "optimized (NLopt ";
+  if (impl.options.optimizer != CenterOptimizer::None) {
+    candidates.push_back(centerSearch(impl, starts, n, effort, result.evaluations));
+    result.method += std::string(centerOptimizerName(impl.options.optimizer)) + " + ";
   }
-  // A restart from the best point with a smaller step: simplex methods stall on the
-  // objective's kinks, and a fresh simplex often moves on.
-  {
-    std::vector<double> x = best;
-    const double value = refine(objective, x, impl.options.optimizer, budget / 2, step * 0.25);
-    if (value < best_value) {
-      best_value = value;
-      best = x;
-    }
-  }
+  result.method += std::string(jointOptimizerName(impl.options.joint)) + ", " + std::to_string(candidates.size()) + " starts)";
 
-  RadiusSolver solver(impl.samples, n);
-  const std::vector<double>& radii = solver.solve(best.data(), best.data() + 3 * n);
-  for (int i = 0; i < n; ++i) {
-    // A sphere that lost all its samples to its neighbours adds nothing: drop it.
-    if (radii[static_cast<size_t>(i)] <= 0) continue;
-    Sphere s;
-    s.center = Eigen::Vector3d(best[3 * i], best[3 * i + 1], best[3 * i + 2]);
-    s.radius = radii[static_cast<size_t>(i)];
-    result.spheres.push_back(s);
-  }
-  result.excess_volume = estimatedExcess(result.spheres);
-  result.evaluations = objective.evaluations;
-  result.method = std::string("optimized (NLopt ") + centerOptimizerName(impl.options.optimizer);
-  if (impl.options.joint != JointOptimizer::None) {
-    std::vector<Sphere> joint = jointRefine(impl, result.spheres, result.evaluations, effort);
-    joint.erase(std::remove_if(joint.begin(), joint.end(), [](const Sphere& s) { return s.radius <= 0; }), joint.end());
-    const double joint_excess = estimatedExcess(joint);
-    if (!joint.empty() && joint_excess < result.excess_volume) {
-      result.spheres = std::move(joint);
-      result.excess_volume = joint_excess;
+  result.excess_volume = std::numeric_limits<double>::infinity();
+  auto consider = [&](std::vector<Sphere> spheres) {
+    if (spheres.empty()) return;
+    const double excess = estimatedExcess(spheres);
+    if (excess < result.excess_volume) {
+      result.excess_volume = excess;
+      result.spheres = std::move(spheres);
     }
-    result.method += std::string(" + ") + jointOptimizerName(impl.options.joint);
-    // Spheres the optimizers emptied (their samples taken by neighbours) are wasted budget:
+  };
+  // Screen every start with the coarse rounds, refine the best on the lattice.
+  auto refineBest = [&](const std::vector<std::vector<Sphere>>& from, size_t keep) {
+    std::vector<std::unique_ptr<JointRefinement>> runs;
+    std::vector<std::pair<double, size_t>> ranking;
+    for (size_t i = 0; i < from.size(); ++i) {
+      runs.push_back(std::make_unique<JointRefinement>(impl, from[i], effort));
+      runs.back()->coarse();
+      ranking.emplace_back(estimatedExcess(runs.back()->covered(false)), i);
+    }
+    std::sort(ranking.begin(), ranking.end());  // ties to the earlier start: deterministic
+    for (size_t r = 0; r < std::min(keep, ranking.size()); ++r) {
+      JointRefinement& run = *runs[ranking[r].second];
+      run.fine();
+      consider(run.covered(true));
+    }
+    for (const auto& run : runs) result.evaluations += run->evaluations();
+  };
+  if (impl.options.joint == JointOptimizer::None) {
+    for (auto spheres : candidates) {
+      dropEmpty(spheres);
+      coverPoints(impl.lattice_points, spheres);
+      consider(std::move(spheres));
+    }
+  } else {
+    const size_t keep = effort < 1 ? 1 : static_cast<size_t>(std::max(1, impl.options.refined_starts));
+    refineBest(candidates, keep);
+    // Spheres the optimizer emptied (their points taken by neighbours) are wasted budget:
     // put them back where the surface is most spread out and refine again.
-    if (static_cast<int>(result.spheres.size()) < n) {
+    if (!result.spheres.empty() && static_cast<int>(result.spheres.size()) < n) {
       std::vector<Sphere> refilled = result.spheres;
-      while (static_cast<int>(refilled.size()) < n) {
-        const std::vector<double> centers = splitStart(impl, refilled);
-        const int k = static_cast<int>(centers.size() / 3);
-        RadiusSolver refill_solver(impl.samples, k);
-        const std::vector<double>& r = refill_solver.solve(centers.data());
-        refilled.clear();
-        for (int i = 0; i < k; ++i)
-          refilled.push_back({Eigen::Vector3d(centers[3 * i], centers[3 * i + 1], centers[3 * i + 2]), r[static_cast<size_t>(i)]});
-      }
-      refilled = jointRefine(impl, refilled, result.evaluations, effort);
-      refilled.erase(std::remove_if(refilled.begin(), refilled.end(), [](const Sphere& s) { return s.radius <= 0; }),
-                     refilled.end());
-      const double refilled_excess = estimatedExcess(refilled);
-      if (!refilled.empty() && refilled_excess < result.excess_volume) {
-        result.spheres = std::move(refilled);
-        result.excess_volume = refilled_excess;
-      }
+      while (static_cast<int>(refilled.size()) < n) refilled = coveringSpheres(impl, splitStart(impl, refilled));
+      refineBest({refilled}, 1);
+    }
+    // Swaps: take out a small sphere (small ones do least for their place), put one back
+    // where the surface is most spread out, refine; kept when it is better.
+    for (int swap = 0; swap < impl.options.swaps && n > 1 && effort >= 1; ++swap) {
+      std::vector<Sphere> moved = result.spheres;
+      std::vector<size_t> order(moved.size());
+      for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+      std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return moved[a].radius < moved[b].radius; });
+      if (static_cast<size_t>(swap) >= order.size()) break;
+      moved.erase(moved.begin() + static_cast<long>(order[static_cast<size_t>(swap)]));
+      while (static_cast<int>(moved.size()) < n) moved = coveringSpheres(impl, splitStart(impl, moved));
+      refineBest({moved}, 1);
     }
   }
-  result.method += ")";
+  if (result.spheres.empty()) result.spheres = cylinderModel(impl.cylinder, n);
 
-  // The optimizer's cover is tight on its own samples; between them the union may dip
+  // The optimizer's cover is tight on its own points; between them the union may dip
   // below the surface, and the certification will grow it. Grow it here for a second,
   // independent sample set, and keep the paper's cylinder model instead when the grown
   // set is no better: an optimized fit is never worse than the baseline.
-  {
-    const auto extra = coverageSamples(*impl.shape, 2 * impl.options.surface_samples, impl.options.seed ^ 0x51ED270B27FF3E1Dull);
-    for (const auto& p : extra) {
-      int nearest = -1;
-      const double gap = unionGap(p, result.spheres, nearest);
-      if (gap > 0) result.spheres[static_cast<size_t>(nearest)].radius += gap;
-    }
-    result.excess_volume = estimatedExcess(result.spheres);
-    std::vector<Sphere> baseline = cylinderModel(impl.cylinder, n);
-    const double baseline_excess = estimatedExcess(baseline);
-    if (baseline_excess <= result.excess_volume) {
-      result.spheres = std::move(baseline);
-      result.excess_volume = baseline_excess;
-      result.method = "optimized (cylinder model kept: no better fit found)";
-    }
+  coverPoints(coverageSamples(*impl.shape, 2 * impl.options.surface_samples, impl.options.seed ^ 0x51ED270B27FF3E1Dull),
+              result.spheres);
+  result.excess_volume = estimatedExcess(result.spheres);
+  std::vector<Sphere> baseline = cylinderModel(impl.cylinder, n);
+  const double baseline_excess = estimatedExcess(baseline);
+  if (baseline_excess <= result.excess_volume) {
+    result.spheres = std::move(baseline);
+    result.excess_volume = baseline_excess;
+    result.method = "optimized (cylinder model kept: no better fit found)";
   }
   return result;
 }

@@ -1,7 +1,9 @@
 #pragma once
-// Fits n spheres to one link (DESIGN.md §2.2): centers optimized with NLopt, radii set by
-// the coverage requirement, so every optimizer sample is covered at every step and the
-// objective is the union's volume outside the solid. NLopt stays in the .cpp.
+// Fits n spheres to one link (DESIGN.md §2.2): from several starts, a gradient-based joint
+// refinement of centers and radii under a penalty on uncovered surface points, ending on a
+// dense lattice of the surface; the exact cover is then restored by growing radii, so
+// every sample is covered, and the objective is the union's volume outside the solid.
+// NLopt stays in the .cpp.
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -16,9 +18,10 @@ enum class FitMethod { Optimized, Cylinder };
 const char* fitMethodName(FitMethod method);
 FitMethod parseFitMethod(const std::string& name);  // "optimized" | "cylinder"; throws Usage
 
-// Local optimizers the fitter can run on the centers (see link_fitter.cpp for the
-// comparison that chose the default).
-enum class CenterOptimizer { Sbplx, Bobyqa, NelderMead, Cobyla, Praxis };
+// Derivative-free search of the centers (radii set by the coverage requirement) that can
+// add one more start to the joint refinement; None (the default) skips it. See
+// link_fitter.cpp for the comparison that chose the defaults.
+enum class CenterOptimizer { Sbplx, Bobyqa, NelderMead, Cobyla, Praxis, None };
 const char* centerOptimizerName(CenterOptimizer optimizer);
 // Gradient-based joint refinement of centers and radii (penalty on uncovered samples, with
 // a continuation to a hard cover); None skips it.
@@ -27,19 +30,28 @@ const char* jointOptimizerName(JointOptimizer optimizer);
 
 struct LinkFitOptions {
   FitMethod method = FitMethod::Optimized;
-  CenterOptimizer optimizer = CenterOptimizer::Sbplx;
+  CenterOptimizer optimizer = CenterOptimizer::None;
   JointOptimizer joint = JointOptimizer::Mma;
   uint64_t seed = 1;
   size_t surface_samples = 1500;    // area-uniform coverage samples (plus vertices and rims)
-  size_t volume_points = 20000;     // grid points of the padded box that estimate excess volume
-  int evaluations_per_variable = 60;  // NLopt budget per start: this × 4n objective calls
+  // About this many points of a lattice on the surface (every vertex, every edge) that the
+  // last joint rounds must cover; only those near the union's boundary enter the objective.
+  // The closer it is to the continuous surface, the less the certification has to grow
+  // the radii afterwards. 0: the coverage samples.
+  size_t refine_samples = 40000;
+  size_t volume_points = 40000;     // grid points of the padded box that estimate excess volume
+  int starts = 8;                   // k-means++ starts (besides the cylinder model and a warm start)
+  int refined_starts = 3;           // starts, best first after the coarse rounds, refined on the lattice
+  int swaps = 2;                    // then: move a small sphere elsewhere and refine, this many times
+  int evaluations_per_variable = 60;  // center search budget per start: this × 4n objective calls
+  int joint_evaluations = 60;       // joint budget per round: this + 10 × 4n objective calls
 };
 
 struct LinkFit {
   std::vector<Sphere> spheres;
   double excess_volume = 0;  // the optimizer's own estimate (its grid), m³
   int evaluations = 0;
-  std::string method;        // "optimized (NLopt LN_SBPLX)", "cylinder"
+  std::string method;        // "optimized (NLopt LD_MMA, 6 starts)", "cylinder"
 };
 
 class LinkFitter {

@@ -28,7 +28,9 @@ double secondsSince(Clock::time_point start) {
 }
 
 // Budget share of the cheap fits that compare sphere counts (allocation by need, tolerance).
-constexpr double kTrialEffort = 0.25;
+// Panda, 88 spheres: 0.25 gave a total excess of 0.371, 0.5 gave 0.354 (both after the
+// exchange on full fits); the cheap fits' ranking of counts is what limits the allocation.
+constexpr double kTrialEffort = 0.5;
 
 // Everything known about one link while the robot is fitted.
 struct LinkJob {
@@ -48,11 +50,23 @@ struct LinkJob {
   const LinkFit& fitFor(int n) {
     auto it = fits.find(n);
     if (it != fits.end()) return it->second;
+    // A fit with one sphere fewer, when there is one, adds a start that splits its widest sphere.
+    auto fewer = fits.find(n - 1);
+    const std::vector<Sphere>* warm = fewer != fits.end() ? &fewer->second.spheres : nullptr;
     const auto start = Clock::now();
-    LinkFit fit = fitter->fit(n);
+    LinkFit fit = fitter->fit(n, warm);
     seconds += secondsSince(start);
     return fits.emplace(n, std::move(fit)).first->second;
   }
+  // The final fit for n spheres: the best full fit with at most n (n spheres can always do
+  // what fewer did, and the optimizer does not always find that).
+  const LinkFit& bestFitUpTo(int n) {
+    const LinkFit* best = &fitFor(n);
+    for (const auto& [k, fit] : fits)
+      if (k < n && fit.excess_volume < best->excess_volume) best = &fit;
+    return *best;
+  }
+  double fittedExcess(int n) { return bestFitUpTo(n).excess_volume; }
   const LinkFit& trialFor(int n) {
     auto it = trials.find(n);
     if (it != trials.end()) return it->second;
@@ -78,6 +92,48 @@ std::string joinNames(const std::vector<std::string>& names) {
   std::string out;
   for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
   return out;
+}
+
+// The cheap fits rank counts roughly: starting from their allocation, move one sphere at a
+// time from the link that loses least by giving one up to the link that gains most by
+// taking one, judged on full fits (the ones that will be used), while that lowers the total
+// excess. Each step fits only the counts next to the new ones, two links at once.
+void exchangeByFullFits(const std::vector<LinkJob*>& free, int threads) {
+  if (free.size() < 2) return;
+  auto prefetch = [&](const std::vector<LinkJob*>& jobs) {
+    parallelFor(jobs.size(), threads, [&](size_t i) {
+      LinkJob& job = *jobs[i];
+      for (int n = std::max(1, job.count - 1); n <= job.count + 1; ++n) job.fittedExcess(n);
+    });
+  };
+  prefetch(free);
+  // Each move lowers the total; the cap only bounds the time on pathological noise.
+  const int max_moves = 4 * static_cast<int>(free.size());
+  for (int move = 0; move < max_moves; ++move) {
+    size_t taker = 0, giver = 0;
+    double gain = -1, loss = std::numeric_limits<double>::infinity();
+    for (size_t i = 0; i < free.size(); ++i) {
+      LinkJob& job = *free[i];
+      const double g = job.fittedExcess(job.count) - job.fittedExcess(job.count + 1);
+      if (g > gain) {
+        gain = g;
+        taker = i;
+      }
+    }
+    for (size_t i = 0; i < free.size(); ++i) {
+      LinkJob& job = *free[i];
+      if (i == taker || job.count <= 1) continue;
+      const double l = job.fittedExcess(job.count - 1) - job.fittedExcess(job.count);
+      if (l < loss) {
+        loss = l;
+        giver = i;
+      }
+    }
+    if (!(gain > loss)) break;
+    free[taker]->count += 1;
+    free[giver]->count -= 1;
+    prefetch({free[taker], free[giver]});
+  }
 }
 
 // By need: each link starts with one sphere; the next spheres go, two at a time to two
@@ -111,6 +167,7 @@ void allocateByNeed(std::vector<LinkJob*> group, int budget, int threads) {
     left -= static_cast<int>(take);
     if (left > 0) parallelFor(chosen.size(), threads, [&](size_t i) { chosen[i]->excess(chosen[i]->count + 2); });
   }
+  exchangeByFullFits(free, threads);
 }
 
 }  // namespace
@@ -299,14 +356,21 @@ SphereSet fitRobot(const robot::RobotModel& model, const RobotFitOptions& option
     }
     case SphereBudget::PerArm: {
       size_t arm_links = 0;
+      std::vector<std::vector<LinkJob*>> groups;
       for (size_t a = 0; a < options.arms.size(); ++a) {
-        auto group = fittedOfArm(static_cast<int>(a));
-        arm_links = std::max(arm_links, group.size());
-        int budget = options.count;
-        for (auto* job : group)
-          if (job->fixed_count) budget -= job->count;
-        allocateByNeed(group, budget, options.threads);
+        groups.push_back(fittedOfArm(static_cast<int>(a)));
+        arm_links = std::max(arm_links, groups.back().size());
       }
+      // The arms are allocated side by side, the workers shared among them: one arm's
+      // allocation alone keeps two workers busy only part of the time.
+      const int workers = options.threads > 0 ? options.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+      const int per_arm = std::max(1, workers / std::max(1, static_cast<int>(groups.size())));
+      parallelFor(groups.size(), workers, [&](size_t a) {
+        int budget = options.count;
+        for (auto* job : groups[a])
+          if (job->fixed_count) budget -= job->count;
+        allocateByNeed(groups[a], budget, per_arm);
+      });
       // Body links get an arm link's average share.
       const int share = arm_links > 0 ? std::max(1, static_cast<int>(std::lround(static_cast<double>(options.count) /
                                                                                  static_cast<double>(arm_links))))
@@ -357,7 +421,7 @@ SphereSet fitRobot(const robot::RobotModel& model, const RobotFitOptions& option
   };
   parallelFor(fitted.size(), options.threads, [&](size_t i) {
     LinkJob& job = *fitted[i];
-    const LinkFit& fit = job.fitFor(job.count);
+    const LinkFit& fit = job.bestFitUpTo(job.count);
     finish(job, fit.spheres, fit.method);
   });
   std::vector<LinkJob*> mirrored;

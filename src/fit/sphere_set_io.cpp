@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <utility>
 #include <nlohmann/json.hpp>
 
 #include "common/atomic_file.h"
@@ -84,22 +85,28 @@ void readSphereMap(const YAML::Node& map, const std::string& file, SphereSet& se
   }
 }
 
+// metrics.json's names (DESIGN.md §2.2) for the real-valued fields of Metrics, in the order
+// they are written; `n` is written first and read as an integer.
+constexpr std::pair<const char*, double Metrics::*> kMetricFields[] = {
+    {"surface_coverage", &Metrics::surface_coverage},
+    {"gap_max", &Metrics::gap_max},
+    {"gap_p95", &Metrics::gap_p95},
+    {"volume_ratio", &Metrics::volume_ratio},
+    {"excess_ratio", &Metrics::excess_ratio},
+    {"protrusion_max", &Metrics::protrusion_max},
+    {"fit_seconds", &Metrics::fit_seconds},
+    {"certified_gap_bound", &Metrics::certified_gap_bound},
+    {"certification_growth", &Metrics::certification_growth},
+    {"geometry_volume", &Metrics::geometry_volume},
+    {"union_volume", &Metrics::union_volume},
+    {"excess_volume", &Metrics::excess_volume},
+    {"surface_area", &Metrics::surface_area},
+};
+
 nlohmann::ordered_json metricsObject(const Metrics& m) {
   nlohmann::ordered_json j;
   j["n"] = m.n;
-  j["surface_coverage"] = m.surface_coverage;
-  j["gap_max"] = m.gap_max;
-  j["gap_p95"] = m.gap_p95;
-  j["volume_ratio"] = m.volume_ratio;
-  j["excess_ratio"] = m.excess_ratio;
-  j["protrusion_max"] = m.protrusion_max;
-  j["fit_seconds"] = m.fit_seconds;
-  j["certified_gap_bound"] = m.certified_gap_bound;
-  j["certification_growth"] = m.certification_growth;
-  j["geometry_volume"] = m.geometry_volume;
-  j["union_volume"] = m.union_volume;
-  j["excess_volume"] = m.excess_volume;
-  j["surface_area"] = m.surface_area;
+  for (const auto& [name, field] : kMetricFields) j[name] = m.*field;
   return j;
 }
 
@@ -232,23 +239,9 @@ std::string metricsJson(const SphereSet& set) {
 namespace {
 
 void metricsFromJson(const nlohmann::json& j, Metrics& m) {
-  auto number = [&](const char* key, double& value) {
-    if (j.contains(key) && j[key].is_number()) value = j[key].get<double>();
-  };
   if (j.contains("n") && j["n"].is_number_integer()) m.n = j["n"].get<int>();
-  number("surface_coverage", m.surface_coverage);
-  number("gap_max", m.gap_max);
-  number("gap_p95", m.gap_p95);
-  number("volume_ratio", m.volume_ratio);
-  number("excess_ratio", m.excess_ratio);
-  number("protrusion_max", m.protrusion_max);
-  number("fit_seconds", m.fit_seconds);
-  number("certified_gap_bound", m.certified_gap_bound);
-  number("certification_growth", m.certification_growth);
-  number("geometry_volume", m.geometry_volume);
-  number("union_volume", m.union_volume);
-  number("excess_volume", m.excess_volume);
-  number("surface_area", m.surface_area);
+  for (const auto& [name, field] : kMetricFields)
+    if (j.contains(name) && j[name].is_number()) m.*field = j[name].get<double>();
 }
 
 }  // namespace

@@ -3,8 +3,11 @@
 // hand-made sphere sets; open and degenerate input.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
+#include <random>
 
 #include "common/error.h"
 #include "fit/certification.h"
@@ -24,8 +27,11 @@ LinkFitOptions quickOptions(FitMethod method = FitMethod::Optimized) {
   options.method = method;
   options.seed = 3;
   options.surface_samples = 800;
+  options.refine_samples = 6000;
   options.volume_points = 8000;
-  options.evaluations_per_variable = 30;
+  options.starts = 3;
+  options.refined_starts = 2;
+  options.swaps = 1;
   return options;
 }
 
@@ -112,6 +118,59 @@ TEST(LinkFit, OptimizedBeatsTheCylinderModelOnACylinder) {
   EXPECT_EQ(mc.surface_coverage, 1.0);
   // The cylinder model's radius for n = 4: sqrt(0.04² + (0.3/8)²).
   for (const auto& s : cylinder) EXPECT_NEAR(s.radius, std::sqrt(0.04 * 0.04 + 0.0375 * 0.0375), 1e-6);
+}
+
+TEST(LinkFit, OneSphereOnACapsuleIsItsCircumsphereAndMoreSpheresDoBetter) {
+  const double r = 0.03, length = 0.2;
+  const MeshShape shape = MeshShape::build(test::capsuleMesh(r, length), "capsule");
+  EXPECT_TRUE(shape.closed());
+  // One sphere: the capsule's circumscribed sphere, centered, radius length/2 + r.
+  const std::vector<Sphere> one = fitAndCertify(shape, 1);
+  ASSERT_EQ(one.size(), 1u);
+  EXPECT_NEAR(one[0].radius, length / 2 + r, 1e-3);
+  EXPECT_GE(one[0].radius, length / 2 + r - 1e-9);  // the poles must be inside
+  EXPECT_LT(one[0].center.norm(), 1e-3);
+  // Four: certified, centers on the axis (the capsule's symmetry), far less excess than one
+  // sphere and no more than the cylinder model's four.
+  const std::vector<Sphere> four = fitAndCertify(shape, 4);
+  EXPECT_EQ(certifiedGapBound(shape.surface(), four, 1e-5).bound, 0.0);
+  for (const auto& s : four) EXPECT_LT(s.center.head<2>().norm(), 0.1 * r);
+  const Metrics m1 = evaluate(shape, one, 5, quickEvaluation());
+  const Metrics m4 = evaluate(shape, four, 5, quickEvaluation());
+  const Metrics mc = evaluate(shape, fitAndCertify(shape, 4, FitMethod::Cylinder), 5, quickEvaluation());
+  EXPECT_EQ(m4.surface_coverage, 1.0);
+  EXPECT_LT(m4.excess_ratio, 0.5 * m1.excess_ratio);
+  EXPECT_LE(m4.excess_ratio, mc.excess_ratio);
+}
+
+TEST(CoverageSamples, LatticeLeavesNoHoleWiderThanItsSpacing) {
+  // A sliver and a fat triangle: every surface point within one spacing of a lattice point,
+  // every vertex in the lattice, and a point count near area / (√3/2 s²), not a square grid
+  // of the longest edge.
+  geometry::TriangleMesh mesh;
+  mesh.vertices = {{0, 0, 0}, {1, 0, 0}, {0.5, 0.02, 0}, {0, 0, 1}, {1, 0, 1}, {0.5, 0.8, 1}};
+  mesh.triangles = {{0, 1, 2}, {3, 4, 5}};
+  const double spacing = 0.02;
+  const std::vector<Eigen::Vector3d> lattice = surfaceLattice(mesh, spacing);
+  for (const auto& v : mesh.vertices)
+    EXPECT_NE(std::find(lattice.begin(), lattice.end(), v), lattice.end());
+  const double area = geometry::meshArea(mesh);
+  EXPECT_LT(static_cast<double>(lattice.size()), 3.0 * area / (std::sqrt(3.0) / 2 * spacing * spacing));
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (int trial = 0; trial < 2000; ++trial) {
+    const auto& t = mesh.triangles[static_cast<size_t>(trial % 2)];
+    double a = u(rng), b = u(rng);
+    if (a + b > 1) {
+      a = 1 - a;
+      b = 1 - b;
+    }
+    const Eigen::Vector3d p = mesh.vertices[t[0]] + a * (mesh.vertices[t[1]] - mesh.vertices[t[0]]) +
+                              b * (mesh.vertices[t[2]] - mesh.vertices[t[0]]);
+    double nearest = std::numeric_limits<double>::infinity();
+    for (const auto& q : lattice) nearest = std::min(nearest, (q - p).norm());
+    ASSERT_LE(nearest, spacing) << "at " << p.transpose();
+  }
 }
 
 TEST(Certification, FreshSamplesAreCoveredAndTheBoundIsZero) {

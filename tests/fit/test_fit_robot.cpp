@@ -1,10 +1,14 @@
 // Whole-robot fits: small two-arm URDFs made of primitives (budgets, determinism across
-// threads, mirroring, skipped links, file round trips) and the real robots of
-// SPHEREGUARD_ROBOTS (certified coverage, optimized against the cylinder model, cuRobo).
+// threads, mirroring, skipped links, file round trips), the demo robot and the real robots
+// of SPHEREGUARD_ROBOTS (certified coverage of every link, optimized against the cylinder
+// model, cuRobo).
 #include <gtest/gtest.h>
 
+#include <cctype>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <ostream>
 #include <set>
 
 #include "common/atomic_file.h"
@@ -60,8 +64,11 @@ RobotFitOptions quickOptions() {
   options.count = 6;
   options.seed = 5;
   options.link.surface_samples = 600;
+  options.link.refine_samples = 4000;
   options.link.volume_points = 6000;
-  options.link.evaluations_per_variable = 20;
+  options.link.starts = 2;
+  options.link.refined_starts = 1;
+  options.link.swaps = 1;
   options.certification.samples = 2000;
   options.evaluation.surface_samples = 3000;
   options.evaluation.volume_samples = 30000;
@@ -155,6 +162,33 @@ TEST(RobotFit, SpheresTotalAndOverrides) {
   expectCertified(set);
 }
 
+TEST(RobotFit, SpheresGoWhereTheyRemoveTheMostExcess) {
+  // One arm of two links: a long thin rod (many spheres pay) and a small cube (one sphere
+  // is nearly as good as any number).
+  test::TempDir dir;
+  const auto model = loadText(dir, R"(<?xml version="1.0"?>
+<robot name="need">
+  <link name="base"/>
+  <link name="rod"><collision><origin xyz="0 0 0.2"/><geometry><cylinder radius="0.015" length="0.4"/></geometry></collision></link>
+  <link name="cube"><collision><geometry><box size="0.05 0.05 0.05"/></geometry></collision></link>
+  <joint name="j1" type="revolute"><parent link="base"/><child link="rod"/><axis xyz="0 0 1"/><limit lower="-1" upper="1" velocity="1" effort="1"/></joint>
+  <joint name="j2" type="revolute"><parent link="rod"/><child link="cube"/><origin xyz="0 0 0.45"/><axis xyz="0 1 0"/><limit lower="-1" upper="1" velocity="1" effort="1"/></joint>
+</robot>
+)");
+  RobotFitOptions options = quickOptions();
+  options.arms = {{"arm", {"rod", "cube"}}};
+  options.body_links.clear();
+  options.budget = SphereBudget::Total;
+  options.count = 8;
+  const SphereSet set = fitRobot(model, options);
+  ASSERT_NE(set.find("rod"), nullptr);
+  ASSERT_NE(set.find("cube"), nullptr);
+  EXPECT_GE(set.find("rod")->metrics.n, 6);
+  EXPECT_LE(set.find("cube")->metrics.n, 2);
+  EXPECT_LE(set.total.n, 8);
+  expectCertified(set);
+}
+
 TEST(RobotFit, LinkWithoutGeometryIsSkippedAndSaid) {
   test::TempDir dir;
   const auto model = loadText(dir, twoArmUrdf(true, true));
@@ -190,9 +224,23 @@ TEST(RobotFit, SpheresYamlRoundTripAndMetricsJson) {
   for (const char* key : {"surface_coverage", "gap_max", "gap_p95", "volume_ratio", "excess_ratio", "protrusion_max",
                           "\"n\"", "fit_seconds", "certified_gap_bound", "\"total\"", "left_link1"})
     EXPECT_NE(json.find(key), std::string::npos) << key;
+  // metrics.json reads back into the same numbers, link by link and in total.
+  writeFileAtomically(dir.path() / "metrics.json", json);
+  SphereSet read = back;
+  readMetricsJson(dir.path() / "metrics.json", read);
+  auto expectSame = [](const Metrics& a, const Metrics& b, const std::string& what) {
+    EXPECT_EQ(a.n, b.n) << what;
+    EXPECT_DOUBLE_EQ(a.excess_ratio, b.excess_ratio) << what;
+    EXPECT_DOUBLE_EQ(a.surface_coverage, b.surface_coverage) << what;
+    EXPECT_DOUBLE_EQ(a.certified_gap_bound, b.certified_gap_bound) << what;
+    EXPECT_DOUBLE_EQ(a.certification_growth, b.certification_growth) << what;
+    EXPECT_DOUBLE_EQ(a.surface_area, b.surface_area) << what;
+  };
+  for (size_t i = 0; i < set.links.size(); ++i) expectSame(set.links[i].metrics, read.links[i].metrics, set.links[i].link);
+  expectSame(set.total, read.total, "total");
 }
 
-// ---- real robots ----------------------------------------------------------------------
+// ---- the demo robot and the real robots ----------------------------------------------
 
 RobotFitOptions realRobotOptions(const robot::RobotModel& model, robot::GeometryKind kind) {
   RobotFitOptions options;
@@ -208,10 +256,14 @@ RobotFitOptions realRobotOptions(const robot::RobotModel& model, robot::Geometry
     taken.insert(body);
     options.body_links.push_back(body);
   }
-  // Lighter than the command's defaults, to keep the test short; certification is exact anyway.
+  // Lighter than the command's defaults, to keep the tests short (they run in CI on two
+  // cores); certification is exact anyway.
   options.link.surface_samples = 1000;
+  options.link.refine_samples = 10000;
   options.link.volume_points = 12000;
-  options.link.evaluations_per_variable = 30;
+  options.link.starts = 2;
+  options.link.refined_starts = 1;
+  options.link.swaps = 0;
   options.certification.samples = 4000;
   options.evaluation.surface_samples = 8000;
   options.evaluation.volume_samples = 80000;
@@ -219,32 +271,93 @@ RobotFitOptions realRobotOptions(const robot::RobotModel& model, robot::Geometry
   return options;
 }
 
+struct BothFits {
+  SphereSet optimized, cylinder;
+};
+
+// The optimized fit and the paper's cylinder model at the same budget, both certified on
+// every link (arm links and body links); the optimized fit's total excess at most 70% of
+// the cylinder model's (the issue's 30%).
+BothFits fitBothAndCompare(const std::string& robot, const robot::RobotModel& model, robot::GeometryKind kind,
+                           SphereBudget budget, int count) {
+  RobotFitOptions options = realRobotOptions(model, kind);
+  options.budget = budget;
+  options.count = count;
+  BothFits fits;
+  fits.optimized = fitRobot(model, options);
+  options.method = FitMethod::Cylinder;
+  fits.cylinder = fitRobot(model, options);
+  EXPECT_FALSE(fits.optimized.links.empty()) << robot;
+  for (const auto& arm : options.arms)
+    for (const auto& link : arm.links) EXPECT_NE(fits.optimized.find(link), nullptr) << robot << ": arm link " << link;
+  expectCertified(fits.optimized);
+  expectCertified(fits.cylinder);
+  std::cout << "  " << robot << ": total excess optimized " << fits.optimized.total.excess_ratio << " (n "
+            << fits.optimized.total.n << "), cylinder " << fits.cylinder.total.excess_ratio << " (n "
+            << fits.cylinder.total.n << ")\n";
+  EXPECT_LE(fits.optimized.total.n, fits.cylinder.total.n) << robot;
+  EXPECT_LE(fits.optimized.total.excess_ratio, 0.7 * fits.cylinder.total.excess_ratio) << robot;
+  return fits;
+}
+
 TEST(RealRobots, PandaEightPerLinkCertifiedAndBeatsTheCylinderModel) {
   SG_REQUIRE_ROBOT_FILE(urdf, "panda/franka_panda.urdf");
   const auto model = robot::RobotModel::load(urdf);
-  RobotFitOptions options = realRobotOptions(model, robot::GeometryKind::Collision);
-  options.budget = SphereBudget::PerLink;
-  options.count = 8;
-  const SphereSet optimized = fitRobot(model, options);
-  options.method = FitMethod::Cylinder;
-  const SphereSet cylinder = fitRobot(model, options);
-  ASSERT_GE(optimized.links.size(), 9u);
-  expectCertified(optimized);
-  expectCertified(cylinder);
-  for (const auto& link : optimized.links) {
-    const LinkSpheres* c = cylinder.find(link.link);
+  const BothFits fits = fitBothAndCompare("Panda 8/link", model, robot::GeometryKind::Collision, SphereBudget::PerLink, 8);
+  ASSERT_GE(fits.optimized.links.size(), 9u);
+  for (const auto& link : fits.optimized.links) {
+    const LinkSpheres* c = fits.cylinder.find(link.link);
     ASSERT_NE(c, nullptr);
-    std::cout << "  " << link.link << ": optimized excess " << link.metrics.excess_ratio << " (n " << link.metrics.n
-              << "), cylinder " << c->metrics.excess_ratio << "\n";
     EXPECT_LE(link.metrics.n, 8);
     EXPECT_LE(link.metrics.excess_ratio, 0.7 * c->metrics.excess_ratio) << link.link;
   }
-  std::cout << "  Panda 8/link: total excess optimized " << optimized.total.excess_ratio << ", cylinder "
-            << cylinder.total.excess_ratio << "\n";
-  EXPECT_LE(optimized.total.excess_ratio, 0.7 * cylinder.total.excess_ratio);
-  // foam's engine reaches 0.54 at 8 per link on these meshes; we must not be worse.
-  EXPECT_LT(optimized.total.excess_ratio, 0.6);
+  // foam's engine reaches 0.54 at 8 per link on these meshes; even the lighter test
+  // settings must do better.
+  EXPECT_LT(fits.optimized.total.excess_ratio, 0.5);
 }
+
+// One robot, one budget: certified everywhere and 30% better than the cylinder model. The
+// budgets are per link where one or two spheres per link would leave the optimizer nothing
+// to choose (a sphere on a cylinder: the cylinder model is optimal), or a body link's single
+// sphere would dominate the total (the demo robot's base, Baxter's pedestal).
+struct RobotCase {
+  const char* name;
+  const char* urdf;  // under SPHEREGUARD_ROBOTS; nullptr: the demo robot in the source tree
+  robot::GeometryKind kind;
+  SphereBudget budget;
+  int count;
+};
+
+// What ctest and gtest show for a case.
+void PrintTo(const RobotCase& c, std::ostream* os) { *os << c.name; }
+
+class RealRobotFit : public ::testing::TestWithParam<RobotCase> {};
+
+TEST_P(RealRobotFit, CertifiedOnEveryLinkAndBeatsTheCylinderModel) {
+  const RobotCase& c = GetParam();
+  std::filesystem::path urdf = test::demoUrdf();
+  if (c.urdf != nullptr) {
+    SG_REQUIRE_ROBOT_FILE(path, c.urdf);
+    urdf = path;
+  }
+  fitBothAndCompare(c.name, robot::RobotModel::load(urdf), c.kind, c.budget, c.count);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Robots, RealRobotFit,
+    ::testing::Values(
+        RobotCase{"demo robot 4/link", nullptr, robot::GeometryKind::Collision, SphereBudget::PerLink, 4},
+        RobotCase{"Baxter collision 4/link", "baxter/baxter_description/urdf/baxter.urdf", robot::GeometryKind::Collision,
+                  SphereBudget::PerLink, 4},
+        RobotCase{"Baxter visual 10/arm", "baxter/baxter_description/urdf/baxter.urdf", robot::GeometryKind::Visual,
+                  SphereBudget::PerArm, 10},
+        RobotCase{"dual UR10e 10/arm", "dual_ur10e/dual_ur10e.urdf", robot::GeometryKind::Collision, SphereBudget::PerArm, 10}),
+    [](const ::testing::TestParamInfo<RobotCase>& info) {
+      std::string name;
+      for (const char* p = info.param.name; *p != 0; ++p)
+        if (std::isalnum(static_cast<unsigned char>(*p))) name += *p;
+      return name;
+    });
 
 TEST(RealRobots, CuroboFrankaSetIsNotConservative) {
   SG_REQUIRE_ROBOT_FILE(urdf, "panda/franka_panda.urdf");
@@ -261,21 +374,6 @@ TEST(RealRobots, CuroboFrankaSetIsNotConservative) {
   ASSERT_NE(base, nullptr);
   EXPECT_LT(base->metrics.surface_coverage, 0.1);
   EXPECT_GT(base->metrics.gap_max, 0.05);
-}
-
-TEST(RealRobots, DualUr10eOptimizedBeatsTheCylinderModel) {
-  SG_REQUIRE_ROBOT_FILE(urdf, "dual_ur10e/dual_ur10e.urdf");
-  const auto model = robot::RobotModel::load(urdf);
-  RobotFitOptions options = realRobotOptions(model, robot::GeometryKind::Collision);
-  options.budget = SphereBudget::PerArm;
-  options.count = 10;
-  const SphereSet optimized = fitRobot(model, options);
-  options.method = FitMethod::Cylinder;
-  const SphereSet cylinder = fitRobot(model, options);
-  expectCertified(optimized);
-  std::cout << "  dual UR10e 10/arm: total excess optimized " << optimized.total.excess_ratio << ", cylinder "
-            << cylinder.total.excess_ratio << "\n";
-  EXPECT_LE(optimized.total.excess_ratio, 0.7 * cylinder.total.excess_ratio);
 }
 
 }  // namespace

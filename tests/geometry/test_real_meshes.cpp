@@ -168,26 +168,25 @@ void checkCollisionMesh(const std::filesystem::path& path) {
   EXPECT_NEAR(fraction * box.volume(), shape.volume(), 0.02 * shape.volume() + 4 * std::sqrt(fraction / uniform.size()) * box.volume());
 }
 
-TEST(RealMeshes, Ur10eCollisionMeshesAreClosedSolids) {
-  SG_REQUIRE_ROBOT_FILE(dir, "dual_ur10e/meshes/ur10e/collision");
+// checkCollisionMesh on every file of `dir` ending in `extension`; returns how many.
+int checkCollisionMeshesIn(const std::filesystem::path& dir, const std::string& extension) {
   int checked = 0;
   for (const auto& entry : std::filesystem::directory_iterator(dir))
-    if (entry.path().extension() == ".stl") {
+    if (entry.path().extension() == extension) {
       checkCollisionMesh(entry.path());
       ++checked;
     }
-  EXPECT_GE(checked, 7);
+  return checked;
+}
+
+TEST(RealMeshes, Ur10eCollisionMeshesAreClosedSolids) {
+  SG_REQUIRE_ROBOT_FILE(dir, "dual_ur10e/meshes/ur10e/collision");
+  EXPECT_GE(checkCollisionMeshesIn(dir, ".stl"), 7);
 }
 
 TEST(RealMeshes, PandaCollisionMeshesAreClosedSolids) {
   SG_REQUIRE_ROBOT_FILE(dir, "panda/meshes/collision");
-  int checked = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(dir))
-    if (entry.path().extension() == ".obj") {
-      checkCollisionMesh(entry.path());
-      ++checked;
-    }
-  EXPECT_GE(checked, 5);
+  EXPECT_GE(checkCollisionMeshesIn(dir, ".obj"), 5);
 }
 
 }  // namespace
