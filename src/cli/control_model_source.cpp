@@ -36,7 +36,9 @@ bool isControlYaml(const std::filesystem::path& path) {
 fit::SphereSet readFitSpheres(const std::filesystem::path& spheres) {
   fit::SphereSet set = fit::readOurSpheres(spheres);
   const std::filesystem::path metrics = spheres.parent_path() / "metrics.json";
-  if (std::filesystem::is_regular_file(metrics)) fit::readMetricsJson(metrics, set);
+  if (std::filesystem::is_regular_file(metrics) && !fit::readMetricsJson(metrics, set, readFile(spheres)))
+    printWarnings({metrics.string() + ": spheres_yaml_sha256: describes another spheres.yaml (a fit interrupted "
+                   "between writing the two?); its metrics are not used: run fit again"});
   return set;
 }
 

@@ -32,7 +32,8 @@ LoadedRobot loadRobotSource(const RobotSource& source);
 // A control-point YAML names its format; fit's sphere set names "sphereguard-spheres".
 bool isControlYaml(const std::filesystem::path& path);
 
-// fit's spheres.yaml with the metrics of the metrics.json beside it (when there is one).
+// fit's spheres.yaml with the metrics of the metrics.json beside it (when there is one and
+// it describes this spheres.yaml; a stale one is ignored with a warning).
 fit::SphereSet readFitSpheres(const std::filesystem::path& spheres);
 
 // sim, validate, audit and tune accept fit's spheres.yaml as well as a control-point YAML:

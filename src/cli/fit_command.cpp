@@ -77,9 +77,13 @@ std::string metricsTable(const fit::SphereSet& set) {
 // The fit's outputs. The control-point YAML (config::writeControlYaml of
 // cli::buildControlModel) is written by `export`; this is the one place to switch `fit`
 // over to writing it as well.
+// Each file is atomic, the pair is not: metrics.json goes first and records the SHA-256 of
+// the spheres.yaml it belongs to, so a run killed between the two renames leaves new
+// metrics beside old spheres, which the readers notice (and ignore, saying so).
 void writeFitOutputs(const std::filesystem::path& dir, const fit::SphereSet& set) {
-  writeFileAtomically(dir / "spheres.yaml", fit::sphereSetYaml(set));
-  writeFileAtomically(dir / "metrics.json", fit::metricsJson(set));
+  const std::string spheres_yaml = fit::sphereSetYaml(set);
+  writeFileAtomically(dir / "metrics.json", fit::metricsJson(set, spheres_yaml));
+  writeFileAtomically(dir / "spheres.yaml", spheres_yaml);
 }
 
 fit::RobotFitOptions robotFitOptions(const FitCommandOptions& cmd, const robot::RobotModel& model,
@@ -298,7 +302,7 @@ void registerFitCommand(CLI::App& app) {
   cmd->add_option("--out", options->out, "Output folder")->required();
   cmd->add_option("--method", options->method, "optimized (default) or cylinder (the paper's model)")
       ->check(CLI::IsMember({"optimized", "cylinder"}));
-  cmd->add_option("--spheres-per-arm", options->spheres_per_arm, "Spheres per arm, spread over its links by need (default 10)");
+  cmd->add_option("--spheres-per-arm", options->spheres_per_arm, "Spheres per arm, spread over its links by need (default 10); the body links share as many");
   cmd->add_option("--spheres-per-link", options->spheres_per_link, "The same number of spheres on every link");
   cmd->add_option("--spheres-total", options->spheres_total, "Spheres for the whole robot, spread by need");
   cmd->add_option("--tolerance", options->tolerance, "Per link the fewest spheres whose excess ratio is at most this");

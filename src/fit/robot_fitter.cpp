@@ -355,28 +355,29 @@ SphereSet fitRobot(const robot::RobotModel& model, const RobotFitOptions& option
       break;
     }
     case SphereBudget::PerArm: {
-      size_t arm_links = 0;
+      // Each arm is a group with the per-arm budget; the body links (not in an arm: torso,
+      // head, pedestal) together form one more group with the same budget. A fixed share
+      // per body link (an arm link's average, about one sphere) let one sphere of a torso
+      // dominate the robot's excess (demo at 10/arm: 0.92 of the cylinder model's).
       std::vector<std::vector<LinkJob*>> groups;
-      for (size_t a = 0; a < options.arms.size(); ++a) {
-        groups.push_back(fittedOfArm(static_cast<int>(a)));
-        arm_links = std::max(arm_links, groups.back().size());
-      }
-      // The arms are allocated side by side, the workers shared among them: one arm's
+      for (size_t a = 0; a < options.arms.size(); ++a) groups.push_back(fittedOfArm(static_cast<int>(a)));
+      if (auto body = fittedOfArm(-1); !body.empty()) groups.push_back(std::move(body));
+      // The groups are allocated side by side, the workers shared among them: one arm's
       // allocation alone keeps two workers busy only part of the time.
       const int workers = options.threads > 0 ? options.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-      const int per_arm = std::max(1, workers / std::max(1, static_cast<int>(groups.size())));
-      parallelFor(groups.size(), workers, [&](size_t a) {
+      const int per_group = std::max(1, workers / std::max(1, static_cast<int>(groups.size())));
+      parallelFor(groups.size(), workers, [&](size_t g) {
         int budget = options.count;
-        for (auto* job : groups[a])
-          if (job->fixed_count) budget -= job->count;
-        allocateByNeed(groups[a], budget, per_arm);
+        int free_links = 0;
+        for (auto* job : groups[g]) {
+          if (job->fixed_count)
+            budget -= job->count;
+          else
+            ++free_links;
+        }
+        // Never fewer than one sphere per link, whatever the overrides took.
+        allocateByNeed(groups[g], std::max(budget, free_links), per_group);
       });
-      // Body links get an arm link's average share.
-      const int share = arm_links > 0 ? std::max(1, static_cast<int>(std::lround(static_cast<double>(options.count) /
-                                                                                 static_cast<double>(arm_links))))
-                                      : std::max(1, options.count);
-      for (auto* job : fittedOfArm(-1))
-        if (!job->fixed_count) job->count = share;
       break;
     }
     case SphereBudget::Tolerance:

@@ -25,7 +25,7 @@ struct ArmLinks {
 struct RobotFitOptions {
   FitMethod method = FitMethod::Optimized;
   SphereBudget budget = SphereBudget::PerArm;
-  int count = 10;                 // spheres per arm / per link / in total
+  int count = 10;                 // spheres per arm (the body links share as many) / per link / in total
   double tolerance = 0.3;         // excess ratio, for SphereBudget::Tolerance
   int max_spheres_per_link = 32;  // the tolerance search stops here
   std::map<std::string, int> link_spheres;  // per-link overrides (moving-body names)

@@ -9,6 +9,7 @@
 
 #include "common/atomic_file.h"
 #include "common/error.h"
+#include "common/sha256.h"
 #include "robot/robot_model.h"
 
 namespace sg::fit {
@@ -219,9 +220,10 @@ SphereSet readSphereSet(const std::filesystem::path& path, SphereSetFormat forma
   return {};
 }
 
-std::string metricsJson(const SphereSet& set) {
+std::string metricsJson(const SphereSet& set, std::string_view spheres_yaml) {
   nlohmann::ordered_json j;
   j["source"] = set.source;
+  if (!spheres_yaml.empty()) j["spheres_yaml_sha256"] = sha256Hex(spheres_yaml);
   if (!set.note.empty()) j["note"] = set.note;
   nlohmann::ordered_json links = nlohmann::ordered_json::object();
   for (const auto& link : set.links) {
@@ -246,7 +248,7 @@ void metricsFromJson(const nlohmann::json& j, Metrics& m) {
 
 }  // namespace
 
-void readMetricsJson(const std::filesystem::path& path, SphereSet& set) {
+bool readMetricsJson(const std::filesystem::path& path, SphereSet& set, std::string_view spheres_yaml) {
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(readFile(path));
@@ -255,10 +257,14 @@ void readMetricsJson(const std::filesystem::path& path, SphereSet& set) {
   }
   if (!j.is_object() || !j.contains("links") || !j["links"].is_object())
     throw Error(ErrorKind::Io, path.string(), "links", "missing: not a metrics.json written by sphereguard fit");
+  if (!spheres_yaml.empty() && j.contains("spheres_yaml_sha256") &&
+      (!j["spheres_yaml_sha256"].is_string() || j["spheres_yaml_sha256"].get<std::string>() != sha256Hex(spheres_yaml)))
+    return false;
   for (auto& link : set.links)
     if (j["links"].contains(link.link) && j["links"][link.link].is_object())
       metricsFromJson(j["links"][link.link], link.metrics);
   if (j.contains("total") && j["total"].is_object()) metricsFromJson(j["total"], set.total);
+  return true;
 }
 
 }  // namespace sg::fit

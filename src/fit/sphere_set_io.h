@@ -4,6 +4,7 @@
 // `compare`), and metrics.json.
 #include <filesystem>
 #include <string>
+#include <string_view>
 
 #include "fit/sphere_set.h"
 
@@ -24,10 +25,14 @@ SphereSet readUrdfSpheres(const std::filesystem::path& path);
 SphereSet readSphereSet(const std::filesystem::path& path, SphereSetFormat format);
 
 // metrics.json: {"links": {LINK: {metric: value, ...}}, "total": {...}}, names as DESIGN.md §2.2.
-std::string metricsJson(const SphereSet& set);
+// With `spheres_yaml` (the text of the spheres.yaml it describes) it also records that
+// text's SHA-256 as "spheres_yaml_sha256": the two files are renamed into place one after
+// the other, and a run killed between the renames must not pair new metrics with old spheres.
+std::string metricsJson(const SphereSet& set, std::string_view spheres_yaml = {});
 // Fills each link's (and the total's) metrics from a metrics.json that `fit` wrote beside
-// its spheres.yaml; links it does not list keep theirs. Throws sg::Error(Io) naming the
-// file when it is not such a file.
-void readMetricsJson(const std::filesystem::path& path, SphereSet& set);
+// its spheres.yaml; links it does not list keep theirs. When `spheres_yaml` is given and the
+// file records the SHA-256 of another spheres.yaml, nothing is read and false is returned
+// (the caller says so). Throws sg::Error(Io) naming the file when it is not such a file.
+bool readMetricsJson(const std::filesystem::path& path, SphereSet& set, std::string_view spheres_yaml = {});
 
 }  // namespace sg::fit

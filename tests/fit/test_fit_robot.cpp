@@ -97,6 +97,12 @@ TEST(RobotFit, PerArmBudgetIsSpentAndEveryLinkCertified) {
   EXPECT_LE(left, 6);  // spheres a fit found useless are dropped, never added
   EXPECT_LE(right, 6);
   EXPECT_GE(left, 4);
+  // The body links share one arm's budget, by need: the torso box, alone in its group,
+  // gets more than the single sphere an arm link's average share would give it.
+  const LinkSpheres* torso = set.find("torso");
+  ASSERT_NE(torso, nullptr);
+  EXPECT_GE(torso->metrics.n, 2);
+  EXPECT_LE(torso->metrics.n, 6);
   expectCertified(set);
   EXPECT_NEAR(set.total.geometry_volume, [&] {
     double v = 0;
@@ -238,6 +244,18 @@ TEST(RobotFit, SpheresYamlRoundTripAndMetricsJson) {
   };
   for (size_t i = 0; i < set.links.size(); ++i) expectSame(set.links[i].metrics, read.links[i].metrics, set.links[i].link);
   expectSame(set.total, read.total, "total");
+
+  // Written with the spheres.yaml it describes, metrics.json pairs only with that text: a
+  // fit killed between the two renames leaves new metrics beside an older spheres.yaml.
+  const std::string yaml = sphereSetYaml(set);
+  writeFileAtomically(dir.path() / "metrics.json", metricsJson(set, yaml));
+  SphereSet paired = back;
+  EXPECT_TRUE(readMetricsJson(dir.path() / "metrics.json", paired, yaml));
+  expectSame(set.total, paired.total, "paired total");
+  SphereSet stale = back;
+  stale.total.excess_ratio = -1;  // a value the file must not overwrite
+  EXPECT_FALSE(readMetricsJson(dir.path() / "metrics.json", stale, yaml + "# another fit\n"));
+  EXPECT_EQ(stale.total.excess_ratio, -1);
 }
 
 // ---- the demo robot and the real robots ----------------------------------------------
@@ -275,9 +293,10 @@ struct BothFits {
   SphereSet optimized, cylinder;
 };
 
-// The optimized fit and the paper's cylinder model at the same budget, both certified on
-// every link (arm links and body links); the optimized fit's total excess at most 70% of
-// the cylinder model's (the 30%).
+// The optimized fit at a budget, then the paper's cylinder model with the same number of
+// spheres on every link (the counts the optimized fit used), both certified on every link
+// (arm links and body links); the optimized fit's total excess at most 70% of the cylinder
+// model's (the 30%).
 BothFits fitBothAndCompare(const std::string& robot, const robot::RobotModel& model, robot::GeometryKind kind,
                            SphereBudget budget, int count) {
   RobotFitOptions options = realRobotOptions(model, kind);
@@ -286,6 +305,7 @@ BothFits fitBothAndCompare(const std::string& robot, const robot::RobotModel& mo
   BothFits fits;
   fits.optimized = fitRobot(model, options);
   options.method = FitMethod::Cylinder;
+  for (const auto& link : fits.optimized.links) options.link_spheres[link.link] = link.metrics.n;
   fits.cylinder = fitRobot(model, options);
   EXPECT_FALSE(fits.optimized.links.empty()) << robot;
   for (const auto& arm : options.arms)
@@ -295,7 +315,8 @@ BothFits fitBothAndCompare(const std::string& robot, const robot::RobotModel& mo
   std::cout << "  " << robot << ": total excess optimized " << fits.optimized.total.excess_ratio << " (n "
             << fits.optimized.total.n << "), cylinder " << fits.cylinder.total.excess_ratio << " (n "
             << fits.cylinder.total.n << ")\n";
-  EXPECT_LE(fits.optimized.total.n, fits.cylinder.total.n) << robot;
+  // The cylinder model keeps fewer spheres only where that covers with less excess.
+  EXPECT_LE(fits.cylinder.total.n, fits.optimized.total.n) << robot;
   EXPECT_LE(fits.optimized.total.excess_ratio, 0.7 * fits.cylinder.total.excess_ratio) << robot;
   return fits;
 }
@@ -316,10 +337,8 @@ TEST(RealRobots, PandaEightPerLinkCertifiedAndBeatsTheCylinderModel) {
   EXPECT_LT(fits.optimized.total.excess_ratio, 0.5);
 }
 
-// One robot, one budget: certified everywhere and 30% better than the cylinder model. The
-// budgets are per link where one or two spheres per link would leave the optimizer nothing
-// to choose (a sphere on a cylinder: the cylinder model is optimal), or a body link's single
-// sphere would dominate the total (the demo robot's base, Baxter's pedestal).
+// One robot, one budget (the paper's 10 per arm; the body links share as many): certified
+// everywhere and 30% better than the cylinder model.
 struct RobotCase {
   const char* name;
   const char* urdf;  // under SPHEREGUARD_ROBOTS; nullptr: the demo robot in the source tree
@@ -346,9 +365,9 @@ TEST_P(RealRobotFit, CertifiedOnEveryLinkAndBeatsTheCylinderModel) {
 INSTANTIATE_TEST_SUITE_P(
     Robots, RealRobotFit,
     ::testing::Values(
-        RobotCase{"demo robot 4/link", nullptr, robot::GeometryKind::Collision, SphereBudget::PerLink, 4},
-        RobotCase{"Baxter collision 4/link", "baxter/baxter_description/urdf/baxter.urdf", robot::GeometryKind::Collision,
-                  SphereBudget::PerLink, 4},
+        RobotCase{"demo robot 10/arm", nullptr, robot::GeometryKind::Collision, SphereBudget::PerArm, 10},
+        RobotCase{"Baxter collision 10/arm", "baxter/baxter_description/urdf/baxter.urdf", robot::GeometryKind::Collision,
+                  SphereBudget::PerArm, 10},
         RobotCase{"Baxter visual 10/arm", "baxter/baxter_description/urdf/baxter.urdf", robot::GeometryKind::Visual,
                   SphereBudget::PerArm, 10},
         RobotCase{"dual UR10e 10/arm", "dual_ur10e/dual_ur10e.urdf", robot::GeometryKind::Collision, SphereBudget::PerArm, 10}),

@@ -66,5 +66,30 @@ TEST(InterruptedFit, KilledMidFitLeavesThePreviousOutputs) {
   EXPECT_EQ(names, (std::vector<std::string>{"metrics.json", "spheres.yaml"}));
 }
 
+// The two outputs are renamed into place one after the other (metrics.json first). A run
+// killed between the renames leaves new metrics beside the older spheres.yaml: export must
+// notice (metrics.json records the SHA-256 of its spheres.yaml) and not carry them over.
+TEST(InterruptedFit, MetricsOfAnotherSpheresYamlAreNotCarriedIntoExport) {
+  TempDir dir;
+  const fs::path out = dir.path() / "out";
+  const std::string urdf = demoUrdf().string(), config = (sourceDir() / "configs/demo.yaml").string();
+  const CliResult fit = runCli({"fit", "--urdf", urdf, "--config", config, "--out", out.string(), "--links",
+                                "left_link1,right_link1", "--spheres-per-link", "2", "--no-report"},
+                               dir.path() / "fit");
+  ASSERT_EQ(fit.exit_code, 0) << fit.stderr_text;
+  const std::vector<std::string> export_args{"export", "--spheres", (out / "spheres.yaml").string(), "--urdf", urdf,
+                                             "--config", config, "--out", (dir.path() / "control.yaml").string()};
+  const CliResult paired = runCli(export_args, dir.path() / "paired");
+  ASSERT_EQ(paired.exit_code, 0) << paired.stderr_text;
+  EXPECT_EQ(paired.stderr_text.find("spheres_yaml_sha256"), std::string::npos) << paired.stderr_text;
+
+  writeFileAtomically(out / "spheres.yaml", readFile(out / "spheres.yaml") + "# the previous fit's file\n");
+  const CliResult stale = runCli(export_args, dir.path() / "stale");
+  ASSERT_EQ(stale.exit_code, 0) << stale.stderr_text;
+  EXPECT_NE(stale.stderr_text.find((out / "metrics.json").string() + ": spheres_yaml_sha256: describes another"),
+            std::string::npos)
+      << stale.stderr_text;
+}
+
 }  // namespace
 }  // namespace sg::test
