@@ -20,4 +20,7 @@ fit:
   spheres_per_arm: 10
   seed: 1
 
-controller: {rate_hz: 50, v_max: 0.25, alpha: 6, damping: 0.05, mode: guarded, beta_guard: 0.3}
+# guard_clearance: the guard keeps every close sphere pair at least 1 cm apart; the spheres
+# enclose the meshes, so the arms keep at least 1 cm (tune's default required clearance).
+controller: {rate_hz: 50, v_max: 0.25, alpha: 6, damping: 0.05, mode: guarded, beta_guard: 0.3,
+             guard_clearance: 0.01}

@@ -3,6 +3,7 @@
 // control-point YAML.
 #include <CLI/CLI.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -73,6 +74,12 @@ void runTune(const TuneOptions& options) {
   const sim::SimSetup setup = sim::loadSimSetup(options.setup);
   sim::TuningOptions tuning;
   tuning.config = tuningConfig(options, setup);
+  // A guard that keeps the sphere gaps at least the required clearance keeps the true
+  // clearance on any batch (the spheres enclose the meshes), so the search needs no reserve
+  // for batches it has not seen: it demands just the clearance (unless told otherwise).
+  const bool guard_keeps_clearance = setup.model.controller.mode == config::ControllerMode::Guarded &&
+                                     setup.model.controller.guard_clearance >= tuning.config.clearance;
+  if (guard_keeps_clearance && !tuning.config.training_clearance) tuning.config.training_clearance = tuning.config.clearance;
   tuning.threads = options.threads;
   tuning.simulation.duration = options.duration > 0 ? options.duration : setup.simulation.duration;
   tuning.simulation.planner = setup.simulation.planner;
@@ -96,7 +103,9 @@ void runTune(const TuneOptions& options) {
             << " evaluations of " << sim::tuningAlgorithmName(tuning.config.algorithm) << " over rho, alpha, v_max and "
             << groups.size() << " margin scales; required: no contact, clearance >= "
             << tuning.config.clearance * 1000 << " mm (the search demands " << tuning.config.searchClearance() * 1000
-            << " mm on its batch)" << std::endl;
+            << " mm on its batch" << (guard_keeps_clearance ? ": the guard keeps sphere gaps >= " : "")
+            << (guard_keeps_clearance ? std::to_string(static_cast<int>(std::lround(setup.model.controller.guard_clearance * 1000))) + " mm" : "")
+            << ")" << std::endl;
   const int budget = tuning.config.evaluations;
   tuning.progress = [budget](const sim::TuningEvaluation& e) {
     char head[48];
@@ -153,7 +162,8 @@ void registerTuneCommand(CLI::App& app) {
       "meshes. Objective: the mean time each arm takes to reach its target (an arm that does not\n"
       "reach counts the whole run plus its remaining travel). Constraint: no mesh contact and a true\n"
       "clearance in every run (the search demands --training-clearance, twice --clearance by default, on\n"
-      "its batch so that the result keeps --clearance on others). The result is checked on a held-out batch (other\n"
+      "its batch so that the result keeps --clearance on others; just --clearance when the model's guard\n"
+      "keeps sphere gaps of at least --clearance, controller.guard_clearance). The result is checked on a held-out batch (other\n"
       "seed) beside the defaults, and written as a control-point YAML the runtime loads unchanged.\n"
       "Exits with code 12 when the tuned setting misses the constraints on the held-out batch.\n\n"
       "Example:\n"

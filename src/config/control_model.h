@@ -73,6 +73,9 @@ struct ControllerParameters {
   double damping = 0.05;             // λ of the damped least-squares pseudo-inverse
   ControllerMode mode = ControllerMode::Guarded;
   double beta_guard = 0.3;           // guard acts on pairs with β < β_guard
+  // [m] the guard keeps every guarded pair's sphere gap at least this (0: the spheres may
+  // touch). The spheres enclose the meshes, so this is a floor on the true clearance.
+  double guard_clearance = 0.0;
   bool null_space_repulsion = false; // DESIGN 2.6 option: add (I − J⁺J) q̇_rep
   bool all_active_pairs = false;     // DESIGN 2.6 option: sum over all pairs with β < 1
   bool intra_arm_pairs = false;      // also compare spheres within one arm (non-ignored pairs)

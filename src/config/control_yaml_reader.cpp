@@ -193,8 +193,8 @@ void readBody(const Source& source, const YAML::Node& node, const std::string& p
 
 void readController(const Source& source, const YAML::Node& node, const std::string& path, ControllerParameters& c) {
   const MapView map(source, node, path,
-                    {"rate_hz", "v_max", "alpha", "rho", "damping", "mode", "beta_guard", "null_space_repulsion",
-                     "all_active_pairs", "intra_arm_pairs", "body_pairs"});
+                    {"rate_hz", "v_max", "alpha", "rho", "damping", "mode", "beta_guard", "guard_clearance",
+                     "null_space_repulsion", "all_active_pairs", "intra_arm_pairs", "body_pairs"});
   auto positiveKey = [&](const char* key, double& value) {
     if (auto n = map.optional(key)) value = strict::positive(source, *n, map.child(key));
   };
@@ -216,6 +216,8 @@ void readController(const Source& source, const YAML::Node& node, const std::str
     if (c.beta_guard <= 0 || c.beta_guard > 1)
       fail(source, n->Mark(), map.child("beta_guard"), "must be in (0, 1], got " + n->Scalar());
   }
+  if (auto n = map.optional("guard_clearance"))
+    c.guard_clearance = strict::nonNegative(source, *n, map.child("guard_clearance"));
   boolKey("null_space_repulsion", c.null_space_repulsion);
   boolKey("all_active_pairs", c.all_active_pairs);
   boolKey("intra_arm_pairs", c.intra_arm_pairs);

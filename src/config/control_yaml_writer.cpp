@@ -113,6 +113,7 @@ std::string toControlYamlText(const ControlModel& model) {
   out += "  damping: " + formatDouble(c.damping) + "\n";
   out += "  mode: " + std::string(controllerModeName(c.mode)) + "\n";
   out += "  beta_guard: " + formatDouble(c.beta_guard) + "\n";
+  out += "  guard_clearance: " + formatDouble(c.guard_clearance) + "\n";
   out += "  null_space_repulsion: " + std::string(boolText(c.null_space_repulsion)) + "\n";
   out += "  all_active_pairs: " + std::string(boolText(c.all_active_pairs)) + "\n";
   out += "  intra_arm_pairs: " + std::string(boolText(c.intra_arm_pairs)) + "\n";

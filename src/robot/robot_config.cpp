@@ -205,8 +205,8 @@ RobotConfig parseRobotConfig(const std::string& yaml, const std::filesystem::pat
   if (const YAML::Node c = root["controller"]) {
     r.requireMap(c, "controller");
     r.allowOnly(c, "controller.",
-                {"rate_hz", "v_max", "alpha", "damping", "mode", "beta_guard", "null_space_repulsion", "all_active_pairs",
-                 "intra_arm_pairs", "body_pairs"});
+                {"rate_hz", "v_max", "alpha", "damping", "mode", "beta_guard", "guard_clearance", "null_space_repulsion",
+                 "all_active_pairs", "intra_arm_pairs", "body_pairs"});
     ControllerSettings& s = config.controller;
     if (c["rate_hz"]) s.rate_hz = r.positive(c["rate_hz"], "controller.rate_hz");
     if (c["v_max"]) s.v_max = r.positive(c["v_max"], "controller.v_max");
@@ -220,6 +220,7 @@ RobotConfig parseRobotConfig(const std::string& yaml, const std::filesystem::pat
       s.beta_guard = r.positive(c["beta_guard"], "controller.beta_guard");
       if (s.beta_guard > 1) r.fail("controller.beta_guard", "must be in (0, 1]: the guard acts inside the repulsion zone");
     }
+    if (c["guard_clearance"]) s.guard_clearance = r.nonNegative(c["guard_clearance"], "controller.guard_clearance");
     if (c["null_space_repulsion"]) s.null_space_repulsion = r.boolean(c["null_space_repulsion"], "controller.null_space_repulsion");
     if (c["all_active_pairs"]) s.all_active_pairs = r.boolean(c["all_active_pairs"], "controller.all_active_pairs");
     if (c["intra_arm_pairs"]) s.intra_arm_pairs = r.boolean(c["intra_arm_pairs"], "controller.intra_arm_pairs");

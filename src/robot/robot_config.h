@@ -27,6 +27,7 @@
 //     mirror: false              # fit one arm and mirror it onto the other (two arms)
 //     seed: 1
 //   controller: {rate_hz: 50, v_max: 0.25, alpha: 6, damping: 0.05, mode: guarded, beta_guard: 0.3,
+//                guard_clearance: 0.0,
 //                null_space_repulsion: false, all_active_pairs: false, intra_arm_pairs: false,
 //                body_pairs: true}
 //   simulation: {...}            # kept as YAML text for the simulation module
@@ -70,6 +71,7 @@ struct ControllerSettings {
   double damping = 0.05;
   std::string mode = "guarded";  // paper | guarded
   double beta_guard = 0.3;
+  double guard_clearance = 0.0;  // [m] sphere gap the guard keeps (config::ControllerParameters)
   bool null_space_repulsion = false;
   bool all_active_pairs = false;
   bool intra_arm_pairs = false;

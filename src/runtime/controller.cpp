@@ -56,6 +56,16 @@ double pairBeta(const ControllerModel& model, const Workspace& workspace, const 
   return sensitivityIndex(a.center, b.center, a.radius, b.radius, a.margin, b.margin);
 }
 
+// What the guard's β_guard is compared with: the index of the gap left above the guard's
+// clearance, (d − c)/(m_i + m_j) = β − c·w with w = 1/(m_i + m_j). With c = 0 it is β.
+double pairGuardIndex(const ControllerModel& model, const Workspace& workspace, const SpherePair& pair, double beta) {
+  const double clearance = model.parameters().guard_clearance;
+  if (clearance == 0.0) return beta;
+  const PairEnd a = endA(model, workspace, pair);
+  const PairEnd b = endB(model, workspace, pair);
+  return beta - clearance / (a.margin + b.margin);
+}
+
 // Keeps the kMaxGuardPairs smallest β offered, sorted ascending (insertion into a tiny array).
 void offerGuardPair(Workspace& workspace, const SpherePair& pair, double beta) {
   int count = workspace.guard_pair_count;
@@ -127,7 +137,8 @@ void addGuardConstraint(const ControllerModel& model, Workspace& workspace, int 
   const Eigen::Vector3d normal = repulsionDirection(a.center, b.center, model.fallbackDirection());
   GuardConstraint& constraint = problem.constraints[static_cast<size_t>(c)];
   constraint = GuardConstraint{};
-  constraint.gap = (a.center - b.center).norm() - a.radius - b.radius;
+  // The gap above the clearance the guard keeps (the gap itself when it keeps none).
+  constraint.gap = (a.center - b.center).norm() - a.radius - b.radius - model.parameters().guard_clearance;
   problem.rows.row(c).setZero();
 
   auto offsetOf = [&](int arm) { return arm == kLeft ? 0 : model.dof(kLeft); };
@@ -190,12 +201,15 @@ Status update(const ControllerModel& model, Workspace& workspace, const Input& i
   double beta_min = kInfinity;
   SpherePair min_pair;
   workspace.guard_pair_count = 0;
-  auto consider = [&](const SpherePair& pair, double beta) {
+  // `guard_index`: β less the guard's clearance (pairGuardIndex); the guard takes the pairs
+  // whose index is below β_guard, the smallest first.
+  const double guard_clearance = parameters.guard_clearance;
+  auto consider = [&](const SpherePair& pair, double beta, double guard_index) {
     if (beta < beta_min) {
       beta_min = beta;
       min_pair = pair;
     }
-    if (guarded && beta < parameters.beta_guard) offerGuardPair(workspace, pair, beta);
+    if (guarded && guard_index < parameters.beta_guard) offerGuardPair(workspace, pair, guard_index);
   };
   const Eigen::Matrix3Xd& left_centers = workspace.arms[kLeft].centers;
   const Eigen::Matrix3Xd& right_centers = workspace.arms[kRight].centers;
@@ -209,12 +223,17 @@ Status update(const ControllerModel& model, Workspace& workspace, const Input& i
             .matrix();
     for (Eigen::Index i = 0; i < left_centers.cols(); ++i) {
       const double beta = workspace.beta(i, j);
-      if (beta < beta_min || (guarded && beta < parameters.beta_guard))
-        consider({kLeft, static_cast<int>(i), kRight, static_cast<int>(j)}, beta);
+      // crossWeight is 1/(m_i + m_j) (0 for an ignored pair, whose mask keeps β large).
+      const double guard_index = beta - guard_clearance * model.crossWeight()(i, j);
+      if (beta < beta_min || (guarded && guard_index < parameters.beta_guard))
+        consider({kLeft, static_cast<int>(i), kRight, static_cast<int>(j)}, beta, guard_index);
     }
   }
   for (const auto* pairs : {&model.intraPairs(), &model.bodyPairs()})
-    for (const SpherePair& pair : *pairs) consider(pair, pairBeta(model, workspace, pair));
+    for (const SpherePair& pair : *pairs) {
+      const double beta = pairBeta(model, workspace, pair);
+      consider(pair, beta, pairGuardIndex(model, workspace, pair, beta));
+    }
   diagnostics.beta_min = beta_min;
   diagnostics.pair = min_pair;
 

@@ -47,6 +47,8 @@ ControllerModel::ControllerModel(const config::ControlModel& model, RuntimeOptio
   if (!(parameters_.damping > 0.0) || !std::isfinite(parameters_.damping))
     fail("controller.damping", "must be > 0 (the pseudo-inverse must stay defined at singularities)");
   if (!std::isfinite(parameters_.alpha)) fail("controller.alpha", "must be finite");
+  if (!(parameters_.guard_clearance >= 0.0) || !std::isfinite(parameters_.guard_clearance))
+    fail("controller.guard_clearance", "must be >= 0 [m]");
   if (!(options_.guard_gain > 0.0 && options_.guard_gain < 1.0)) fail("guard_gain", "must be in (0, 1)");
 
   // Left is the arm named "left" when there is one, otherwise the first arm.

@@ -17,6 +17,7 @@ config::ControllerParameters controllerParameters(const robot::RobotConfig& conf
     throw Error(ErrorKind::RobotConfig, config.file.string(), "controller.mode",
                 "unknown controller mode '" + c.mode + "' (expected paper or guarded)");
   p.beta_guard = c.beta_guard;
+  p.guard_clearance = c.guard_clearance;
   p.null_space_repulsion = c.null_space_repulsion;
   p.all_active_pairs = c.all_active_pairs;
   p.intra_arm_pairs = c.intra_arm_pairs;

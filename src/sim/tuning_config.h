@@ -11,7 +11,8 @@
 //     clearance: 0.01            # [m] minimum true mesh distance over the whole batch
 //     training_clearance: 0.02   # [m] what the search demands on its own batch (default 2 x
 //                                #     clearance: a setting tuned to just meet the clearance on the
-//                                #     batch it saw misses it on others, as measured on Baxter)
+//                                #     batch it saw misses it on others, as measured on Baxter;
+//                                #     1 x when the guard keeps sphere gaps >= clearance)
 //     batch: 30                  # random scenarios the optimizer sees
 //     holdout_batch: 30          # differently seeded scenarios it never sees
 //     evaluations: 60            # simulated batches the optimizer may spend

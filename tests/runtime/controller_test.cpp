@@ -16,10 +16,9 @@ namespace {
 constexpr double kDamped = 1.0025;  // 1 + λ² for λ = 0.05: J⁺ of the slider's (0,1,0) is (0,1,0)/1.0025
 
 struct Sliders {
-  explicit Sliders(config::ControllerMode mode = config::ControllerMode::Paper)
-      : controller(ControllerModel(test::makeSliderModel(mode))),
-        input(controller.makeInput()),
-        output(controller.makeOutput()) {}
+  explicit Sliders(config::ControllerMode mode = config::ControllerMode::Paper) : Sliders(test::makeSliderModel(mode)) {}
+  explicit Sliders(const config::ControlModel& model)
+      : controller(ControllerModel(model)), input(controller.makeInput()), output(controller.makeOutput()) {}
   Status run(double q_left, double q_right, const Twist& left = Twist::Zero(), const Twist& right = Twist::Zero()) {
     input.arms[kLeft].q[0] = q_left;
     input.arms[kRight].q[0] = q_right;
@@ -222,6 +221,42 @@ TEST(RuntimeController, GuardKeepsTheGapOnSliders) {
   // (the frozen margin is that of the nominal command, inflated by 1.1; reach = 1 for a slider)
   const double margin = 0.5 * dt * dt * (paper.left() * paper.left() + paper.right() * paper.right());
   EXPECT_LE(guarded_next, 0.5 * gap + 1.1 * margin + 1e-9);
+}
+
+// Both sliders driven into each other for 6 s: the sphere gap 0.35 + q_left − q_right
+// (margins 0.15 in all) must settle at the guard's clearance, never below it; without a
+// clearance the guard lets it close to nearly zero.
+double closestGapWhenDrivenTogether(double guard_clearance) {
+  config::ControlModel model = test::makeSliderModel(config::ControllerMode::Guarded);
+  model.controller.guard_clearance = guard_clearance;
+  Sliders s(model);
+  double q_left = -0.15, q_right = 0.0, closest = 1.0;
+  const double dt = 1.0 / 50;
+  for (int tick = 0; tick < 300; ++tick) {
+    s.run(q_left, q_right, linear(0, -1, 0), linear(0, 1, 0));  // faster than V_max can repel
+    q_left += dt * s.left();
+    q_right += dt * s.right();
+    closest = std::min(closest, 0.35 + q_left - q_right);
+  }
+  return closest;
+}
+
+TEST(RuntimeController, GuardKeepsItsClearanceOnSliders) {
+  const double with_clearance = closestGapWhenDrivenTogether(0.03);
+  EXPECT_GE(with_clearance, 0.03 - 1e-9);
+  EXPECT_LE(with_clearance, 0.03 + 0.005);  // it does not stop far before the clearance
+  EXPECT_LT(closestGapWhenDrivenTogether(0.0), 0.01);
+  // The guard takes a pair when the gap above its clearance is inside β_guard of the zone:
+  // at gap 0.06 (β = 0.4 > β_guard = 0.3), a clearance of 0.03 leaves (0.06 − 0.03)/0.15 = 0.2.
+  config::ControlModel model = test::makeSliderModel(config::ControllerMode::Guarded);
+  model.controller.guard_clearance = 0.03;
+  Sliders s(model);
+  s.run(-0.29, 0, linear(0, -1, 0), linear(0, 1, 0));
+  EXPECT_EQ(s.output.diagnostics.guard_pair_count, 1);
+  EXPECT_NEAR(s.output.diagnostics.guard_gaps[0], 0.06 - 0.03, 1e-12);
+  Sliders plain(config::ControllerMode::Guarded);
+  plain.run(-0.29, 0, linear(0, -1, 0), linear(0, 1, 0));
+  EXPECT_EQ(plain.output.diagnostics.guard_pair_count, 0);
 }
 
 TEST(RuntimeModel, PairsWithoutIgnoredAndStaticOnes) {
