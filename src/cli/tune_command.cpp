@@ -3,7 +3,6 @@
 // control-point YAML.
 #include <CLI/CLI.hpp>
 
-#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -103,9 +102,10 @@ void runTune(const TuneOptions& options) {
             << " evaluations of " << sim::tuningAlgorithmName(tuning.config.algorithm) << " over rho, alpha, v_max and "
             << groups.size() << " margin scales; required: no contact, clearance >= "
             << tuning.config.clearance * 1000 << " mm (the search demands " << tuning.config.searchClearance() * 1000
-            << " mm on its batch" << (guard_keeps_clearance ? ": the guard keeps sphere gaps >= " : "")
-            << (guard_keeps_clearance ? std::to_string(static_cast<int>(std::lround(setup.model.controller.guard_clearance * 1000))) + " mm" : "")
-            << ")" << std::endl;
+            << " mm on its batch";
+  if (guard_keeps_clearance)
+    std::cout << ": the guard keeps sphere gaps >= " << setup.model.controller.guard_clearance * 1000 << " mm";
+  std::cout << ")" << std::endl;
   const int budget = tuning.config.evaluations;
   tuning.progress = [budget](const sim::TuningEvaluation& e) {
     char head[48];

@@ -56,14 +56,16 @@ double pairBeta(const ControllerModel& model, const Workspace& workspace, const 
   return sensitivityIndex(a.center, b.center, a.radius, b.radius, a.margin, b.margin);
 }
 
-// What the guard's β_guard is compared with: the index of the gap left above the guard's
-// clearance, (d − c)/(m_i + m_j) = β − c·w with w = 1/(m_i + m_j). With c = 0 it is β.
-double pairGuardIndex(const ControllerModel& model, const Workspace& workspace, const SpherePair& pair, double beta) {
-  const double clearance = model.parameters().guard_clearance;
-  if (clearance == 0.0) return beta;
+// A pair's β and what the guard's β_guard is compared with: the index of the gap left above
+// the guard's clearance, (d − c)/(m_i + m_j) = β − c·w with w = 1/(m_i + m_j) (β when c = 0).
+struct PairIndices {
+  double beta, guard_index;
+};
+PairIndices pairIndices(const ControllerModel& model, const Workspace& workspace, const SpherePair& pair) {
   const PairEnd a = endA(model, workspace, pair);
   const PairEnd b = endB(model, workspace, pair);
-  return beta - clearance / (a.margin + b.margin);
+  const double beta = sensitivityIndex(a.center, b.center, a.radius, b.radius, a.margin, b.margin);
+  return {beta, beta - model.parameters().guard_clearance / (a.margin + b.margin)};
 }
 
 // Keeps the kMaxGuardPairs smallest β offered, sorted ascending (insertion into a tiny array).
@@ -201,7 +203,7 @@ Status update(const ControllerModel& model, Workspace& workspace, const Input& i
   double beta_min = kInfinity;
   SpherePair min_pair;
   workspace.guard_pair_count = 0;
-  // `guard_index`: β less the guard's clearance (pairGuardIndex); the guard takes the pairs
+  // `guard_index`: β less the guard's clearance (pairIndices); the guard takes the pairs
   // whose index is below β_guard, the smallest first.
   const double guard_clearance = parameters.guard_clearance;
   auto consider = [&](const SpherePair& pair, double beta, double guard_index) {
@@ -231,8 +233,8 @@ Status update(const ControllerModel& model, Workspace& workspace, const Input& i
   }
   for (const auto* pairs : {&model.intraPairs(), &model.bodyPairs()})
     for (const SpherePair& pair : *pairs) {
-      const double beta = pairBeta(model, workspace, pair);
-      consider(pair, beta, pairGuardIndex(model, workspace, pair, beta));
+      const PairIndices indices = pairIndices(model, workspace, pair);
+      consider(pair, indices.beta, indices.guard_index);
     }
   diagnostics.beta_min = beta_min;
   diagnostics.pair = min_pair;
