@@ -96,7 +96,9 @@ void BM_GroundTruthDistance(benchmark::State& state) {
 }
 BENCHMARK(BM_GroundTruthDistance)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
-// One whole guarded run with ground truth; the per-tick time is the counter.
+// One whole guarded run with ground truth; the per-tick time is the counter. Second
+// argument: 1 = the exact mesh distance at every tick (sim, report traces), 0 = only at the
+// ticks that decide the metrics (validate and tune batches); side by side in one run.
 void BM_SimulatedRun(benchmark::State& state) {
   BenchRobot* r = pick(static_cast<int>(state.range(0)));
   if (r == nullptr) {
@@ -108,6 +110,7 @@ void BM_SimulatedRun(benchmark::State& state) {
   sim::SimulationOptions options;
   options.settle_time = 0;
   options.duration = 10;
+  options.trace_every_distance = state.range(1) != 0;
   int64_t ticks = 0;
   for (auto _ : state) {
     auto guarded = sim::makeController(sim::ControllerKind::Guarded, r->model);
@@ -116,9 +119,16 @@ void BM_SimulatedRun(benchmark::State& state) {
   // kIsRate|kInvert: seconds per tick, reported in microseconds by scaling the count.
   state.counters["tick_us"] = benchmark::Counter(static_cast<double>(ticks) * 1e-6,
                                                  benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
-  state.SetLabel(std::string(r->robot.name()) + ", guarded crossing:3, 10 s at 50 Hz with ground truth");
+  state.SetLabel(std::string(r->robot.name()) + ", guarded crossing:3, 10 s at 50 Hz, mesh distance " +
+                 (options.trace_every_distance ? "every tick" : "for the metrics"));
 }
-BENCHMARK(BM_SimulatedRun)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_SimulatedRun)
+    ->Args({0, 1})
+    ->Args({0, 0})
+    ->Args({1, 1})
+    ->Args({1, 0})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
 
 // validate on two threads: the standard set plus a random batch (second argument) for all
 // four controllers. The demo runs the default 200-run batch itself; Baxter a smaller one,

@@ -58,7 +58,8 @@ void registerSimCommand(CLI::App& app) {
       "length, oscillations, stalls, jerk.\n\n"
       "Scenarios: same_target (both arms to one point between them), crossing[:1-3] (each target on\n"
       "the other arm's side; 1 left high, 2 left low, 3 level), random[:SEED] (a target pair whose\n"
-      "straight paths conflict). Targets and home poses come from the config's simulation: section,\n"
+      "straight paths conflict), random:SEED#INDEX (run INDEX of validate's or tune's batch SEED, as\n"
+      "their tables name it). Targets and home poses come from the config's simulation: section,\n"
       "or are derived from the arms' home end-effector positions.\n"
       "Controllers: none (nominal tracking), paper, guarded (the runtime's two modes), apf (potential field).\n\n"
       "Example:\n"
@@ -72,7 +73,7 @@ void registerSimCommand(CLI::App& app) {
       ->check(CLI::ExistingFile);
   cmd->add_option("--config", options->setup.config, "Robot config (configs/*.yaml): home poses, targets")
       ->check(CLI::ExistingFile);
-  cmd->add_option("--scenario", options->scenario, "same_target | crossing[:1-3] | random[:SEED]")->capture_default_str();
+  cmd->add_option("--scenario", options->scenario, "same_target | crossing[:1-3] | random[:SEED] | random:SEED#INDEX")->capture_default_str();
   cmd->add_option("--controller", options->controller, "none | paper | guarded | apf")->capture_default_str();
   cmd->add_option("--csv", options->csv, "Write the per-tick trace as CSV to this file");
   cmd->add_option("--duration", options->duration, "Simulated seconds (default: the config's, 20)");

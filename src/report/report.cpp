@@ -265,7 +265,14 @@ ReportFiles writeSimReport(const SimReportInput& input, const std::filesystem::p
   html += "<p class=\"note\">Both arms driven to conflicting targets, one column per controller. beta is the "
           "sensitivity index of the closest sphere pair: repulsion acts below 1, the guard below beta_guard = " +
           htmlEscape(formatFixed(beta_guard, 2)) +
-          ", and at 0 the spheres touch. The true mesh distance is the ground truth on the real link meshes.</p>\n";
+          ", and at 0 the spheres touch. The true mesh distance is the ground truth on the real link meshes.";
+  const double guard_clearance = input.model->controller.guard_clearance;
+  if (guard_clearance > 0)
+    html += " The guard keeps every guarded sphere gap at least its clearance, " +
+            htmlEscape(formatMillimeters(guard_clearance)) +
+            " (dashed in the distance row): it takes the pairs whose gap above that clearance, over m_i + m_j, is "
+            "below beta_guard.";
+  html += "</p>\n";
   for (const auto& scenario : scenarios) {
     std::vector<const sim::Trace*> runs;
     for (const auto& t : input.traces)
@@ -292,7 +299,7 @@ ReportFiles writeSimReport(const SimReportInput& input, const std::filesystem::p
     html += table.html();
 
     const auto grid_png = sim_dir / (stem + "_grid.png");
-    writePng(grid_png, renderControllerGrid(runs, beta_guard, "Scenario " + scenario + ": index, speed, distance"));
+    writePng(grid_png, renderControllerGrid(runs, beta_guard, input.model->controller.guard_clearance, "Scenario " + scenario + ": index, speed, distance"));
     files.images.push_back(grid_png);
     html += htmlFigure(relativeLink(grid_png, report_dir),
                        "beta_min with its thresholds, planned (dashed) vs commanded (solid) end-effector speed, and "

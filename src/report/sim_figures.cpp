@@ -172,7 +172,7 @@ LinePlot speedPlot(const sim::Trace& trace) {
   return plot;
 }
 
-LinePlot distancePlot(const sim::Trace& trace) {
+LinePlot distancePlot(const sim::Trace& trace, double guard_clearance) {
   LinePlot plot;
   plot.title = "distance between the arms";
   plot.x_label = "time [s]";
@@ -190,6 +190,10 @@ LinePlot distancePlot(const sim::Trace& trace) {
   if (any_truth) plot.series.push_back(std::move(truth));
   plot.series.push_back(std::move(gap));
   plot.thresholds.push_back({0.0, "contact", style::kProblem, LineStyle::Solid});
+  // Only the guarded controller keeps it; the line is drawn in every column as the reference.
+  if (guard_clearance > 0)
+    plot.thresholds.push_back({guard_clearance * 1000.0, "guard clearance " + formatMillimeters(guard_clearance),
+                               style::kOther, LineStyle::Dashed});
   plot.bands.push_back({-1e9, 0.0, style::kProblem, 0.09, ""});
   return plot;
 }
@@ -224,13 +228,13 @@ LinePlot pathPlot(const sim::Trace& trace, View view) {
   return plot;
 }
 
-Image renderControllerGrid(const std::vector<const sim::Trace*>& runs, double beta_guard, const std::string& title,
-                           int panel_w, int panel_h) {
+Image renderControllerGrid(const std::vector<const sim::Trace*>& runs, double beta_guard, double guard_clearance,
+                           const std::string& title, int panel_w, int panel_h) {
   std::vector<LinePlot> beta, speed, distance;
   for (const auto* run : runs) {
     beta.push_back(betaPlot(*run, beta_guard));
     speed.push_back(speedPlot(*run));
-    distance.push_back(distancePlot(*run));
+    distance.push_back(distancePlot(*run, guard_clearance));
   }
   // β far from the threshold carries no information: clip the shared axis at 3.
   shareRange(beta, true, true, 3.0);

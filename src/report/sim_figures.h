@@ -18,7 +18,8 @@ namespace sg::report {
 // One panel each; `y_range` (optional) fixes the vertical axis so panels can share it.
 LinePlot betaPlot(const sim::Trace& trace, double beta_guard);
 LinePlot speedPlot(const sim::Trace& trace);
-LinePlot distancePlot(const sim::Trace& trace);
+// guard_clearance > 0 draws the sphere gap the guard keeps (controller.guard_clearance).
+LinePlot distancePlot(const sim::Trace& trace, double guard_clearance = 0);
 LinePlot pathPlot(const sim::Trace& trace, View view);  // Top: X-Y, Front: X-Z, Side: Y-Z
 
 // Tick of the closest approach: smallest true mesh distance, or the smallest sphere gap
@@ -26,8 +27,8 @@ LinePlot pathPlot(const sim::Trace& trace, View view);  // Top: X-Y, Front: X-Z,
 int closestApproachTick(const sim::Trace& trace);
 
 // Rows β_min / speeds / distances, one column per run (typically one scenario, several controllers).
-Image renderControllerGrid(const std::vector<const sim::Trace*>& runs, double beta_guard, const std::string& title,
-                           int panel_w = 460, int panel_h = 290);
+Image renderControllerGrid(const std::vector<const sim::Trace*>& runs, double beta_guard, double guard_clearance,
+                           const std::string& title, int panel_w = 460, int panel_h = 290);
 // Rows top (X-Y) / front (X-Z) paths, one column per run.
 Image renderPathGrid(const std::vector<const sim::Trace*>& runs, const std::string& title, int panel_w = 460,
                      int panel_h = 330);

@@ -5,6 +5,7 @@
 // a body wholly inside another without crossing its surface reads as apart, which the
 // simulation cannot reach at its speeds without first crossing (and reporting) a surface.
 #include <Eigen/Geometry>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -48,7 +49,16 @@ class MeshGroundTruth {
   // Minimum distance over every arm-0 body × arm-1 body pair at the given poses. Exact:
   // pairs are visited in order of a bounding-sphere lower bound and only skipped when that
   // bound already exceeds the best distance found. Thread-safe (const, no shared state).
-  MeshDistance minimumDistance(const kin::ChainPose& arm0, const kin::ChainPose& arm1) const;
+  // With a finite `cutoff` only distances below it are sought (pairs and bounding volumes
+  // farther than it are pruned): the result is exact when below the cutoff, and +inf (no
+  // closest pair) when the distance is at least the cutoff. A cutoff > 0 still detects
+  // every contact.
+  MeshDistance minimumDistance(const kin::ChainPose& arm0, const kin::ChainPose& arm1,
+                               double cutoff = std::numeric_limits<double>::infinity()) const;
+
+  // A lower bound of minimumDistance from the bodies' enclosing spheres (no FCL query):
+  // cheap enough to compute every tick and decide which ticks need the exact distance.
+  double lowerBound(const kin::ChainPose& arm0, const kin::ChainPose& arm1) const;
 
   const std::vector<ArmBody>& bodies() const;
   size_t pairCount() const;

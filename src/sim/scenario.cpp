@@ -229,20 +229,30 @@ Scenario ScenarioSet::parse(const std::string& spec) const {
   const auto colon = spec.find(':');
   const std::string kind = spec.substr(0, colon);
   const std::string arg = colon == std::string::npos ? "" : spec.substr(colon + 1);
-  auto integer = [&](long long fallback) -> long long {
-    if (arg.empty()) return fallback;
+  auto integer = [&](const std::string& text, long long fallback) -> long long {
+    if (text.empty() && fallback >= 0) return fallback;
     try {
       size_t used = 0;
-      const long long value = std::stoll(arg, &used);
-      if (used == arg.size() && value >= 0) return value;
+      const long long value = std::stoll(text, &used);
+      if (used == text.size() && value >= 0) return value;
     } catch (const std::exception&) {
     }
-    throw Error(ErrorKind::Usage, "--scenario", spec, "'" + arg + "' is not a non-negative integer");
+    throw Error(ErrorKind::Usage, "--scenario", spec, "'" + text + "' is not a non-negative integer");
   };
   if (kind == "same_target" && arg.empty()) return sameTarget();
-  if (kind == "crossing") return crossing(static_cast<int>(integer(1)));
-  if (kind == "random") return random(static_cast<uint64_t>(integer(1)), 0);
-  throw Error(ErrorKind::Usage, "--scenario", spec, "expected same_target, crossing[:1-3] or random[:SEED]");
+  if (kind == "crossing") return crossing(static_cast<int>(integer(arg, 1)));
+  if (kind == "random") {
+    // random:SEED#INDEX is the INDEX-th scenario of the batch seeded SEED: the name validate
+    // and tune print for each run, so any run of a batch can be replayed on its own.
+    const auto hash = arg.find('#');
+    if (hash == std::string::npos) return random(static_cast<uint64_t>(integer(arg, 1)), 0);
+    const long long seed = integer(arg.substr(0, hash), -1);
+    const long long index = integer(arg.substr(hash + 1), -1);
+    if (index > 1000000) throw Error(ErrorKind::Usage, "--scenario", spec, "batch index above 1000000");
+    return random(static_cast<uint64_t>(seed), static_cast<int>(index));
+  }
+  throw Error(ErrorKind::Usage, "--scenario", spec,
+              "expected same_target, crossing[:1-3], random[:SEED] or random:SEED#INDEX");
 }
 
 }  // namespace sg::sim

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <numeric>
+#include <vector>
 
 #include "common/error.h"
 
@@ -19,6 +22,36 @@ void limitJointVelocity(const kin::Chain& chain, Eigen::VectorXd& qdot) {
   }
   if (worst > 1.0) qdot /= worst;
 }
+
+namespace {
+
+struct DeferredDistance {
+  double lower_bound;
+  kin::ChainPose arm0, arm1;
+};
+
+// The exact distance of every tick that could hold the run's minimum or a contact: ticks in
+// order of their lower bound, each computed with the smallest distance so far as cutoff,
+// until the next bound reaches it (every later tick is then at least that far). A tick
+// whose bound is 0 may touch and is always computed; a cutoff of at least 1 nm keeps
+// contacts detectable once the minimum is 0.
+void fillDistancesForMetrics(const MeshGroundTruth& truth, const std::vector<DeferredDistance>& ticks, Trace& trace) {
+  std::vector<size_t> order(ticks.size());
+  std::iota(order.begin(), order.end(), size_t{0});
+  std::stable_sort(order.begin(), order.end(),
+                   [&](size_t a, size_t b) { return ticks[a].lower_bound < ticks[b].lower_bound; });
+  constexpr double kContactCutoff = 1e-9;
+  double smallest = std::numeric_limits<double>::infinity();
+  for (size_t i : order) {
+    const DeferredDistance& tick = ticks[i];
+    if (tick.lower_bound > 0 && tick.lower_bound >= smallest) break;
+    const double d = truth.minimumDistance(tick.arm0, tick.arm1, std::max(smallest, kContactCutoff)).distance;
+    trace.samples[i].true_distance = d;
+    smallest = std::min(smallest, d);
+  }
+}
+
+}  // namespace
 
 Simulator::Simulator(const config::ControlModel& model, const MeshGroundTruth* truth)
     : model_(&model), truth_(truth), spheres_(model), dt_(1.0 / model.controller.rate_hz) {
@@ -50,6 +83,8 @@ RunResult Simulator::run(const Scenario& scenario, SimController& controller, co
   const int settle_ticks = options.settle_time > 0 ? static_cast<int>(std::ceil(options.settle_time / dt_)) : -1;
   int settled_for = 0;
   trace.samples.reserve(static_cast<size_t>(max_ticks) + 1);
+  std::vector<DeferredDistance> deferred;  // per tick, when the distances are computed after the run
+  if (truth_ != nullptr && !options.trace_every_distance) deferred.reserve(static_cast<size_t>(max_ticks) + 1);
   for (int tick = 0; tick <= max_ticks; ++tick) {
     const bool last = tick == max_ticks;
     TraceSample sample;
@@ -72,7 +107,12 @@ RunResult Simulator::run(const Scenario& scenario, SimController& controller, co
     const SphereGap gap = spheres_.evaluate(arms[0].pose, arms[1].pose);
     sample.sphere_gap = gap.gap;
     sample.beta_min = gap.beta_min;
-    if (truth_ != nullptr) sample.true_distance = truth_->minimumDistance(arms[0].pose, arms[1].pose).distance;
+    if (truth_ != nullptr) {
+      if (options.trace_every_distance)
+        sample.true_distance = truth_->minimumDistance(arms[0].pose, arms[1].pose).distance;
+      else
+        deferred.push_back({truth_->lowerBound(arms[0].pose, arms[1].pose), arms[0].pose, arms[1].pose});
+    }
     settled_for = both_within ? settled_for + 1 : 0;
     const bool settled = settle_ticks > 0 && settled_for >= settle_ticks;
     if (last || settled) {
@@ -105,6 +145,7 @@ RunResult Simulator::run(const Scenario& scenario, SimController& controller, co
     sample.status = out.status;
     trace.samples.push_back(std::move(sample));
   }
+  if (!deferred.empty()) fillDistancesForMetrics(*truth_, deferred, trace);
   result.metrics = computeMetrics(trace, options.metrics);
   return result;
 }

@@ -21,6 +21,13 @@ struct SimulationOptions {
   // Stop early once both arms have stayed within tolerance for this long (0: never).
   double settle_time = 1.0;
   MetricsParameters metrics;
+  // true: the trace holds the exact mesh distance at every tick (sim, the report's runs).
+  // false: only what the metrics need, the run's minimum distance and every contact. After
+  // the run the ticks are visited in order of a cheap lower bound of their distance, and
+  // only those that could beat the smallest distance found, or touch, are computed exactly;
+  // the other ticks keep +inf. Same metrics from a fraction of the mesh queries (batches:
+  // validate, tune).
+  bool trace_every_distance = true;
 };
 
 struct RunResult {

@@ -85,6 +85,9 @@ ValidationResult runValidation(const config::ControlModel& model, const MeshGrou
   const size_t total = scenarios.size() * n_controllers;
   result.runs.resize(total);
   const Simulator simulator(model, truth);
+  // Only the metrics are kept: the mesh distance is needed at the ticks that decide them.
+  SimulationOptions simulation = options.simulation;
+  simulation.trace_every_distance = false;
   std::atomic<size_t> next{0};
   std::atomic<size_t> done{0};
   std::mutex report_mutex;
@@ -98,7 +101,7 @@ ValidationResult runValidation(const config::ControlModel& model, const MeshGrou
         const Scenario& scenario = scenarios[job / n_controllers];
         const ControllerKind kind = options.controllers[job % n_controllers];
         auto controller = makeController(kind, model, options.apf);
-        result.runs[job] = simulator.run(scenario, *controller, options.simulation).metrics;
+        result.runs[job] = simulator.run(scenario, *controller, simulation).metrics;
       } catch (...) {
         std::lock_guard<std::mutex> lock(report_mutex);
         if (!failure) failure = std::current_exception();

@@ -98,6 +98,15 @@ TEST(MeshGroundTruth, MinimumEqualsBruteForce) {
     if (!d.collision) {
       EXPECT_NEAR((d.point_a - d.point_b).norm(), d.distance, 1e-6);
     }
+    // The cheap bound never exceeds the distance; a cutoff above the distance changes
+    // nothing, one at or below it gives +inf, and a tiny one still finds every contact.
+    EXPECT_LE(truth.lowerBound(pose[0], pose[1]), brute + 1e-12) << "trial " << trial;
+    EXPECT_NEAR(truth.minimumDistance(pose[0], pose[1], brute + 1e-3).distance, brute, 1e-9) << "trial " << trial;
+    if (brute > 0) {
+      EXPECT_EQ(truth.minimumDistance(pose[0], pose[1], brute).distance, std::numeric_limits<double>::infinity());
+      EXPECT_EQ(truth.minimumDistance(pose[0], pose[1], 0.5 * brute).distance, std::numeric_limits<double>::infinity());
+    }
+    EXPECT_EQ(truth.minimumDistance(pose[0], pose[1], 1e-9).collision, brute <= 0) << "trial " << trial;
   }
   EXPECT_GT(close, 0) << "the trials should include near and touching configurations";
 }

@@ -98,6 +98,43 @@ TEST(DemoRobot, GuardedNeverLetsTheMeshesTouch) {
   EXPECT_GE(result.find(ControllerKind::None)->collisions, 2);
 }
 
+// Batches compute the mesh distance only at the ticks that decide the metrics; the metrics
+// must be those of the exact distance at every tick, on runs that touch and runs that do not.
+TEST(DemoRobot, DistancesForMetricsOnlyGiveTheSameMetrics) {
+  const ScenarioSet set(demo()->model, demoSimulation());
+  const Simulator simulator(demo()->model, demo()->truth.get());
+  std::vector<Scenario> scenarios = set.standardSet();
+  for (auto& s : set.randomBatch(5, 4)) scenarios.push_back(std::move(s));
+  int touching = 0, computed = 0, ticks = 0;
+  for (const Scenario& scenario : scenarios)
+    for (ControllerKind kind : {ControllerKind::None, ControllerKind::Guarded}) {
+      SimulationOptions every, deferred;
+      deferred.trace_every_distance = false;
+      auto c1 = makeController(kind, demo()->model);
+      auto c2 = makeController(kind, demo()->model);
+      const RunResult a = simulator.run(scenario, *c1, every);
+      const RunResult b = simulator.run(scenario, *c2, deferred);
+      const std::string what = scenario.name + " / " + controllerKindName(kind);
+      EXPECT_EQ(a.metrics.min_distance, b.metrics.min_distance) << what;
+      EXPECT_EQ(a.metrics.collision_ticks, b.metrics.collision_ticks) << what;
+      EXPECT_EQ(a.metrics.collision_events, b.metrics.collision_events) << what;
+      EXPECT_EQ(a.metrics.success, b.metrics.success) << what;
+      ASSERT_EQ(a.trace.samples.size(), b.trace.samples.size()) << what;
+      for (size_t i = 0; i < b.trace.samples.size(); ++i) {
+        const double d = b.trace.samples[i].true_distance;
+        if (std::isfinite(d)) {
+          ++computed;
+          EXPECT_EQ(d, a.trace.samples[i].true_distance) << what << " tick " << i;
+        }
+      }
+      ticks += static_cast<int>(b.trace.samples.size());
+      if (a.metrics.collision_ticks > 0) ++touching;
+    }
+  EXPECT_GE(touching, 2) << "the runs should include contacts";
+  std::cout << "exact distances computed at " << computed << " of " << ticks << " ticks\n";
+  EXPECT_LT(computed, ticks / 2) << "most ticks cannot beat the minimum and should be skipped";
+}
+
 TEST(DemoRobot, ValidationDoesNotDependOnThreadCount) {
   const ScenarioSet set(demo()->model, demoSimulation());
   std::vector<Scenario> scenarios = set.randomBatch(3, 3);
