@@ -44,6 +44,15 @@ add_subdirectory(src/kinematics)
 add_subdirectory(src/config)
 add_subdirectory(src/runtime)
 if(NOT SPHEREGUARD_RUNTIME_ONLY)
+  # NLopt for the fitter (src/fit) and the tuner (src/sim), each only inside its .cpp files.
+  # Debian ships the C library (NLopt::nlopt) and the one built with its C++ algorithms
+  # (NLopt::nlopt_cxx); both export the C API used here.
+  find_package(NLopt REQUIRED CONFIG)
+  if(TARGET NLopt::nlopt)
+    set(SG_NLOPT_TARGET NLopt::nlopt)
+  else()
+    set(SG_NLOPT_TARGET NLopt::nlopt_cxx)
+  endif()
   add_subdirectory(src/robot)
   add_subdirectory(src/geometry)
   add_subdirectory(src/fit)

@@ -26,12 +26,23 @@ arms:
 repulsion_threshold: 0.05     # rho [m]: repulsion starts at 5 cm surface distance
 # margin: 0.025               # default rho/2
 
+# 20 spheres per arm, not the paper's 10: Baxter's collision cylinders are long and fat, and
+# 10 spheres (one or two per link) stick out up to 81 mm past them (excess ratio 1.83), so
+# the controller brakes for arms that are 10 cm apart. 20 per arm: excess 0.51, at most
+# 38 mm; validate (50 random scenarios, seed 7, guarded): 44% of the runs succeed, against
+# 35% with 10 per arm on an easier batch (targets clear of the larger spheres). 30 per arm
+# gave no more (44%).
 fit:
   method: optimized           # optimized | cylinder
-  spheres_per_arm: 10         # the paper's budget
+  spheres_per_arm: 20
   seed: 1
 
 # guard_clearance: the guard keeps every close sphere pair at least 1 cm apart; the spheres
 # enclose the meshes, so the arms keep at least 1 cm (tune's default required clearance).
 controller: {rate_hz: 50, v_max: 0.25, alpha: 6, damping: 0.05, mode: guarded, beta_guard: 0.3,
              guard_clearance: 0.01}
+
+# tune's search bounds. Wider than the defaults below: on Baxter the search drives rho and
+# several margin scales to the default lower bounds (20 mm, 0.5), where the guard clearance
+# (1 cm) still keeps the arms apart.
+tuning: {rho: [0.01, 0.10], margin_scale: [0.25, 2.0]}

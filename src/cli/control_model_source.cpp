@@ -34,9 +34,11 @@ bool isControlYaml(const std::filesystem::path& path) {
 }
 
 fit::SphereSet readFitSpheres(const std::filesystem::path& spheres) {
-  fit::SphereSet set = fit::readOurSpheres(spheres);
+  // Read once: the spheres parsed are the text whose hash is checked against metrics.json.
+  const std::string text = readFile(spheres);
+  fit::SphereSet set = fit::readOurSpheresText(text, spheres.string());
   const std::filesystem::path metrics = spheres.parent_path() / "metrics.json";
-  if (std::filesystem::is_regular_file(metrics) && !fit::readMetricsJson(metrics, set, readFile(spheres)))
+  if (std::filesystem::is_regular_file(metrics) && !fit::readMetricsJson(metrics, set, text))
     printWarnings({metrics.string() + ": spheres_yaml_sha256: describes another spheres.yaml (a fit interrupted "
                    "between writing the two?); its metrics are not used: run fit again"});
   return set;

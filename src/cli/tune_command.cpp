@@ -99,7 +99,9 @@ void runTune(const TuneOptions& options) {
             << tuning.config.batch << " random, seed " << options.seed << "), " << holdout.size()
             << " held-out (seed " << holdout_seed << "); controller "
             << config::controllerModeName(setup.model.controller.mode) << ", " << tuning.config.evaluations
-            << " evaluations of " << sim::tuningAlgorithmName(tuning.config.algorithm) << " over rho, alpha, v_max and "
+            << " evaluations (the config's setting, " << tuning.config.screeningCount()
+            << " screening points, then a local " << sim::tuningAlgorithmName(tuning.config.algorithm)
+            << " search) over rho, alpha, v_max and "
             << groups.size() << " margin scales; required: no contact, clearance >= "
             << tuning.config.clearance * 1000 << " mm (the search demands " << tuning.config.searchClearance() * 1000
             << " mm on its batch";
@@ -107,9 +109,11 @@ void runTune(const TuneOptions& options) {
     std::cout << ": the guard keeps sphere gaps >= " << setup.model.controller.guard_clearance * 1000 << " mm";
   std::cout << ")" << std::endl;
   const int budget = tuning.config.evaluations;
+  tuning.seed = options.seed;
   tuning.progress = [budget](const sim::TuningEvaluation& e) {
     char head[48];
-    std::snprintf(head, sizeof head, "  eval %3d/%d ", e.index, budget);
+    std::snprintf(head, sizeof head, "  eval %3d/%d %-7s ", e.index, budget,
+                  e.index == 1 ? "start" : e.screening ? "screen" : "local");
     std::cout << head << sim::formatParameters(e.parameters) << "\n      -> " << sim::formatScore(e.score)
               << (e.score.feasible ? "" : "  [infeasible]") << (e.best_so_far ? "  [best]" : "") << std::endl;
   };

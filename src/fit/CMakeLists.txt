@@ -1,13 +1,6 @@
 # Sphere fitting: cylinder model, NLopt optimization, certification, metrics (NLopt and
 # yaml-cpp only inside the .cpp files).
-find_package(NLopt REQUIRED CONFIG)
-# Debian ships the C library (NLopt::nlopt) and the one built with its C++ algorithms
-# (NLopt::nlopt_cxx); both export the C API used here.
-if(TARGET NLopt::nlopt)
-  set(SG_NLOPT_TARGET NLopt::nlopt)
-else()
-  set(SG_NLOPT_TARGET NLopt::nlopt_cxx)
-endif()
+# SG_NLOPT_TARGET: the top-level CMakeLists.txt.
 add_library(sphereguard_fit
   coverage_samples.cpp
   cylinder_model.cpp

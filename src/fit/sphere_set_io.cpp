@@ -52,14 +52,15 @@ Sphere readSphere(const YAML::Node& node, const std::string& file, const std::st
   return s;
 }
 
-YAML::Node loadYaml(const std::filesystem::path& path) {
-  const std::string text = readFile(path);
+YAML::Node parseYaml(const std::string& text, const std::string& file) {
   try {
     return YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    throw Error(ErrorKind::Io, path.string(), "line " + std::to_string(e.mark.line + 1), e.msg);
+    throw Error(ErrorKind::Io, file, "line " + std::to_string(e.mark.line + 1), e.msg);
   }
 }
+
+YAML::Node loadYaml(const std::filesystem::path& path) { return parseYaml(readFile(path), path.string()); }
 
 // link → [{center, radius}, ...] as used by cuRobo.
 void readSphereMap(const YAML::Node& map, const std::string& file, SphereSet& set, const std::string& method) {
@@ -140,9 +141,10 @@ std::string sphereSetYaml(const SphereSet& set) {
   return out;
 }
 
-SphereSet readOurSpheres(const std::filesystem::path& path) {
-  const YAML::Node root = loadYaml(path);
-  const std::string file = path.string();
+SphereSet readOurSpheres(const std::filesystem::path& path) { return readOurSpheresText(readFile(path), path.string()); }
+
+SphereSet readOurSpheresText(const std::string& text, const std::string& file) {
+  const YAML::Node root = parseYaml(text, file);
   if (!root["format"] || root["format"].as<std::string>() != "sphereguard-spheres")
     throw Error(ErrorKind::Io, file, "format", "not a sphereguard spheres file (expected format: sphereguard-spheres)");
   SphereSet set;

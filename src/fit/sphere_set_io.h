@@ -17,6 +17,8 @@ SphereSetFormat parseSphereSetFormat(const std::string& name);  // "ours" | "cur
 // was covered stays covered).
 std::string sphereSetYaml(const SphereSet& set);
 SphereSet readOurSpheres(const std::filesystem::path& path);
+// The same from text already read (`file` names it in errors).
+SphereSet readOurSpheresText(const std::string& text, const std::string& file);
 // cuRobo robot config (robot_cfg.kinematics.collision_spheres, inline or as a path to a
 // spheres file) or a bare spheres file (collision_spheres at the top). Centers in link frames.
 SphereSet readCuroboSpheres(const std::filesystem::path& path);

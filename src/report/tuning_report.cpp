@@ -23,7 +23,8 @@ std::string timeText(double seconds) { return std::isfinite(seconds) ? formatSec
 
 Image searchPlot(const sim::TuningResult& result) {
   LinePlot plot;
-  plot.title = "Tuning search (" + result.algorithm + "): objective per evaluation";
+  plot.title = "Tuning search (" + std::to_string(result.screening) + " screening points, then " + result.algorithm +
+               "): objective per evaluation";
   plot.x_label = "evaluation";
   plot.y_label = "mean time to target [s] (unreached: penalised)";
   Series best{"best feasible so far", {}, {}, kGood, 2, LineStyle::Solid};
@@ -36,10 +37,12 @@ Image searchPlot(const sim::TuningResult& result) {
     PointMarker p;
     p.x = x;
     p.y = e.score.cost;
-    p.shape = e.score.feasible ? Marker::Circle : Marker::Cross;
+    p.shape = !e.score.feasible ? Marker::Cross : e.screening ? Marker::Diamond : Marker::Circle;
     p.color = e.score.feasible ? kOurs : kProblem;
     p.size = 9;
-    p.legend = e.score.feasible ? "feasible (no contact, clearance met)" : "infeasible";
+    p.legend = !e.score.feasible ? "infeasible"
+               : e.screening     ? "feasible, screening"
+                                 : "feasible, local search";
     plot.points.push_back(p);
   }
   plot.series.push_back(best);
@@ -70,7 +73,8 @@ Image holdoutChart(const TuningReportInput& input) {
   };
   const Panel panels[] = {{"Targets reached", "arms that reached [%]", +share},
                           {"Time to target", "mean over arms that reached [s]", +time},
-                          {"Clearance", "min true mesh distance [mm]", +mm}};
+                          {"Clearance (required: " + formatMillimeters(input.clearance) + ")",
+                           "min true mesh distance [mm]", +mm}};
   constexpr int kPanelWidth = 440;
   std::vector<Image> images;
   int height = 0;

@@ -3,13 +3,8 @@
 # pkg-config, whose flags would force -std=c++11.
 find_package(fcl REQUIRED)
 find_package(nlohmann_json REQUIRED)
-# The tuner's derivative-free search (NLopt's C API, only inside tuner.cpp).
-find_package(NLopt REQUIRED CONFIG)
-if(TARGET NLopt::nlopt)
-  set(SG_SIM_NLOPT_TARGET NLopt::nlopt)
-else()
-  set(SG_SIM_NLOPT_TARGET NLopt::nlopt_cxx)
-endif()
+# The tuner's derivative-free search: NLopt's C API, only inside tuner.cpp (SG_NLOPT_TARGET:
+# the top-level CMakeLists.txt).
 add_library(sphereguard_sim
   trace.cpp
   mesh_ground_truth.cpp
@@ -33,7 +28,7 @@ add_library(sphereguard_sim
 add_library(sphereguard::sim ALIAS sphereguard_sim)
 target_link_libraries(sphereguard_sim PUBLIC sphereguard::runtime sphereguard::robot sphereguard::config
   sphereguard::kinematics sphereguard::common Threads::Threads
-  PRIVATE fcl yaml-cpp nlohmann_json::nlohmann_json ${SG_SIM_NLOPT_TARGET})
+  PRIVATE fcl yaml-cpp nlohmann_json::nlohmann_json ${SG_NLOPT_TARGET})
 target_include_directories(sphereguard_sim PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/sphereguard>)

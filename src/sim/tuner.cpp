@@ -8,6 +8,8 @@
 #include <cstdio>
 #include <exception>
 #include <map>
+#include <numeric>
+#include <random>
 
 #include "common/error.h"
 #include "sim/validation.h"
@@ -59,8 +61,11 @@ struct Search {
   Coordinates coordinates;
   TuningResult* result = nullptr;
   bool penalized = false;                   // objective carries the constraint (sbplx, neldermead)
-  std::vector<double> last_u;
-  BatchScore last;
+  bool screening = false;                   // the points being evaluated are the screening design's
+  // Every point evaluated: the simulation is deterministic, so a point NLopt asks for again
+  // (its start, the screening's best) costs no second batch.
+  std::map<std::vector<double>, BatchScore> seen;
+  std::vector<double> best_u;
   double best_cost = std::numeric_limits<double>::infinity();
   double best_violation = std::numeric_limits<double>::infinity();
   std::exception_ptr failure;
@@ -75,32 +80,34 @@ struct Search {
   }
 
   const BatchScore& at(const double* u) {
-    const size_t n = coordinates.size();
-    if (last_u.size() == n && std::equal(last_u.begin(), last_u.end(), u)) return last;
-    last_u.assign(u, u + n);
+    std::vector<double> key(u, u + coordinates.size());
+    if (auto it = seen.find(key); it != seen.end()) return it->second;
     TuningEvaluation evaluation;
     evaluation.index = static_cast<int>(result->evaluations.size()) + 1;
+    evaluation.screening = screening;
     evaluation.parameters = coordinates.fromUnit(u);
     const config::ControlModel model = applyParameters(*base, result->groups, evaluation.parameters);
     evaluation.score = evaluateBatch(model, truth, *training, *options);
-    last = evaluation.score;
+    const BatchScore& score = seen.emplace(key, evaluation.score).first->second;
     // Best: feasible with the lowest cost; while nothing is feasible, the least violation.
-    const double v = violation(last);
-    const bool better = last.feasible ? (best_violation > 0 || last.cost < best_cost) : (best_violation > 0 && v < best_violation);
+    const double v = violation(score);
+    const bool better = score.feasible ? (best_violation > 0 || score.cost < best_cost)
+                                       : (best_violation > 0 && v < best_violation);
     if (better) {
-      best_cost = last.cost;
-      best_violation = last.feasible ? 0.0 : v;
+      best_cost = score.cost;
+      best_violation = score.feasible ? 0.0 : v;
+      best_u = std::move(key);
       result->best = evaluation.parameters;
-      result->best_score = last;
+      result->best_score = score;
       evaluation.best_so_far = true;
     }
     if (evaluation.index == 1) {
       result->initial = evaluation.parameters;
-      result->initial_score = last;
+      result->initial_score = score;
     }
     result->evaluations.push_back(evaluation);
     if (options->progress) options->progress(evaluation);
-    return last;
+    return score;
   }
 };
 
@@ -253,7 +260,7 @@ TuningResult tune(const config::ControlModel& base, const MeshGroundTruth* truth
   // setting keeps the required one on batches it never saw.
   TuningOptions search_options = options;
   search_options.config.clearance = options.config.searchClearance();
-  const auto start = std::chrono::steady_clock::now();
+  const auto start_time = std::chrono::steady_clock::now();
   TuningResult result;
   result.groups = marginGroups(base);
 
@@ -278,6 +285,26 @@ TuningResult tune(const config::ControlModel& base, const MeshGroundTruth* truth
   result.algorithm = std::string("NLopt ") +
                      (algorithm == NLOPT_LN_COBYLA ? "LN_COBYLA" : algorithm == NLOPT_LN_SBPLX ? "LN_SBPLX" : "LN_NELDERMEAD");
 
+  // 1. The model's own setting (clamped into the bounds), 2. the screening design, then
+  // 3. the local search from the best of those, on what is left of the budget.
+  const int budget = std::max(1, options.config.evaluations);
+  const std::vector<double> start = search.coordinates.toUnit(currentParameters(base, result.groups.size()));
+  search.at(start.data());
+  search.screening = true;
+  for (const auto& point : latinHypercube(n, options.config.screeningCount(), options.seed)) {
+    if (static_cast<int>(result.evaluations.size()) >= budget) break;
+    search.at(point.data());
+  }
+  search.screening = false;
+  result.screening = static_cast<int>(result.evaluations.size()) - 1;
+  std::vector<double> u = search.best_u.empty() ? start : search.best_u;
+  const int local_budget = budget - static_cast<int>(result.evaluations.size());
+  if (local_budget <= 0) {
+    result.stop_reason = "evaluation budget spent";
+    result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count();
+    return result;
+  }
+
   nlopt_opt opt = nlopt_create(algorithm, static_cast<unsigned>(n));
   search.opt = opt;
   const std::vector<double> lower(n, 0.0), upper(n, 1.0);
@@ -285,13 +312,11 @@ TuningResult tune(const config::ControlModel& base, const MeshGroundTruth* truth
   nlopt_set_upper_bounds(opt, upper.data());
   nlopt_set_min_objective(opt, objective, &search);
   if (!search.penalized) nlopt_add_inequality_constraint(opt, clearanceConstraint, &search, 1e-6);
-  nlopt_set_maxeval(opt, std::max(1, options.config.evaluations));
+  nlopt_set_maxeval(opt, local_budget + 1);  // + its start, evaluated already (no second batch)
   nlopt_set_xtol_abs1(opt, 1e-3);  // a thousandth of each range: finer changes do not show in a batch
   const std::vector<double> step(n, 0.2);
   nlopt_set_initial_step(opt, step.data());
 
-  // Start from the model's own setting (clamped into the bounds): evaluation 1.
-  std::vector<double> u = search.coordinates.toUnit(currentParameters(base, result.groups.size()));
   double value = 0;
   const nlopt_result code = nlopt_optimize(opt, u.data(), &value);
   nlopt_destroy(opt);
@@ -299,8 +324,27 @@ TuningResult tune(const config::ControlModel& base, const MeshGroundTruth* truth
   if (result.evaluations.empty())
     throw Error(ErrorKind::Internal, "tune", "NLopt", std::string("stopped before the first evaluation: ") + stopReason(code));
   result.stop_reason = stopReason(code);
-  result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count();
   return result;
+}
+
+std::vector<std::vector<double>> latinHypercube(size_t dimension, int count, uint64_t seed) {
+  std::vector<std::vector<double>> points(static_cast<size_t>(std::max(0, count)), std::vector<double>(dimension));
+  if (points.empty()) return points;
+  std::mt19937_64 rng(seed * 0x9E3779B97F4A7C15ULL + 0x632BE59BD9B4E019ULL);
+  auto unit = [&] { return static_cast<double>(rng() >> 11) * 0x1.0p-53; };  // [0, 1), 53 bits
+  std::vector<int> strata(points.size());
+  for (size_t d = 0; d < dimension; ++d) {
+    std::iota(strata.begin(), strata.end(), 0);
+    // Fisher-Yates with our own draws: std::shuffle's use of the engine is not specified.
+    for (size_t i = strata.size(); i > 1; --i) {
+      const auto j = static_cast<size_t>(unit() * static_cast<double>(i));
+      std::swap(strata[i - 1], strata[std::min(j, i - 1)]);
+    }
+    for (size_t k = 0; k < points.size(); ++k)
+      points[k][d] = (strata[k] + unit()) / static_cast<double>(points.size());
+  }
+  return points;
 }
 
 std::string formatParameters(const TuningParameters& p) {

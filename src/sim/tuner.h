@@ -5,8 +5,13 @@
 // arm needs to reach its target, an arm that never reaches counting as the whole run plus
 // the time its remaining distance would take (so reaching more targets and reaching them
 // sooner both lower it). Constraint: no mesh collision and a minimum true clearance over the
-// whole batch (the config's search clearance: twice the required one by default). The best feasible setting seen is kept, so the result is never worse on the
-// training batch than the starting point when that was feasible.
+// whole batch (the config's search clearance). The search: the config's own setting, then a
+// seeded Latin-hypercube screening of the bounds, then a local NLopt search from the best
+// point so far (a local search from the defaults alone stays in their basin: on Baxter it
+// found 36/68 arms where a start near the lower bounds of rho and the margins found 48/68).
+// The best feasible setting seen is kept, so the result is never worse on the training
+// batch than the starting point when that was feasible.
+#include <cstdint>
 #include <functional>
 #include <limits>
 #include <string>
@@ -62,12 +67,14 @@ struct TuningEvaluation {
   TuningParameters parameters;
   BatchScore score;
   bool best_so_far = false;
+  bool screening = false;             // a point of the screening design (else: the start or the local search)
 };
 
 struct TuningOptions {
   TuningConfig config;
   SimulationOptions simulation;
   int threads = 2;
+  uint64_t seed = 1;                  // of the screening design
   // Called after every evaluation (from the calling thread).
   std::function<void(const TuningEvaluation&)> progress;
 };
@@ -78,6 +85,7 @@ struct TuningResult {
   BatchScore initial_score, best_score;
   std::vector<TuningEvaluation> evaluations;
   std::string algorithm;              // "NLopt LN_COBYLA"
+  int screening = 0;                  // evaluations spent on the screening design
   std::string stop_reason;
   double wall_seconds = 0;
 };
@@ -88,6 +96,11 @@ BatchScore evaluateBatch(const config::ControlModel& model, const MeshGroundTrut
 
 TuningResult tune(const config::ControlModel& base, const MeshGroundTruth* truth, const std::vector<Scenario>& training,
                   const TuningOptions& options);
+
+// `count` points of a Latin hypercube in [0, 1]^dimension: every coordinate takes each of
+// `count` equal strata once, in a seeded random order, at a seeded random place within the
+// stratum. The same points on every platform for a seed.
+std::vector<std::vector<double>> latinHypercube(size_t dimension, int count, uint64_t seed);
 
 // "rho 50.0 mm, alpha 6.00, v_max 0.250 m/s, margins ×[1.00 1.00 ...]"
 std::string formatParameters(const TuningParameters& parameters);

@@ -51,7 +51,7 @@ TuningConfig parseTuningConfig(const std::string& yaml_text, const std::string& 
   const YAML::Node root = r.load(yaml_text);
   if (!root || root.IsNull()) return config;
   r.checkKeys(root, "", {"rho", "alpha", "v_max", "margin_scale", "clearance", "training_clearance", "batch", "holdout_batch", "evaluations",
-                         "algorithm"});
+                         "screening", "algorithm"});
   if (root["rho"]) config.bounds.rho = interval(r, root["rho"], "rho");
   if (root["alpha"]) config.bounds.alpha = interval(r, root["alpha"], "alpha");
   if (root["v_max"]) config.bounds.v_max = interval(r, root["v_max"], "v_max");
@@ -64,6 +64,7 @@ TuningConfig parseTuningConfig(const std::string& yaml_text, const std::string& 
   if (root["batch"]) config.batch = count(r, root["batch"], "batch", 1);
   if (root["holdout_batch"]) config.holdout_batch = count(r, root["holdout_batch"], "holdout_batch", 0);
   if (root["evaluations"]) config.evaluations = count(r, root["evaluations"], "evaluations", 1);
+  if (root["screening"]) config.screening = count(r, root["screening"], "screening", 0);
   if (root["algorithm"]) {
     const auto algorithm =
         root["algorithm"].IsScalar() ? tuningAlgorithmFromName(root["algorithm"].Scalar()) : std::nullopt;

@@ -16,7 +16,12 @@
 //     batch: 30                  # random scenarios the optimizer sees
 //     holdout_batch: 30          # differently seeded scenarios it never sees
 //     evaluations: 60            # simulated batches the optimizer may spend
+//     screening: 15              # of those, points of a space-filling design tried before the
+//                                #     local search, which starts from the best (default: a
+//                                #     quarter of the evaluations; 0: local search from the
+//                                #     config's own setting only)
 //     algorithm: cobyla          # cobyla | sbplx | neldermead
+#include <algorithm>
 #include <optional>
 #include <string>
 
@@ -45,6 +50,8 @@ struct TuningConfig {
   int batch = 30;
   int holdout_batch = 30;
   int evaluations = 60;
+  std::optional<int> screening;
+  int screeningCount() const { return std::min(screening.value_or(evaluations / 4), std::max(0, evaluations - 1)); }
   TuningAlgorithm algorithm = TuningAlgorithm::Cobyla;
 };
 

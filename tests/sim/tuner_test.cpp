@@ -89,7 +89,8 @@ TEST(TunerParameters, MarginsFollowRhoAndTheirGroupScale) {
 
 TEST(TuningConfig, ParsesBoundsAndRejectsBadValuesNamingTheKey) {
   const TuningConfig c = parseTuningConfig(
-      "{rho: [0.01, 0.08], alpha: [3, 9], clearance: 0.02, batch: 12, evaluations: 20, algorithm: sbplx}", "x.yaml");
+      "{rho: [0.01, 0.08], alpha: [3, 9], clearance: 0.02, batch: 12, evaluations: 20, screening: 6, algorithm: sbplx}",
+      "x.yaml");
   EXPECT_DOUBLE_EQ(c.bounds.rho.lo, 0.01);
   EXPECT_DOUBLE_EQ(c.bounds.rho.hi, 0.08);
   EXPECT_DOUBLE_EQ(c.bounds.alpha.hi, 9);
@@ -97,11 +98,15 @@ TEST(TuningConfig, ParsesBoundsAndRejectsBadValuesNamingTheKey) {
   EXPECT_EQ(c.batch, 12);
   EXPECT_EQ(c.evaluations, 20);
   EXPECT_EQ(c.algorithm, TuningAlgorithm::Sbplx);
+  EXPECT_EQ(c.screeningCount(), 6);
+  // Default: a quarter of the budget; never all of it (the start is evaluation 1).
+  EXPECT_EQ(parseTuningConfig("{evaluations: 60}", "x.yaml").screeningCount(), 15);
+  EXPECT_EQ(parseTuningConfig("{evaluations: 4, screening: 9}", "x.yaml").screeningCount(), 3);
   const std::pair<const char*, const char*> bad[] = {
       {"{rho: [0.1, 0.05]}", "tuning.rho"},      {"{rho: 0.05}", "tuning.rho"},
       {"{alpha: [-1, 3]}", "tuning.alpha"},      {"{batch: 2.5}", "tuning.batch"},
       {"{algorithm: lbfgs}", "tuning.algorithm"}, {"{speed: 1}", "tuning.speed"},
-      {"{clearance: -0.01}", "tuning.clearance"}};
+      {"{clearance: -0.01}", "tuning.clearance"}, {"{screening: -1}", "tuning.screening"}};
   for (const auto& [text, key] : bad) {
     try {
       parseTuningConfig(text, "x.yaml");
@@ -149,8 +154,14 @@ TEST(Tuner, OnTheDemoNeverEndsWorseThanItsFeasibleStartAndIsDeterministic) {
   ASSERT_TRUE(a.initial_score.feasible) << formatScore(a.initial_score);
   EXPECT_TRUE(a.best_score.feasible);
   EXPECT_LE(a.best_score.cost, a.initial_score.cost);
-  for (const auto& e : a.evaluations)
-    if (e.score.feasible) EXPECT_GE(e.score.cost, a.best_score.cost);
+  for (const auto& e : a.evaluations) {
+    if (e.score.feasible) {
+      EXPECT_GE(e.score.cost, a.best_score.cost);
+    }
+    // The start, then the screening design (a quarter of the budget), then the local search.
+    EXPECT_EQ(e.screening, e.index >= 2 && e.index <= 1 + a.screening) << "evaluation " << e.index;
+  }
+  EXPECT_EQ(a.screening, 2);
   // Re-evaluating the best setting reproduces its score (the batch is deterministic).
   const BatchScore again =
       evaluateBatch(applyParameters(d.setup.model, a.groups, a.best), d.setup.truth.get(), d.training, d.options);
@@ -160,6 +171,25 @@ TEST(Tuner, OnTheDemoNeverEndsWorseThanItsFeasibleStartAndIsDeterministic) {
   const TuningResult b = tune(d.setup.model, d.setup.truth.get(), d.training, d.options);
   EXPECT_EQ(formatParameters(a.best), formatParameters(b.best));
   EXPECT_DOUBLE_EQ(a.best_score.cost, b.best_score.cost);
+}
+
+TEST(Tuner, LatinHypercubeFillsEveryStratumOnceAndFollowsItsSeed) {
+  const int count = 7;
+  const auto points = latinHypercube(4, count, 11);
+  ASSERT_EQ(points.size(), static_cast<size_t>(count));
+  for (size_t d = 0; d < 4; ++d) {
+    std::vector<int> hits(count, 0);
+    for (const auto& p : points) {
+      ASSERT_EQ(p.size(), 4u);
+      ASSERT_GE(p[d], 0.0);
+      ASSERT_LT(p[d], 1.0);
+      ++hits[static_cast<size_t>(p[d] * count)];
+    }
+    for (int h : hits) EXPECT_EQ(h, 1) << "coordinate " << d;
+  }
+  EXPECT_EQ(latinHypercube(4, count, 11), points);
+  EXPECT_NE(latinHypercube(4, count, 12), points);
+  EXPECT_TRUE(latinHypercube(3, 0, 1).empty());
 }
 
 TEST(Tuner, UnreachableClearanceLeavesNoFeasibleSettingAndKeepsTheLeastViolating) {
