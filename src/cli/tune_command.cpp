@@ -26,7 +26,7 @@ namespace {
 struct TuneOptions {
   sim::SimSetupOptions setup;
   std::string out;
-  std::optional<int> batch, holdout_batch, evaluations;
+  std::optional<int> batch, holdout_batch, evaluations, screening;
   uint64_t seed = 1;
   std::optional<uint64_t> holdout_seed;
   std::optional<double> clearance, training_clearance;
@@ -44,6 +44,7 @@ sim::TuningConfig tuningConfig(const TuneOptions& options, const sim::SimSetup& 
   if (options.batch) config.batch = *options.batch;
   if (options.holdout_batch) config.holdout_batch = *options.holdout_batch;
   if (options.evaluations) config.evaluations = *options.evaluations;
+  if (options.screening) config.screening = *options.screening;
   if (options.clearance) config.clearance = *options.clearance;
   if (options.training_clearance) config.training_clearance = *options.training_clearance;
   if (!options.algorithm.empty()) {
@@ -56,6 +57,8 @@ sim::TuningConfig tuningConfig(const TuneOptions& options, const sim::SimSetup& 
     throw Error(ErrorKind::Usage, "--holdout-batch", std::to_string(config.holdout_batch), "must be >= 0");
   if (config.evaluations < 1)
     throw Error(ErrorKind::Usage, "--evaluations", std::to_string(config.evaluations), "must be >= 1");
+  if (config.screening && *config.screening < 0)
+    throw Error(ErrorKind::Usage, "--screening", std::to_string(*config.screening), "must be >= 0");
   if (config.clearance < 0) throw Error(ErrorKind::Usage, "--clearance", std::to_string(config.clearance), "must be >= 0");
   if (config.searchClearance() < config.clearance)
     throw Error(ErrorKind::Usage, "--training-clearance", std::to_string(config.searchClearance()),
@@ -160,15 +163,18 @@ void registerTuneCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand("tune", "Choose rho, alpha, V_max and the margins by optimizing over simulated scenarios");
   cmd->description(
       "Search the repulsion threshold rho, the sigmoid's alpha and V_max and one margin scale per link\n"
-      "position (the k-th link of every arm shares one) with a derivative-free NLopt algorithm, within\n"
-      "the bounds of the config's tuning: section. Each evaluation simulates the training batch (the\n"
+      "position (the k-th link of every arm shares one) within the bounds of the config's tuning:\n"
+      "section: the model's own setting first, then --screening points of a Latin hypercube over the\n"
+      "bounds (seeded by --seed), then a derivative-free local NLopt search from the best point so\n"
+      "far. Progress is printed per evaluation. Each evaluation simulates the training batch (the\n"
       "standard scenarios plus --batch random ones) with the model's controller, judged on the real\n"
       "meshes. Objective: the mean time each arm takes to reach its target (an arm that does not\n"
       "reach counts the whole run plus its remaining travel). Constraint: no mesh contact and a true\n"
       "clearance in every run (the search demands --training-clearance, twice --clearance by default, on\n"
       "its batch so that the result keeps --clearance on others; just --clearance when the model's guard\n"
-      "keeps sphere gaps of at least --clearance, controller.guard_clearance). The result is checked on a held-out batch (other\n"
-      "seed) beside the defaults, and written as a control-point YAML the runtime loads unchanged.\n"
+      "keeps sphere gaps of at least --clearance, controller.guard_clearance). The result is checked\n"
+      "on a held-out batch (other seed) beside the defaults, and written as a control-point YAML the\n"
+      "runtime loads unchanged.\n"
       "Exits with code 12 when the tuned setting misses the constraints on the held-out batch.\n\n"
       "Example:\n"
       "  sphereguard tune --spheres output/demo/control_points.yaml --urdf meshes/demo_dual_arm/demo_dual_arm.urdf \\\n"
@@ -188,6 +194,8 @@ void registerTuneCommand(CLI::App& app) {
   cmd->add_option("--holdout-batch", options->holdout_batch, "Held-out scenarios (default: the config's, 30)");
   cmd->add_option("--holdout-seed", options->holdout_seed, "Seed of the held-out batch (default: seed + 1000003)");
   cmd->add_option("--evaluations", options->evaluations, "Batches the search may simulate (default: the config's, 60)");
+  cmd->add_option("--screening", options->screening,
+                  "Of those, Latin-hypercube points tried before the local search (default: a quarter)");
   cmd->add_option("--clearance", options->clearance, "Minimum true mesh distance required [m] (default 0.01)");
   cmd->add_option("--training-clearance", options->training_clearance,
                   "What the search demands on its own batch [m] (default: twice --clearance)");
