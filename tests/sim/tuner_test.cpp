@@ -203,6 +203,41 @@ TEST(Tuner, UnreachableClearanceLeavesNoFeasibleSettingAndKeepsTheLeastViolating
   }
 }
 
+// End to end on Baxter (coarse mesh-slice spheres, conservative by construction): the tuned
+// setting is feasible and no worse than the defaults on its batch, and on a held-out batch
+// it never saw the arms keep the required clearance (the guard's, controller.guard_clearance).
+TEST(Tuner, OnBaxterTheTunedSettingKeepsTheClearanceOnAHeldOutBatch) {
+  SG_REQUIRE_ROBOT_FILE(urdf, "baxter/baxter_description/urdf/baxter.urdf");
+  SimSetupOptions o;
+  o.urdf = urdf;
+  o.config = test::sourceDir() / "configs/baxter.yaml";
+  o.coarse_spheres = 3;
+  const SimSetup setup = loadSimSetup(o);
+  ASSERT_DOUBLE_EQ(setup.model.controller.guard_clearance, 0.01);
+  const ScenarioSet set(setup.model, setup.simulation);
+  const std::vector<Scenario> training = set.randomBatch(3, 6);
+  const std::vector<Scenario> holdout = set.randomBatch(1000006, 6);
+  TuningOptions options;
+  options.config = parseTuningConfig(setup.robot_config->tuning_yaml, "configs/baxter.yaml");
+  options.config.clearance = 0.01;
+  options.config.evaluations = 10;
+  options.simulation.duration = 12;
+  options.simulation.planner = setup.simulation.planner;
+  options.seed = 3;
+  const TuningResult r = tune(setup.model, setup.truth.get(), training, options);
+  ASSERT_TRUE(r.best_score.feasible) << formatScore(r.best_score);
+  EXPECT_LE(r.best_score.cost, r.initial_score.cost);
+  EXPECT_EQ(r.screening, 2);
+  const config::ControlModel tuned = applyParameters(setup.model, r.groups, r.best);
+  const BatchScore defaults_holdout = evaluateBatch(setup.model, setup.truth.get(), holdout, options);
+  const BatchScore tuned_holdout = evaluateBatch(tuned, setup.truth.get(), holdout, options);
+  std::cout << "training  defaults: " << formatScore(r.initial_score) << "\n          tuned:    " << formatScore(r.best_score)
+            << "\nheld-out  defaults: " << formatScore(defaults_holdout) << "\n          tuned:    "
+            << formatScore(tuned_holdout) << "\n  " << formatParameters(r.best) << "\n";
+  EXPECT_EQ(tuned_holdout.collisions, 0);
+  EXPECT_GE(tuned_holdout.min_distance, options.config.clearance);
+}
+
 TEST(Tuner, TunedYamlLoadsInTheRuntimeUnchanged) {
   const config::ControlModel base = test::makeTestModel(0.6);
   const auto groups = marginGroups(base);
