@@ -341,8 +341,9 @@ std::vector<std::vector<double>> latinHypercube(size_t dimension, int count, uin
       const auto j = static_cast<size_t>(unit() * static_cast<double>(i));
       std::swap(strata[i - 1], strata[std::min(j, i - 1)]);
     }
+    // The sum can round up to `count` itself: keep every coordinate below 1.
     for (size_t k = 0; k < points.size(); ++k)
-      points[k][d] = (strata[k] + unit()) / static_cast<double>(points.size());
+      points[k][d] = std::min((strata[k] + unit()) / static_cast<double>(points.size()), std::nextafter(1.0, 0.0));
   }
   return points;
 }
