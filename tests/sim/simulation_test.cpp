@@ -182,6 +182,14 @@ TEST(Scenario, DerivedTargetsAndDeterministicRandomBatch) {
   EXPECT_FALSE(batch[0].goals[0].waypoints.back().isApprox(batch[1].goals[0].waypoints.back()));
   EXPECT_FALSE(batch[0].goals[0].waypoints.back().isApprox(set.randomBatch(6, 1)[0].goals[0].waypoints.back()));
   EXPECT_EQ(set.parse("random:5").goals[1].waypoints.back(), batch[0].goals[1].waypoints.back());
+  // A batch run replayed by the name validate and tune print for it.
+  EXPECT_EQ(batch[4].name, "random:5#4");
+  const Scenario replayed = set.parse(batch[4].name);
+  EXPECT_EQ(replayed.name, batch[4].name);
+  EXPECT_EQ(replayed.goals[0].waypoints.back(), batch[4].goals[0].waypoints.back());
+  EXPECT_EQ(replayed.goals[1].waypoints.back(), batch[4].goals[1].waypoints.back());
+  for (const char* bad : {"random:5#", "random:#4", "random:5#-1", "random:5#x", "random:5#4#1"})
+    EXPECT_THROW(set.parse(bad), Error) << bad;
   EXPECT_EQ(set.parse("crossing:2").name, "crossing:2");
   EXPECT_THROW(set.parse("crossing:x"), Error);
   EXPECT_THROW(set.parse("sideways"), Error);
