@@ -9,6 +9,7 @@
 #include "common/atomic_file.h"
 #include "common/error.h"
 #include "fit/sphere_set_io.h"
+#include "sim/home_check.h"
 
 namespace sg::cli {
 
@@ -95,6 +96,10 @@ void printModelSummary(std::ostream& out, const config::ControlModel& model) {
 void printWarnings(const std::vector<std::string>& warnings) {
   std::cout.flush();
   for (const auto& w : warnings) std::cerr << "sphereguard: warning: " << w << "\n";
+}
+
+void warnIfRepulsingAtHome(const config::ControlModel& model, const sim::ScenarioSet& scenarios) {
+  if (const auto repulsion = sim::repulsionAtHome(model, scenarios)) printWarnings({sim::homeRepulsionWarning(*repulsion)});
 }
 
 }  // namespace sg::cli

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "cli/control_model_builder.h"
+#include "sim/scenario.h"
 #include "sim/sim_setup.h"
 
 namespace sg::cli {
@@ -44,5 +45,8 @@ void acceptFitSphereSets(sim::SimSetupOptions& setup);
 // "arm left: 7 joints, 24 spheres; body: 3 spheres; ignored pairs: 12 adjacent, ..."
 void printModelSummary(std::ostream& out, const config::ControlModel& model);
 void printWarnings(const std::vector<std::string>& warnings);
+
+// sim, validate and tune: warns when some sphere pair already repels at the home pose.
+void warnIfRepulsingAtHome(const config::ControlModel& model, const sim::ScenarioSet& scenarios);
 
 }  // namespace sg::cli

@@ -29,6 +29,7 @@ void runSim(const SimOptions& options) {
   const sim::ControllerKind kind = sim::parseControllerKind(options.controller);
   const sim::SimSetup setup = sim::loadSimSetup(options.setup);
   const sim::ScenarioSet scenarios(setup.model, setup.simulation);
+  warnIfRepulsingAtHome(setup.model, scenarios);
   const sim::Scenario scenario = scenarios.parse(options.scenario);
   sim::SimulationOptions sim_options;
   sim_options.duration = options.duration > 0 ? options.duration : setup.simulation.duration;

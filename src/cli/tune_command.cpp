@@ -90,6 +90,7 @@ void runTune(const TuneOptions& options) {
   // Scenarios are drawn once from the untuned model (they depend on the radii, which tuning
   // does not change), so every evaluation sees the same batch.
   const sim::ScenarioSet set(setup.model, setup.simulation);
+  warnIfRepulsingAtHome(setup.model, set);
   std::vector<sim::Scenario> training = set.standardSet();
   for (auto& s : set.randomBatch(options.seed, tuning.config.batch)) training.push_back(std::move(s));
   const uint64_t holdout_seed = options.holdout_seed.value_or(options.seed + 1000003);

@@ -51,6 +51,7 @@ void runValidate(const ValidateOptions& options) {
   if (options.threads < 1) throw Error(ErrorKind::Usage, "--threads", std::to_string(options.threads), "must be >= 1");
   const sim::SimSetup setup = sim::loadSimSetup(options.setup);
   const sim::ScenarioSet set(setup.model, setup.simulation);
+  warnIfRepulsingAtHome(setup.model, set);
   std::vector<sim::Scenario> scenarios = set.standardSet();
   for (auto& s : set.randomBatch(options.seed, options.batch)) scenarios.push_back(std::move(s));
 

@@ -24,7 +24,8 @@ add_library(sphereguard_sim
   controller_settings.cpp
   config_section_reader.cpp
   tuning_config.cpp
-  tuner.cpp)
+  tuner.cpp
+  home_check.cpp)
 add_library(sphereguard::sim ALIAS sphereguard_sim)
 target_link_libraries(sphereguard_sim PUBLIC sphereguard::runtime sphereguard::robot sphereguard::config
   sphereguard::kinematics sphereguard::common Threads::Threads

@@ -5,6 +5,7 @@
 
 #include "common/error.h"
 #include "sim/baseline_controllers.h"
+#include "sim/home_check.h"
 #include "sim/metrics.h"
 #include "sim/scenario.h"
 #include "sim/simulation_config.h"
@@ -264,6 +265,54 @@ TEST(Metrics, CountsFromAHandMadeTrace) {
   // Jerk of arm 1 (parked) is zero; arm 0 has velocity reversals.
   EXPECT_EQ(m.arms[1].rms_jerk, 0.0);
   EXPECT_GT(m.arms[0].rms_jerk, 0.0);
+}
+
+}  // namespace
+}  // namespace sg::sim
+
+namespace sg::sim {
+namespace {
+
+// The home pose of the test arms is q = 0 (the middle of ±2.9): both arms straight up, their
+// spheres (r 5 cm, margin 2.5 cm) level with each other at z 0.15, 0.275, ..., so the closest
+// pair's gap is the separation minus two radii and β = gap / (2 · 2.5 cm).
+TEST(HomeCheck, NamesThePairThatRepelsAtHomeWithItsBetaAndGap) {
+  const config::ControlModel apart = test::makeTestModel(0.6);  // gap 0.5 m: β 10
+  EXPECT_FALSE(repulsionAtHome(apart, ScenarioSet(apart, SimulationConfig{})).has_value());
+
+  const config::ControlModel close = test::makeTestModel(0.14);  // gap 4 cm: β 0.8
+  const auto arms = repulsionAtHome(close, ScenarioSet(close, SimulationConfig{}));
+  ASSERT_TRUE(arms.has_value());
+  EXPECT_NEAR(arms->beta, 0.8, 1e-9);
+  EXPECT_NEAR(arms->gap, 0.04, 1e-9);
+  EXPECT_EQ(arms->sphere_a.rfind("left sphere ", 0), 0u) << arms->sphere_a;
+  EXPECT_EQ(arms->sphere_b.rfind("right sphere ", 0), 0u) << arms->sphere_b;
+
+  // A body sphere 14 cm in front of the left arm's fourth sphere (frame 4 at z 0.5, center
+  // 7.5 cm above): gap 4 cm, β 0.8; every other sphere is farther (the third: 20.5 cm).
+  config::ControlModel with_body = test::makeTestModel(0.6);
+  with_body.body_links.push_back({"torso", Eigen::Isometry3d::Identity()});
+  with_body.body.push_back({"torso", Eigen::Vector3d(0.14, 0.3, 0.575), 0.05, 0.025});
+  const auto body = repulsionAtHome(with_body, ScenarioSet(with_body, SimulationConfig{}));
+  ASSERT_TRUE(body.has_value());
+  EXPECT_NEAR(body->beta, 0.8, 1e-9);
+  EXPECT_NEAR(body->gap, 0.04, 1e-9);
+  EXPECT_EQ(body->sphere_a, "left sphere 3 (link left_link4)");
+  EXPECT_EQ(body->sphere_b, "body sphere 0 (link torso)");
+  const std::string warning = homeRepulsionWarning(*body);
+  EXPECT_NE(warning.find("left sphere 3 (link left_link4) and body sphere 0 (link torso)"), std::string::npos) << warning;
+  EXPECT_NE(warning.find("beta 0.8, sphere gap 40.0 mm"), std::string::npos) << warning;
+  EXPECT_EQ(warning.find('\n'), std::string::npos);
+  EXPECT_NE(warning.find("inside their influence"), std::string::npos) << warning;
+
+  // Overlap (the body sphere 8 cm from the center: gap −2 cm, β −0.4) is a predicted collision.
+  with_body.body[0].center.x() = 0.08;
+  const auto overlap = repulsionAtHome(with_body, ScenarioSet(with_body, SimulationConfig{}));
+  ASSERT_TRUE(overlap.has_value());
+  EXPECT_NEAR(overlap->beta, -0.4, 1e-9);
+  EXPECT_NEAR(overlap->gap, -0.02, 1e-9);
+  EXPECT_NE(homeRepulsionWarning(*overlap).find(" overlap (beta -0.4, sphere gap -20.0 mm)"), std::string::npos)
+      << homeRepulsionWarning(*overlap);
 }
 
 }  // namespace
