@@ -30,6 +30,7 @@ struct ValidateOptions {
   double duration = 0;
   std::string out;        // report folder ("" = the folder of --spheres)
   bool no_report = false;
+  bool no_sequential_check = false;
 };
 
 void addSetupOptions(CLI::App* cmd, sim::SimSetupOptions& setup) {
@@ -62,11 +63,13 @@ void runValidate(const ValidateOptions& options) {
   v.simulation.duration = options.duration > 0 ? options.duration : setup.simulation.duration;
   v.simulation.planner = setup.simulation.planner;
   v.simulation.metrics.tolerance = setup.simulation.planner.tolerance;
+  v.sequential_check = !options.no_sequential_check;
   v.progress = [](const std::string& line) { std::cerr << line << std::endl; };
   std::cout << "validate: " << scenarios.size() << " scenarios (" << set.standardSet().size() << " standard, "
             << options.batch << " random, seed " << options.seed << ") x " << v.controllers.size()
             << " controllers on " << options.threads << " threads, ground truth: " << setup.truth->pairCount()
-            << " mesh pairs (" << robot::geometryKindName(setup.geometry) << ")" << std::endl;
+            << " mesh pairs (" << robot::geometryKindName(setup.geometry) << ")"
+            << (v.sequential_check ? "; and a sequential check of each scenario" : "") << std::endl;
   const sim::ValidationResult result = sim::runValidation(setup.model, setup.truth.get(), scenarios, v);
   std::cout << sim::comparisonTable(result);
   std::cout << "wall time: " << result.wall_seconds << " s\n";
@@ -117,6 +120,11 @@ void registerValidateCommand(CLI::App& app) {
       "Prints the comparison table (one row per controller) and exits with code 12 when the guarded\n"
       "controller let the real meshes touch in any run. Draws the standard scenarios into the report\n"
       "(OUT/report/index.html, simulation section) unless --no-report.\n\n"
+      "Sequential check (unless --no-sequential-check): a controller that only changes each arm's\n"
+      "speed along its planned path can at best let one arm pass before the other. Each scenario is\n"
+      "also run in that order with no avoidance (one arm to its target while the other waits at home,\n"
+      "then the other); where neither order is free of contact the paths block each other, and the\n"
+      "column success(seq) gives each controller's success rate on the scenarios that have an order.\n\n"
       "Example:\n"
       "  sphereguard validate --spheres output/demo/spheres.yaml --urdf meshes/demo_dual_arm/demo_dual_arm.urdf \\\n"
       "    --config configs/demo.yaml --batch 200 --json output/demo/validate.json");
@@ -128,6 +136,8 @@ void registerValidateCommand(CLI::App& app) {
   cmd->add_option("--duration", options->duration, "Simulated seconds per run (default: the config's, 20)");
   cmd->add_option("--out", options->out, "Folder of the report, OUT/report/ (default: the folder of --spheres)");
   cmd->add_flag("--no-report", options->no_report, "Do not draw the simulation report");
+  cmd->add_flag("--no-sequential-check", options->no_sequential_check,
+                "Skip the sequential check (four runs of controller none per scenario)");
   cmd->callback([options] { runValidate(*options); });
 
   auto audit = std::make_shared<AuditCommandOptions>();

@@ -25,7 +25,8 @@ add_library(sphereguard_sim
   config_section_reader.cpp
   tuning_config.cpp
   tuner.cpp
-  home_check.cpp)
+  home_check.cpp
+  sequential_check.cpp)
 add_library(sphereguard::sim ALIAS sphereguard_sim)
 target_link_libraries(sphereguard_sim PUBLIC sphereguard::runtime sphereguard::robot sphereguard::config
   sphereguard::kinematics sphereguard::common Threads::Threads

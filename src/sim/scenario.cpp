@@ -171,6 +171,12 @@ Scenario ScenarioSet::crossing(int variant) const {
   return withTargets(name, left, right);
 }
 
+// Draws per random scenario before giving up. On the demo robot (arms that reach only a few
+// cm past the midline) about one draw in 10^4 conflicts and is free, so 50 000 draws left
+// about one index in 200 without a scenario; a draw costs microseconds. The indices that
+// were found within fewer draws are unchanged (each index has its own random stream).
+constexpr int kMaxDraws = 2'000'000;
+
 Scenario ScenarioSet::random(uint64_t seed, int index) const {
   std::mt19937_64 rng(seed * 0x9E3779B97F4A7C15ULL + static_cast<uint64_t>(index) * 0xBF58476D1CE4E5B9ULL + 1);
   const SphereGapEvaluator spheres(*model_);
@@ -182,7 +188,7 @@ Scenario ScenarioSet::random(uint64_t seed, int index) const {
     chain.forward(home_[a], home_pose[a]);
   }
   const double clearance = config_.random.clearance;
-  for (int attempt = 0; attempt < 50000; ++attempt) {
+  for (int attempt = 0; attempt < kMaxDraws; ++attempt) {
     std::array<Eigen::VectorXd, 2> q;
     for (int a = 0; a < 2; ++a) {
       const kin::Chain& chain = model_->arms[static_cast<size_t>(a)].chain;
@@ -209,7 +215,8 @@ Scenario ScenarioSet::random(uint64_t seed, int index) const {
     return s;
   }
   throw Error(ErrorKind::Internal, "random scenario", std::to_string(seed) + "#" + std::to_string(index),
-              "no conflicting, collision-free target pair found in 50000 draws (home poses in collision?)");
+              "no conflicting, collision-free target pair found in " + std::to_string(kMaxDraws) +
+                  " draws (home poses in collision?)");
 }
 
 std::vector<Scenario> ScenarioSet::standardSet() const {

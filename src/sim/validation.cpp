@@ -30,7 +30,9 @@ nlohmann::json summaryJson(const ControllerSummary& s) {
           {"stalls", s.stalls},
           {"min_beta", finite(s.min_beta)},
           {"mean_path_length", finite(s.mean_path_length)},
-          {"mean_rms_jerk", finite(s.mean_rms_jerk)}};
+          {"mean_rms_jerk", finite(s.mean_rms_jerk)},
+          {"sequential_runs", s.sequential_runs},
+          {"sequential_success_rate", finite(s.sequential_success_rate)}};
 }
 
 }  // namespace
@@ -82,8 +84,11 @@ ValidationResult runValidation(const config::ControlModel& model, const MeshGrou
   ValidationResult result;
   for (const auto& s : scenarios) result.scenarios.push_back(s.name);
   const size_t n_controllers = options.controllers.size();
-  const size_t total = scenarios.size() * n_controllers;
-  result.runs.resize(total);
+  const size_t run_jobs = scenarios.size() * n_controllers;
+  // The sequential checks are jobs of the same pool, after the runs.
+  const size_t total = run_jobs + (options.sequential_check ? scenarios.size() : 0);
+  result.runs.resize(run_jobs);
+  if (options.sequential_check) result.sequential.assign(scenarios.size(), SequentialOrder::Neither);
   const Simulator simulator(model, truth);
   // Only the metrics are kept: the mesh distance is needed at the ticks that decide them.
   SimulationOptions simulation = options.simulation;
@@ -98,10 +103,14 @@ ValidationResult runValidation(const config::ControlModel& model, const MeshGrou
       const size_t job = next.fetch_add(1);
       if (job >= total) return;
       try {
-        const Scenario& scenario = scenarios[job / n_controllers];
-        const ControllerKind kind = options.controllers[job % n_controllers];
-        auto controller = makeController(kind, model, options.apf);
-        result.runs[job] = simulator.run(scenario, *controller, simulation).metrics;
+        if (job >= run_jobs) {
+          result.sequential[job - run_jobs] = sequentialOrder(simulator, model, scenarios[job - run_jobs], simulation);
+        } else {
+          const Scenario& scenario = scenarios[job / n_controllers];
+          const ControllerKind kind = options.controllers[job % n_controllers];
+          auto controller = makeController(kind, model, options.apf);
+          result.runs[job] = simulator.run(scenario, *controller, simulation).metrics;
+        }
       } catch (...) {
         std::lock_guard<std::mutex> lock(report_mutex);
         if (!failure) failure = std::current_exception();
@@ -115,7 +124,7 @@ ValidationResult runValidation(const config::ControlModel& model, const MeshGrou
         if (decile > reported_decile) {
           reported_decile = decile;
           char line[128];
-          std::snprintf(line, sizeof line, "validate: %zu/%zu runs (%zu%%), %.1f s", finished, total, decile * 10,
+          std::snprintf(line, sizeof line, "validate: %zu/%zu jobs (%zu%%), %.1f s", finished, total, decile * 10,
                         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
           options.progress(line);
         }
@@ -130,8 +139,18 @@ ValidationResult runValidation(const config::ControlModel& model, const MeshGrou
   if (failure) std::rethrow_exception(failure);
   for (size_t c = 0; c < n_controllers; ++c) {
     std::vector<const RunMetrics*> runs;
-    for (size_t s = 0; s < scenarios.size(); ++s) runs.push_back(&result.runs[s * n_controllers + c]);
-    result.summaries.push_back(summarize(controllerKindName(options.controllers[c]), runs));
+    std::vector<const RunMetrics*> sequential_runs;
+    for (size_t s = 0; s < scenarios.size(); ++s) {
+      runs.push_back(&result.runs[s * n_controllers + c]);
+      if (!result.sequential.empty() && result.sequential[s] != SequentialOrder::Neither)
+        sequential_runs.push_back(runs.back());
+    }
+    ControllerSummary summary = summarize(controllerKindName(options.controllers[c]), runs);
+    if (!sequential_runs.empty()) {
+      summary.sequential_runs = static_cast<int>(sequential_runs.size());
+      summary.sequential_success_rate = summarize(summary.controller, sequential_runs).success_rate;
+    }
+    result.summaries.push_back(std::move(summary));
   }
   result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
@@ -139,14 +158,31 @@ ValidationResult runValidation(const config::ControlModel& model, const MeshGrou
 
 std::string comparisonTable(const ValidationResult& result) {
   std::ostringstream out;
+  const bool sequential = !result.sequential.empty();
   char line[256];
-  std::snprintf(line, sizeof line, "%-9s %5s %10s %8s %13s %10s %12s %7s %8s\n", "controller", "runs", "collisions",
-                "success", "min_dist[mm]", "mean_t[s]", "oscillations", "stalls", "min_beta");
+  std::snprintf(line, sizeof line, "%-9s %5s %10s %8s %13s %10s %12s %7s %8s%s\n", "controller", "runs", "collisions",
+                "success", "min_dist[mm]", "mean_t[s]", "oscillations", "stalls", "min_beta",
+                sequential ? "  success(seq)" : "");
   out << line;
   for (const auto& s : result.summaries) {
-    std::snprintf(line, sizeof line, "%-10s %4d %10d %7.1f%% %13.1f %10.2f %12d %7d %8.3f\n", s.controller.c_str(),
-                  s.runs, s.collisions, 100 * s.success_rate, 1000 * s.min_distance, s.mean_time_to_target,
-                  s.oscillations, s.stalls, s.min_beta);
+    std::snprintf(line, sizeof line, "%-10s %4d %10d %7.1f%% %13.1f %10.2f %12d %7d %8.3f", s.controller.c_str(), s.runs,
+                  s.collisions, 100 * s.success_rate, 1000 * s.min_distance, s.mean_time_to_target, s.oscillations,
+                  s.stalls, s.min_beta);
+    out << line;
+    if (sequential) {
+      std::snprintf(line, sizeof line, " %13.1f%%", 100 * s.sequential_success_rate);
+      out << line;
+    }
+    out << "\n";
+  }
+  if (sequential) {
+    const auto count = [&](SequentialOrder o) { return std::count(result.sequential.begin(), result.sequential.end(), o); };
+    const auto solvable = result.sequential.size() - static_cast<size_t>(count(SequentialOrder::Neither));
+    std::snprintf(line, sizeof line,
+                  "sequentially solvable: %zu of %zu scenarios (%ld left first, %ld right first; the others have no "
+                  "order in which\none arm, then the other, gets there without contact: success(seq) is on the %zu)\n",
+                  solvable, result.sequential.size(), static_cast<long>(count(SequentialOrder::LeftFirst)),
+                  static_cast<long>(count(SequentialOrder::RightFirst)), solvable);
     out << line;
   }
   return out.str();
@@ -157,6 +193,11 @@ std::string validationJson(const ValidationResult& result, bool include_runs) {
   root["controllers"] = nlohmann::json::object();
   for (const auto& s : result.summaries) root["controllers"][s.controller] = summaryJson(s);
   root["scenarios"] = result.scenarios;
+  if (!result.sequential.empty()) {
+    nlohmann::json orders = nlohmann::json::array();
+    for (const SequentialOrder o : result.sequential) orders.push_back(sequentialOrderName(o));
+    root["sequential_order"] = orders;  // per scenario, in the order of "scenarios"
+  }
   root["wall_seconds"] = result.wall_seconds;
   if (include_runs) {
     nlohmann::json runs = nlohmann::json::array();

@@ -4,11 +4,13 @@
 // summarised per controller. Results do not depend on the thread count.
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <map>
 #include <string>
 #include <vector>
 
 #include "sim/metrics.h"
+#include "sim/sequential_check.h"
 #include "sim/simulator.h"
 
 namespace sg::sim {
@@ -20,6 +22,9 @@ struct ValidationOptions {
   std::vector<ControllerKind> controllers{kAllControllers.begin(), kAllControllers.end()};
   SimulationOptions simulation;
   ApfParameters apf;
+  // Also run each scenario's sequential check (sequential_check.h): which scenarios a
+  // speed-only controller can solve at all. Four runs of controller none per scenario.
+  bool sequential_check = false;
   // Called from the worker threads (serialised) with a progress line, e.g. every 10%.
   std::function<void(const std::string&)> progress;
 };
@@ -38,12 +43,17 @@ struct ControllerSummary {
   double min_beta = 0;
   double mean_path_length = 0;     // [m] per arm
   double mean_rms_jerk = 0;        // [m/s³] per arm
+  // With the sequential check: the runs on scenarios that have a sequential order, and the
+  // fraction of them that succeeded (NaN without the check or without such scenarios).
+  int sequential_runs = 0;
+  double sequential_success_rate = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct ValidationResult {
   std::vector<RunMetrics> runs;                          // scenario-major, controllers in option order
   std::vector<ControllerSummary> summaries;              // in option order
   std::vector<std::string> scenarios;
+  std::vector<SequentialOrder> sequential;               // per scenario; empty without the check
   double wall_seconds = 0;
   const ControllerSummary* find(ControllerKind kind) const;
 };
@@ -53,7 +63,8 @@ ValidationResult runValidation(const config::ControlModel& model, const MeshGrou
 
 ControllerSummary summarize(const std::string& controller, const std::vector<const RunMetrics*>& runs);
 
-// The comparison table, controllers as rows.
+// The comparison table, controllers as rows (with the sequential check: a column of the
+// success rate on the sequentially solvable scenarios, and a line saying how many there are).
 std::string comparisonTable(const ValidationResult& result);
 // {"controllers": {"none": {...}, ...}, "scenarios": N, "runs": [...]} (NaN/inf as null).
 std::string validationJson(const ValidationResult& result, bool include_runs = true);

@@ -87,8 +87,10 @@ TEST(DemoRobot, GuardedNeverLetsTheMeshesTouch) {
   for (auto& s : set.randomBatch(1, 20)) scenarios.push_back(std::move(s));
   ValidationOptions options;
   options.controllers = {ControllerKind::Guarded, ControllerKind::None};
+  options.sequential_check = true;
   const ValidationResult result = runValidation(demo()->model, demo()->truth.get(), scenarios, options);
-  std::cout << comparisonTable(result);
+  const std::string table = comparisonTable(result);
+  std::cout << table;
   const ControllerSummary* guarded = result.find(ControllerKind::Guarded);
   ASSERT_NE(guarded, nullptr);
   EXPECT_EQ(guarded->runs, 24);
@@ -96,6 +98,24 @@ TEST(DemoRobot, GuardedNeverLetsTheMeshesTouch) {
   EXPECT_GT(guarded->min_distance, 0.0);
   // The batch is a real test of avoidance: without it, some random runs collide too.
   EXPECT_GE(result.find(ControllerKind::None)->collisions, 2);
+
+  // The sequential check: both hands to one point has no order (the second hand meets the
+  // first one there); success(seq) is the guarded success rate on the scenarios with one.
+  ASSERT_EQ(result.sequential.size(), scenarios.size());
+  EXPECT_EQ(result.sequential[0], SequentialOrder::Neither) << scenarios[0].name;
+  int solvable = 0, solved = 0;
+  for (size_t i = 0; i < scenarios.size(); ++i)
+    if (result.sequential[i] != SequentialOrder::Neither) {
+      ++solvable;
+      if (result.runs[i * 2].success) ++solved;  // runs: scenario-major, guarded first
+    }
+  ASSERT_GT(solvable, 0);
+  EXPECT_EQ(guarded->sequential_runs, solvable);
+  EXPECT_DOUBLE_EQ(guarded->sequential_success_rate, static_cast<double>(solved) / solvable);
+  EXPECT_NE(table.find("sequentially solvable: " + std::to_string(solvable) + " of 24 scenarios"), std::string::npos)
+      << table;
+  const std::string json = validationJson(result, false);
+  EXPECT_NE(json.find("\"sequential_order\""), std::string::npos);
 }
 
 // Batches compute the mesh distance only at the ticks that decide the metrics; the metrics

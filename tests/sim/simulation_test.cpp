@@ -2,10 +2,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 
 #include "common/error.h"
 #include "sim/baseline_controllers.h"
 #include "sim/home_check.h"
+#include "sim/mesh_ground_truth.h"
+#include "sim/sequential_check.h"
 #include "sim/metrics.h"
 #include "sim/scenario.h"
 #include "sim/simulation_config.h"
@@ -313,6 +316,65 @@ TEST(HomeCheck, NamesThePairThatRepelsAtHomeWithItsBetaAndGap) {
   EXPECT_NEAR(overlap->gap, -0.02, 1e-9);
   EXPECT_NE(homeRepulsionWarning(*overlap).find(" overlap (beta -0.4, sphere gap -20.0 mm)"), std::string::npos)
       << homeRepulsionWarning(*overlap);
+}
+
+}  // namespace
+}  // namespace sg::sim
+
+namespace sg::sim {
+namespace {
+
+// The test arms with a box on every link (or only on the first), 0.3 m apart, bent at home.
+struct SequentialBench {
+  config::ControlModel model = test::makeTestModel(0.3);
+  SimulationConfig config;
+  std::unique_ptr<MeshGroundTruth> truth;
+  explicit SequentialBench(int boxed_links) {
+    config.home["left"] = {0.0, 0.6, 0.0, 0.8, 0.0, 0.5, 0.0};
+    config.home["right"] = {0.0, 0.6, 0.0, 0.8, 0.0, 0.5, 0.0};
+    std::vector<ArmBody> bodies;
+    for (int a = 0; a < 2; ++a)
+      for (int k = 1; k <= boxed_links; ++k)
+        bodies.push_back({a, k, model.arms[a].chain.joints()[k - 1].link, test::boxMesh({0.03, 0.04, 0.07}, {0, 0, 0.07})});
+    truth = std::make_unique<MeshGroundTruth>(bodies);
+  }
+  SequentialOrder order(const Eigen::Vector3d& left_target, const Eigen::Vector3d& right_target) const {
+    const ScenarioSet set(model, config);
+    const Simulator simulator(model, truth.get());
+    SimulationOptions options;
+    options.duration = 15;
+    Scenario scenario;
+    scenario.name = "test";
+    scenario.home = set.home();
+    scenario.goals[0].waypoints = {left_target};
+    scenario.goals[1].waypoints = {right_target};
+    return sequentialOrder(simulator, model, scenario, options);
+  }
+};
+
+// Swapping hands: each target is where the other hand waits at home, so whichever arm goes
+// first runs into the other's hand, in both orders. With boxes on the first links only (the
+// hands pass through each other untouched) the same targets are solved left first: the
+// targets are reachable and it is the contact that decides.
+TEST(SequentialCheck, SwappedHandsHaveNoOrderUnlessTheHandsCannotTouch) {
+  const SequentialBench all_links(7), base_links(1);
+  const ScenarioSet set(all_links.model, all_links.config);
+  const Eigen::Vector3d left_home = set.homeTool()[0].translation(), right_home = set.homeTool()[1].translation();
+  EXPECT_EQ(all_links.order(right_home, left_home), SequentialOrder::Neither);
+  EXPECT_EQ(base_links.order(right_home, left_home), SequentialOrder::LeftFirst);
+}
+
+// One arm's target is where the other hand waits at home, the other arm's target is out of
+// the way: only the order that first clears the way works.
+TEST(SequentialCheck, TheArmThatClearsTheWayGoesFirst) {
+  const SequentialBench bench(7);
+  const ScenarioSet set(bench.model, bench.config);
+  const Eigen::Vector3d left_home = set.homeTool()[0].translation(), right_home = set.homeTool()[1].translation();
+  // Away from the other arm: left stands at +y, right at −y.
+  const Eigen::Vector3d left_outward(0, 0.25, -0.1), right_outward(0, -0.25, -0.1);
+  EXPECT_EQ(bench.order(left_home + left_outward, left_home), SequentialOrder::LeftFirst);
+  EXPECT_EQ(bench.order(right_home, right_home + right_outward), SequentialOrder::RightFirst);
+  EXPECT_STREQ(sequentialOrderName(SequentialOrder::RightFirst), "right_first");
 }
 
 }  // namespace

@@ -1,0 +1,63 @@
+#include "sim/sequential_check.h"
+
+#include "sim/sim_controller.h"
+
+namespace sg::sim {
+namespace {
+
+// A goal that keeps arm `arm` where it is at q: its tool position and orientation there.
+PlannerGoal parkedAt(const config::ControlModel& model, int arm, const Eigen::VectorXd& q) {
+  const kin::Chain& chain = model.arms[static_cast<size_t>(arm)].chain;
+  kin::ChainPose pose(chain.dof());
+  chain.forward(q, pose);
+  PlannerGoal goal;
+  goal.waypoints = {pose.tip.translation()};
+  goal.orientation = pose.tip.linear();
+  return goal;
+}
+
+// Arm `moving` to its goal, the other held at its start; true when the moving arm arrives
+// without mesh contact. `end` receives the moving arm's final joint positions.
+bool leg(const Simulator& simulator, const config::ControlModel& model, const Scenario& scenario, int moving,
+         const SimulationOptions& options, Eigen::VectorXd& end) {
+  const int parked = 1 - moving;
+  Scenario one = scenario;
+  one.goals[parked] = parkedAt(model, parked, scenario.home[parked]);
+  auto controller = makeController(ControllerKind::None, model);
+  const RunResult result = simulator.run(one, *controller, options);
+  if (result.trace.samples.empty()) return false;
+  end = result.trace.samples.back().q[moving];
+  return result.metrics.collision_events == 0 && result.metrics.arms[moving].reached;
+}
+
+bool inOrder(const Simulator& simulator, const config::ControlModel& model, const Scenario& scenario, int first,
+             const SimulationOptions& options) {
+  Eigen::VectorXd first_end;
+  if (!leg(simulator, model, scenario, first, options, first_end)) return false;
+  Scenario second = scenario;
+  second.home[first] = first_end;
+  Eigen::VectorXd second_end;
+  return leg(simulator, model, second, 1 - first, options, second_end);
+}
+
+}  // namespace
+
+const char* sequentialOrderName(SequentialOrder order) {
+  switch (order) {
+    case SequentialOrder::LeftFirst: return "left_first";
+    case SequentialOrder::RightFirst: return "right_first";
+    case SequentialOrder::Neither: return "neither";
+  }
+  return "neither";
+}
+
+SequentialOrder sequentialOrder(const Simulator& simulator, const config::ControlModel& model, const Scenario& scenario,
+                                const SimulationOptions& options) {
+  SimulationOptions quiet = options;
+  quiet.trace_every_distance = false;  // contact is all that counts
+  if (inOrder(simulator, model, scenario, 0, quiet)) return SequentialOrder::LeftFirst;
+  if (inOrder(simulator, model, scenario, 1, quiet)) return SequentialOrder::RightFirst;
+  return SequentialOrder::Neither;
+}
+
+}  // namespace sg::sim
