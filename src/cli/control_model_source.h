@@ -8,8 +8,11 @@
 #include <vector>
 
 #include "cli/control_model_builder.h"
-#include "sim/scenario.h"
 #include "sim/sim_setup.h"
+
+namespace sg::sim {
+class ScenarioSet;
+}
 
 namespace sg::cli {
 

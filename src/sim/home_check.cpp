@@ -7,21 +7,23 @@
 namespace sg::sim {
 namespace {
 
-std::string describe(const runtime::ControllerModel& model, int arm, int sphere) {
-  if (arm == runtime::kBodyArm)
-    return "body sphere " + std::to_string(sphere) + " (link " + model.body()[static_cast<size_t>(sphere)].link + ")";
-  const auto& a = model.arm(arm);
-  return a.name + " sphere " + std::to_string(sphere) + " (link " + a.spheres[static_cast<size_t>(sphere)].link + ")";
-}
+// One end of a pair: an arm sphere (world center from the controller's last tick) or a
+// static body sphere.
+struct PairEnd {
+  std::string label;  // "left sphere 3 (link left_link4)", "body sphere 0 (link torso)"
+  Eigen::Vector3d center;
+  double radius = 0;
+};
 
-Eigen::Vector3d centerOf(const runtime::Controller& controller, int arm, int sphere) {
-  if (arm == runtime::kBodyArm) return controller.model().body()[static_cast<size_t>(sphere)].center;
-  return controller.workspace().arms[static_cast<size_t>(arm)].centers.col(sphere);
-}
-
-double radiusOf(const runtime::ControllerModel& model, int arm, int sphere) {
-  if (arm == runtime::kBodyArm) return model.body()[static_cast<size_t>(sphere)].radius;
-  return model.arm(arm).spheres[static_cast<size_t>(sphere)].radius;
+PairEnd endOf(const runtime::Controller& controller, int arm, int sphere) {
+  const auto index = static_cast<size_t>(sphere);
+  if (arm == runtime::kBodyArm) {
+    const runtime::ModelBodySphere& b = controller.model().body()[index];
+    return {"body sphere " + std::to_string(sphere) + " (link " + b.link + ")", b.center, b.radius};
+  }
+  const runtime::ModelArm& a = controller.model().arm(arm);
+  return {a.name + " sphere " + std::to_string(sphere) + " (link " + a.spheres[index].link + ")",
+          controller.workspace().arms[static_cast<size_t>(arm)].centers.col(sphere), a.spheres[index].radius};
 }
 
 }  // namespace
@@ -33,14 +35,13 @@ std::optional<HomeRepulsion> repulsionAtHome(const config::ControlModel& model, 
   const runtime::Output output = controller.update(input);
   const runtime::Diagnostics& d = output.diagnostics;
   if (!(d.beta_min < 1)) return std::nullopt;
-  const runtime::SpherePair& p = d.pair;
-  const runtime::ControllerModel& m = controller.model();
+  const PairEnd a = endOf(controller, d.pair.arm_a, d.pair.sphere_a);
+  const PairEnd b = endOf(controller, d.pair.arm_b, d.pair.sphere_b);
   HomeRepulsion r;
   r.beta = d.beta_min;
-  r.gap = (centerOf(controller, p.arm_a, p.sphere_a) - centerOf(controller, p.arm_b, p.sphere_b)).norm() -
-          radiusOf(m, p.arm_a, p.sphere_a) - radiusOf(m, p.arm_b, p.sphere_b);
-  r.sphere_a = describe(m, p.arm_a, p.sphere_a);
-  r.sphere_b = describe(m, p.arm_b, p.sphere_b);
+  r.gap = (a.center - b.center).norm() - a.radius - b.radius;
+  r.sphere_a = a.label;
+  r.sphere_b = b.label;
   return r;
 }
 

@@ -1,5 +1,7 @@
 #include "sim/sequential_check.h"
 
+#include <optional>
+
 #include "sim/sim_controller.h"
 
 namespace sg::sim {
@@ -16,28 +18,27 @@ PlannerGoal parkedAt(const config::ControlModel& model, int arm, const Eigen::Ve
   return goal;
 }
 
-// Arm `moving` to its goal, the other held at its start; true when the moving arm arrives
-// without mesh contact. `end` receives the moving arm's final joint positions.
-bool leg(const Simulator& simulator, const config::ControlModel& model, const Scenario& scenario, int moving,
-         const SimulationOptions& options, Eigen::VectorXd& end) {
+// Arm `moving` to its goal, the other held at its start: the moving arm's final joint
+// positions when it arrived without mesh contact, nullopt otherwise.
+std::optional<Eigen::VectorXd> leg(const Simulator& simulator, const config::ControlModel& model,
+                                   const Scenario& scenario, int moving, const SimulationOptions& options) {
   const int parked = 1 - moving;
   Scenario one = scenario;
   one.goals[parked] = parkedAt(model, parked, scenario.home[parked]);
   auto controller = makeController(ControllerKind::None, model);
   const RunResult result = simulator.run(one, *controller, options);
-  if (result.trace.samples.empty()) return false;
-  end = result.trace.samples.back().q[moving];
-  return result.metrics.collision_events == 0 && result.metrics.arms[moving].reached;
+  if (result.trace.samples.empty() || result.metrics.collision_events > 0 || !result.metrics.arms[moving].reached)
+    return std::nullopt;
+  return result.trace.samples.back().q[moving];
 }
 
 bool inOrder(const Simulator& simulator, const config::ControlModel& model, const Scenario& scenario, int first,
              const SimulationOptions& options) {
-  Eigen::VectorXd first_end;
-  if (!leg(simulator, model, scenario, first, options, first_end)) return false;
+  const std::optional<Eigen::VectorXd> first_end = leg(simulator, model, scenario, first, options);
+  if (!first_end) return false;
   Scenario second = scenario;
-  second.home[first] = first_end;
-  Eigen::VectorXd second_end;
-  return leg(simulator, model, second, 1 - first, options, second_end);
+  second.home[first] = *first_end;
+  return leg(simulator, model, second, 1 - first, options).has_value();
 }
 
 }  // namespace

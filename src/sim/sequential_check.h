@@ -5,9 +5,9 @@
 // at all (controller `none`): one arm goes to its target while the other waits at home, then
 // the other goes while the first stays where it ended. Neither order free of mesh contact
 // means the paths block each other (one arm's parked pose lies on the other's path), and a
-// speed-only controller will not bring both arms in; validate reports its success rate on
-// the scenarios that have an order beside the plain one, so such runs are not read as the
-// controller's failures. (An interleaving with both arms midway may still exist; "no
+// speed-only controller will not bring both arms in. validate reports each controller's
+// success rate on the scenarios that have an order as well as on all of them, so such runs
+// are not read as the controller's failures. (An interleaving with both arms midway may still exist; "no
 // sequential order" is what is claimed, nothing more.)
 #include <string>
 
