@@ -10,4 +10,13 @@ const char* controllerModeName(ControllerMode mode) {
   return "guarded";
 }
 
+const char* yieldRuleName(YieldRule rule) {
+  switch (rule) {
+    case YieldRule::Priority: return "priority";
+    case YieldRule::NearerTarget: return "nearer_target";
+    case YieldRule::FreesSooner: return "frees_sooner";
+  }
+  return "frees_sooner";
+}
+
 }  // namespace sg::config

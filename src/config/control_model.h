@@ -65,6 +65,15 @@ struct IgnoredPair {
 enum class ControllerMode { Paper, Guarded };
 const char* controllerModeName(ControllerMode mode);  // "paper" | "guarded"
 
+// Which arm backs off when the yielding layer (DESIGN 2.6b) finds the two arms blocking
+// each other.
+enum class YieldRule {
+  Priority,      // a fixed arm yields: ControllerParameters::yield_arm
+  NearerTarget,  // the arm nearer its target yields (needs ArmInput::goal_distance; else Priority)
+  FreesSooner,   // the arm whose retreat opens the blocking pair's gap faster yields
+};
+const char* yieldRuleName(YieldRule rule);  // "priority" | "nearer_target" | "frees_sooner"
+
 struct ControllerParameters {
   double rate_hz = 50.0;             // control rate (the paper's 50 Hz)
   double v_max = 0.25;               // V_max [m/s], sigmoid amplitude
@@ -72,14 +81,32 @@ struct ControllerParameters {
   double rho = 0.05;                 // repulsion threshold ρ [m] (default margins are ρ/2)
   double damping = 0.05;             // λ of the damped least-squares pseudo-inverse
   ControllerMode mode = ControllerMode::Guarded;
-  double beta_guard = 0.3;           // guard acts on pairs with β < β_guard
-  // [m] the guard keeps every guarded pair's sphere gap at least this (0: the spheres may
-  // touch). The spheres enclose the meshes, so this is a floor on the true clearance.
+  // Guard zone (guarded mode): a pair is guarded when its worst-case gap after one tick under
+  // the command, less the clearance, over (m_i + m_j), falls below this (or when the command
+  // would break the guard's promise for it).
+  double beta_guard = 0.3;
+  // [m] the guard keeps every pair's sphere gap at least this (0: the spheres may touch).
+  // The spheres enclose the meshes, so this is a floor on the true clearance.
   double guard_clearance = 0.0;
-  bool null_space_repulsion = false; // DESIGN 2.6 option: add (I − J⁺J) q̇_rep
+  // Null-space repulsion for redundant arms (DESIGN 2.6c): the control point is moved away in
+  // the null space of J_e, keeping the end effector's path and speed. YAML key `nullspace`
+  // (older files: `null_space_repulsion`).
+  bool nullspace = false;
   bool all_active_pairs = false;     // DESIGN 2.6 option: sum over all pairs with β < 1
   bool intra_arm_pairs = false;      // also compare spheres within one arm (non-ignored pairs)
-  bool body_pairs = true;            // also compare arm spheres with body spheres
+  // Also compare arm spheres with body spheres. Unset: on in guarded mode, off in paper mode
+  // (the paper's B matrix is left × right only); set, it holds in both modes.
+  std::optional<bool> body_pairs;
+  // Yielding (DESIGN 2.6b, guarded mode only): after a mutual block of `yield_after` seconds
+  // one arm, picked by `yield_rule`, backs off along its own path at `yield_speed` until the
+  // other has passed, then resumes.
+  bool yielding = true;
+  YieldRule yield_rule = YieldRule::FreesSooner;
+  std::string yield_arm = "right";   // YieldRule::Priority: the arm that yields (an arm name)
+  double yield_after = 1.0;          // [s]
+  double yield_speed = 0.1;          // [m/s] of the yielding arm's tool frame
+
+  bool bodyPairsOn() const { return body_pairs.value_or(mode == ControllerMode::Guarded); }
 };
 
 struct LinkMetrics {

@@ -279,7 +279,7 @@ Status update(const ControllerModel& model, Workspace& workspace, const Input& i
         dampedLeastSquares<6>(arm_workspace.tip_jacobian, new_twist, lambda, arm_workspace.llt6,
                               arm_workspace.solve_result);
         arm_workspace.qdot_command = arm_workspace.solve_result;
-        if (parameters.null_space_repulsion && repulsed) {
+        if (parameters.nullspace && repulsed) {
           // (I − J_e⁺J_e) q̇_rep = q̇_rep − J_e⁺ ẋ_rep
           dampedLeastSquares<6>(arm_workspace.tip_jacobian, repulsion_twist, lambda, arm_workspace.llt6,
                                 arm_workspace.solve_result);

@@ -137,7 +137,7 @@ ControllerModel::ControllerModel(const config::ControlModel& model, RuntimeOptio
       }
     }
   }
-  if (parameters_.body_pairs) {
+  if (parameters_.bodyPairsOn()) {
     for (int a = 0; a < kArmCount; ++a) {
       const auto& spheres = arms_[static_cast<size_t>(a)].spheres;
       for (size_t i = 0; i < spheres.size(); ++i) {

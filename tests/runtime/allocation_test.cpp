@@ -86,7 +86,7 @@ TEST(RuntimeAllocations, ZeroPerTickInPaperAndGuardedModes) {
   for (const auto mode : {config::ControllerMode::Paper, config::ControllerMode::Guarded}) {
     for (const bool options : {false, true}) {
       config::ControlModel source = test::makeTwoArmModel(10, mode);
-      source.controller.null_space_repulsion = options;
+      source.controller.nullspace = options;
       source.controller.all_active_pairs = options;
       source.controller.intra_arm_pairs = options;
       const Counts counts = countAllocations(source, 3000);

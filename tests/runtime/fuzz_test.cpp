@@ -18,7 +18,7 @@ TEST(RuntimeFuzz, MillionRandomInputsGiveBoundedFiniteCommands) {
   source.controller.intra_arm_pairs = true;
   Controller guarded{ControllerModel(source)};
   source.controller.mode = config::ControllerMode::Paper;
-  source.controller.null_space_repulsion = true;
+  source.controller.nullspace = true;
   source.controller.all_active_pairs = true;
   Controller paper{ControllerModel(source)};
   Input input = guarded.makeInput();
