@@ -11,7 +11,6 @@
 #include "common/error.h"
 #include "config/control_yaml.h"
 #include "config/source_hash.h"
-#include "sim/controller_settings.h"
 
 namespace sg::cli {
 namespace {
@@ -281,7 +280,7 @@ config::ControlModel buildControlModel(const robot::RobotModel& robot, const rob
   for (const auto& arm : model.arms)
     if (arm.spheres.empty()) warn(options, "arm " + arm.name + " has no spheres: the controller cannot protect it");
 
-  model.controller = sim::controllerParameters(config);
+  model.controller = config.controller;
 
   for (const auto& link : spheres.links) {
     if (link.spheres.empty()) continue;

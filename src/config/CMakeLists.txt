@@ -7,6 +7,7 @@ add_library(sphereguard_config
   rpy.cpp
   yaml_text.cpp
   strict_yaml.cpp
+  controller_parameters_yaml.cpp
   control_yaml_reader.cpp
   control_yaml_writer.cpp
   source_hash.cpp

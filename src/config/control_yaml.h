@@ -32,7 +32,9 @@ std::string toControlYamlText(const ControlModel& model);
 // sg::Error(ControlYaml) for an invalid model, sg::Error(Io) when it cannot write.
 void writeControlYaml(const std::filesystem::path& path, const ControlModel& model);
 
-// Controller mode names of the YAML; parseControllerMode returns false for an unknown name.
+// Controller mode and yield rule names of the YAML (controllerModeName, yieldRuleName);
+// these return false for an unknown name.
 bool parseControllerMode(std::string_view name, ControllerMode& mode);
+bool parseYieldRule(std::string_view name, YieldRule& rule);
 
 }  // namespace sg::config

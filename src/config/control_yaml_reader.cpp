@@ -10,6 +10,7 @@
 #include "common/atomic_file.h"
 #include "common/error.h"
 #include "config/control_yaml.h"
+#include "config/controller_parameters_yaml.h"
 #include "config/strict_yaml.h"
 
 namespace sg::config {
@@ -191,39 +192,6 @@ void readBody(const Source& source, const YAML::Node& node, const std::string& p
   }
 }
 
-void readController(const Source& source, const YAML::Node& node, const std::string& path, ControllerParameters& c) {
-  const MapView map(source, node, path,
-                    {"rate_hz", "v_max", "alpha", "rho", "damping", "mode", "beta_guard", "guard_clearance",
-                     "null_space_repulsion", "all_active_pairs", "intra_arm_pairs", "body_pairs"});
-  auto positiveKey = [&](const char* key, double& value) {
-    if (auto n = map.optional(key)) value = strict::positive(source, *n, map.child(key));
-  };
-  auto boolKey = [&](const char* key, bool& value) {
-    if (auto n = map.optional(key)) value = strict::boolean(source, *n, map.child(key));
-  };
-  positiveKey("rate_hz", c.rate_hz);
-  positiveKey("v_max", c.v_max);
-  positiveKey("alpha", c.alpha);
-  positiveKey("rho", c.rho);
-  if (auto n = map.optional("damping")) c.damping = strict::nonNegative(source, *n, map.child("damping"));
-  if (auto n = map.optional("mode")) {
-    const std::string mode = strict::string(source, *n, map.child("mode"));
-    if (!parseControllerMode(mode, c.mode))
-      fail(source, n->Mark(), map.child("mode"), "unknown controller mode '" + mode + "' (expected paper or guarded)");
-  }
-  if (auto n = map.optional("beta_guard")) {
-    c.beta_guard = strict::finite(source, *n, map.child("beta_guard"));
-    if (c.beta_guard <= 0 || c.beta_guard > 1)
-      fail(source, n->Mark(), map.child("beta_guard"), "must be in (0, 1], got " + n->Scalar());
-  }
-  if (auto n = map.optional("guard_clearance"))
-    c.guard_clearance = strict::nonNegative(source, *n, map.child("guard_clearance"));
-  boolKey("null_space_repulsion", c.null_space_repulsion);
-  boolKey("all_active_pairs", c.all_active_pairs);
-  boolKey("intra_arm_pairs", c.intra_arm_pairs);
-  boolKey("body_pairs", c.body_pairs);
-}
-
 // Every link the model knows: arm frames, tips, tools, attached links and body links.
 std::set<std::string> knownLinks(const ControlModel& model) {
   std::set<std::string> links;
@@ -336,23 +304,12 @@ ControlModel readDocument(const Source& source, const YAML::Node& root) {
 
   if (auto body = map.optional("body")) readBody(source, *body, "body", model);
   if (auto pairs = map.optional("ignored_pairs")) readIgnoredPairs(source, *pairs, "ignored_pairs", model);
-  readController(source, map.required("controller"), "controller", model.controller);
+  ControllerYamlContext controller_context;
+  for (const auto& arm : model.arms) controller_context.arm_names.push_back(arm.name);
+  model.controller = readControllerParameters(source, map.required("controller"), "controller", controller_context);
   if (auto metrics = map.optional("metrics")) readMetrics(source, *metrics, "metrics", model);
   return model;
 }
-
-}  // namespace
-
-bool parseControllerMode(std::string_view name, ControllerMode& mode) {
-  for (auto candidate : {ControllerMode::Paper, ControllerMode::Guarded})
-    if (name == controllerModeName(candidate)) {
-      mode = candidate;
-      return true;
-    }
-  return false;
-}
-
-namespace {
 
 // Where the file's first two documents start; only the events that matter are recorded.
 class DocumentStarts : public YAML::EventHandler {

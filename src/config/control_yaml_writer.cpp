@@ -73,6 +73,19 @@ void writeArm(std::string& out, const ArmModel& arm, const std::vector<RpyAsRead
 
 const char* boolText(bool value) { return value ? "true" : "false"; }
 
+// Whether to write controller.yield_arm. The reader wants it to name an arm, and the
+// default ("right") names none on a robot without a right arm (a single arm called "arm"):
+// written, it would make the file unreadable. Left out only then, which reads back as the
+// same default; any other value is written, so that writeControlYaml's validation rejects
+// a bad one.
+bool yieldArmToWrite(const ControlModel& model) {
+  const std::string& arm = model.controller.yield_arm;
+  if (arm != ControllerParameters{}.yield_arm) return true;
+  for (const auto& candidate : model.arms)
+    if (candidate.name == arm) return true;
+  return false;
+}
+
 }  // namespace
 
 std::string toControlYamlText(const ControlModel& model) {
@@ -114,10 +127,17 @@ std::string toControlYamlText(const ControlModel& model) {
   out += "  mode: " + std::string(controllerModeName(c.mode)) + "\n";
   out += "  beta_guard: " + formatDouble(c.beta_guard) + "\n";
   out += "  guard_clearance: " + formatDouble(c.guard_clearance) + "\n";
-  out += "  null_space_repulsion: " + std::string(boolText(c.null_space_repulsion)) + "\n";
+  out += "  nullspace: " + std::string(boolText(c.nullspace)) + "\n";
   out += "  all_active_pairs: " + std::string(boolText(c.all_active_pairs)) + "\n";
   out += "  intra_arm_pairs: " + std::string(boolText(c.intra_arm_pairs)) + "\n";
-  out += "  body_pairs: " + std::string(boolText(c.body_pairs)) + "\n";
+  // Unset means "by mode" (ControllerParameters::bodyPairsOn), which a written value would
+  // freeze: only an explicit choice is written.
+  if (c.body_pairs) out += "  body_pairs: " + std::string(boolText(*c.body_pairs)) + "\n";
+  out += "  yielding: " + std::string(boolText(c.yielding)) + "\n";
+  out += "  yield_rule: " + std::string(yieldRuleName(c.yield_rule)) + "\n";
+  if (yieldArmToWrite(model)) out += "  yield_arm: " + yamlString(c.yield_arm) + "\n";
+  out += "  yield_after: " + formatDouble(c.yield_after) + "\n";
+  out += "  yield_speed: " + formatDouble(c.yield_speed) + "\n";
 
   out += "metrics:" + std::string(model.metrics.empty() ? " []" : "") + "\n";
   for (const auto& m : model.metrics)

@@ -10,8 +10,10 @@
 namespace sg::config::strict {
 
 void fail(const Source& source, const YAML::Mark& mark, const std::string& path, const std::string& what) {
+  const std::string element = path.empty() ? "(document)" : path;
+  if (!source.with_lines) throw Error(source.kind, source.file, element, what);
   const std::string line = mark.is_null() ? "line ?" : "line " + std::to_string(mark.line + 1);
-  throw Error(ErrorKind::ControlYaml, source.file, line + ": " + (path.empty() ? "(document)" : path), what);
+  throw Error(source.kind, source.file, line + ": " + element, what);
 }
 
 std::string childPath(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
@@ -41,6 +43,9 @@ const std::string& scalarText(const Source& source, const YAML::Node& node, cons
 }  // namespace
 
 MapView::MapView(const Source& source, const YAML::Node& node, std::string path, std::initializer_list<const char*> allowed)
+    : MapView(source, node, std::move(path), std::vector<std::string>(allowed.begin(), allowed.end())) {}
+
+MapView::MapView(const Source& source, const YAML::Node& node, std::string path, const std::vector<std::string>& allowed)
     : source_(source), node_(node), path_(std::move(path)) {
   if (!node.IsMap()) fail(source, node.Mark(), path_, std::string("must be a map, got ") + kindName(node));
   std::set<std::string> seen;
@@ -52,9 +57,9 @@ MapView::MapView(const Source& source, const YAML::Node& node, std::string path,
     if (allowed.size() > 0) {
       bool known = false;
       std::string expected;
-      for (const char* a : allowed) {
+      for (const std::string& a : allowed) {
         known = known || name == a;
-        expected += (expected.empty() ? "" : ", ") + std::string(a);
+        expected += (expected.empty() ? "" : ", ") + a;
       }
       if (!known) fail(source, key.Mark(), childPath(path_, name), "unknown key (expected one of: " + expected + ")");
     }

@@ -1,7 +1,8 @@
 #pragma once
 // Strict access to a yaml-cpp document: every failure becomes sg::Error(ControlYaml)
-// "FILE: line N: ELEMENT.PATH: what", and maps reject keys they do not expect.
-// Internal to the config library (yaml-cpp types appear here): not for runtime users.
+// "FILE: line N: ELEMENT.PATH: what" (or what the Source asks for), and maps reject keys
+// they do not expect. Internal to sphereguard (yaml-cpp types appear here): not for
+// runtime users.
 #include <yaml-cpp/yaml.h>
 
 #include <initializer_list>
@@ -11,12 +12,18 @@
 
 #include <Eigen/Geometry>
 
+#include "common/error.h"
 #include "config/control_model.h"
 
 namespace sg::config::strict {
 
 struct Source {
   std::string file;  // label used in messages
+  // A robot config (configs/*.yaml) shares the controller reader with the control-point
+  // YAML but keeps its own error class and message form, "FILE: KEY: what" without lines,
+  // like every other robot config error.
+  ErrorKind kind = ErrorKind::ControlYaml;
+  bool with_lines = true;  // "line N: " before the element path
 };
 
 [[noreturn]] void fail(const Source& source, const YAML::Mark& mark, const std::string& path, const std::string& what);
@@ -29,6 +36,8 @@ std::string indexPath(const std::string& path, size_t index);
 class MapView {
  public:
   MapView(const Source& source, const YAML::Node& node, std::string path, std::initializer_list<const char*> allowed);
+  // The same with a key list built at run time (empty: any key).
+  MapView(const Source& source, const YAML::Node& node, std::string path, const std::vector<std::string>& allowed);
 
   YAML::Node required(const std::string& key) const;  // fails at the map's line when absent
   std::optional<YAML::Node> optional(const std::string& key) const;

@@ -8,6 +8,7 @@
 
 #include "common/atomic_file.h"
 #include "common/error.h"
+#include "config/controller_parameters_yaml.h"
 
 namespace sg::robot {
 
@@ -202,30 +203,14 @@ RobotConfig parseRobotConfig(const std::string& yaml, const std::filesystem::pat
     if (f.mirror && config.arms.size() != 2) r.fail("fit.mirror", "needs exactly two arms");
   }
 
-  if (const YAML::Node c = root["controller"]) {
-    r.requireMap(c, "controller");
-    r.allowOnly(c, "controller.",
-                {"rate_hz", "v_max", "alpha", "damping", "mode", "beta_guard", "guard_clearance", "null_space_repulsion",
-                 "all_active_pairs", "intra_arm_pairs", "body_pairs"});
-    ControllerSettings& s = config.controller;
-    if (c["rate_hz"]) s.rate_hz = r.positive(c["rate_hz"], "controller.rate_hz");
-    if (c["v_max"]) s.v_max = r.positive(c["v_max"], "controller.v_max");
-    if (c["alpha"]) s.alpha = r.positive(c["alpha"], "controller.alpha");
-    if (c["damping"]) s.damping = r.nonNegative(c["damping"], "controller.damping");
-    if (c["mode"]) {
-      s.mode = r.string(c["mode"], "controller.mode");
-      if (s.mode != "paper" && s.mode != "guarded") r.fail("controller.mode", "must be 'paper' or 'guarded', not '" + s.mode + "'");
-    }
-    if (c["beta_guard"]) {
-      s.beta_guard = r.positive(c["beta_guard"], "controller.beta_guard");
-      if (s.beta_guard > 1) r.fail("controller.beta_guard", "must be in (0, 1]: the guard acts inside the repulsion zone");
-    }
-    if (c["guard_clearance"]) s.guard_clearance = r.nonNegative(c["guard_clearance"], "controller.guard_clearance");
-    if (c["null_space_repulsion"]) s.null_space_repulsion = r.boolean(c["null_space_repulsion"], "controller.null_space_repulsion");
-    if (c["all_active_pairs"]) s.all_active_pairs = r.boolean(c["all_active_pairs"], "controller.all_active_pairs");
-    if (c["intra_arm_pairs"]) s.intra_arm_pairs = r.boolean(c["intra_arm_pairs"], "controller.intra_arm_pairs");
-    if (c["body_pairs"]) s.body_pairs = r.boolean(c["body_pairs"], "controller.body_pairs");
-  }
+  // The control-point YAML's reader, with this file's error class and message form.
+  const config::strict::Source controller_source{file.string(), ErrorKind::RobotConfig, false};
+  config::ControllerYamlContext controller_context;
+  controller_context.rho_key = false;
+  for (const auto& arm : config.arms) controller_context.arm_names.push_back(arm.name);
+  if (const YAML::Node c = root["controller"])
+    config.controller = config::readControllerParameters(controller_source, c, "controller", controller_context);
+  config.controller.rho = config.repulsion_threshold;
 
   if (const YAML::Node s = root["simulation"]) {
     r.requireMap(s, "simulation");

@@ -26,10 +26,23 @@
 //     links: [panda_link1]       # links to fit (default: every arm link with geometry)
 //     mirror: false              # fit one arm and mirror it onto the other (two arms)
 //     seed: 1
-//   controller: {rate_hz: 50, v_max: 0.25, alpha: 6, damping: 0.05, mode: guarded, beta_guard: 0.3,
-//                guard_clearance: 0.0,
-//                null_space_repulsion: false, all_active_pairs: false, intra_arm_pairs: false,
-//                body_pairs: true}
+//   controller:                  # the keys of the control-point YAML's controller map but rho
+//     rate_hz: 50                # (which is repulsion_threshold above); read by
+//     v_max: 0.25                # config::readControllerParameters, defaults as shown
+//     alpha: 6
+//     damping: 0.05
+//     mode: guarded              # paper | guarded
+//     beta_guard: 0.3            # in (0, 1]
+//     guard_clearance: 0.0       # [m]
+//     nullspace: false           # older name null_space_repulsion (one of the two)
+//     all_active_pairs: false
+//     intra_arm_pairs: false
+//     body_pairs: true           # default absent: on in guarded mode, off in paper mode
+//     yielding: true
+//     yield_rule: frees_sooner   # priority | nearer_target | frees_sooner
+//     yield_arm: right           # one of `arms` (the arm that yields under priority)
+//     yield_after: 1.0           # [s] of mutual blocking before one arm yields
+//     yield_speed: 0.1           # [m/s] of the yielding arm's tool frame
 //   simulation: {...}            # kept as YAML text for the simulation module
 //   tuning: {...}                # kept as YAML text for the tuner
 #include <filesystem>
@@ -38,6 +51,7 @@
 #include <string>
 #include <vector>
 
+#include "config/control_model.h"
 #include "robot/robot_model.h"
 
 namespace sg::robot {
@@ -64,20 +78,6 @@ struct FitSettings {
   int seed = 1;
 };
 
-struct ControllerSettings {
-  double rate_hz = 50.0;
-  double v_max = 0.25;
-  double alpha = 6.0;
-  double damping = 0.05;
-  std::string mode = "guarded";  // paper | guarded
-  double beta_guard = 0.3;
-  double guard_clearance = 0.0;  // [m] sphere gap the guard keeps (config::ControllerParameters)
-  bool null_space_repulsion = false;
-  bool all_active_pairs = false;
-  bool intra_arm_pairs = false;
-  bool body_pairs = true;
-};
-
 struct RobotConfig {
   std::filesystem::path file;                 // where it was read from
   std::string robot;                          // display name ("" when absent)
@@ -89,7 +89,7 @@ struct RobotConfig {
   std::optional<double> margin;
   std::map<std::string, double> link_margins;
   FitSettings fit;
-  ControllerSettings controller;
+  config::ControllerParameters controller;   // controller.rho = repulsion_threshold
   std::string simulation_yaml;                // "" when absent
   std::string tuning_yaml;
 

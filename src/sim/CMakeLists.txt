@@ -21,7 +21,6 @@ add_library(sphereguard_sim
   conservativeness_audit.cpp
   coarse_sphere_model.cpp
   sim_setup.cpp
-  controller_settings.cpp
   config_section_reader.cpp
   tuning_config.cpp
   tuner.cpp

@@ -3,7 +3,6 @@
 #include "common/error.h"
 #include "config/control_yaml.h"
 #include "sim/coarse_sphere_model.h"
-#include "sim/controller_settings.h"
 
 namespace sg::sim {
 
@@ -21,7 +20,7 @@ SimSetup loadSimSetup(const SimSetupOptions& options) {
         options.geometry.empty() ? setup.robot_config->geometry : robot::parseGeometryKind(options.geometry);
     setup.model = coarseSphereModel(setup.robot, setup.robot_config->arms, kind, options.coarse_spheres,
                                     setup.robot_config->repulsion_threshold);
-    setup.model.controller = controllerParameters(*setup.robot_config);
+    setup.model.controller = setup.robot_config->controller;
   } else {
     if (options.spheres.empty()) throw Error(ErrorKind::Usage, "--spheres", "", "a control-point YAML is required");
     if (options.build_model && options.is_control_yaml && !options.is_control_yaml(options.spheres))

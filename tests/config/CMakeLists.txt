@@ -3,6 +3,7 @@ sg_add_test(test_config
     test_sha256.cpp
     test_control_yaml_malformed.cpp
     test_control_yaml_roundtrip.cpp
+    test_controller_parameters_yaml.cpp
     test_source_hash.cpp
     test_curobo_spheres.cpp
   LIBS sphereguard::config)

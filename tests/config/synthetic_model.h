@@ -83,6 +83,14 @@ inline config::ControlModel syntheticModel(unsigned seed = 0) {
   model.controller.v_max = positive(0.25);
   model.controller.mode = config::ControllerMode::Paper;
   model.controller.intra_arm_pairs = true;
+  // Every field off its default, so that round trips cover them.
+  model.controller.nullspace = true;
+  model.controller.body_pairs = seed % 3 == 0 ? std::optional<bool>() : std::optional<bool>(seed % 3 == 1);
+  model.controller.yielding = false;
+  model.controller.yield_rule = seed % 2 == 0 ? config::YieldRule::Priority : config::YieldRule::NearerTarget;
+  model.controller.yield_arm = "left";
+  model.controller.yield_after = positive(1.0 / 3.0);
+  model.controller.yield_speed = positive(0.07);
   config::LinkMetrics m;
   m.link = "left_link1";
   m.n = 1;

@@ -50,6 +50,11 @@ const MalformedCase kCases[] = {
     {"vector_length", 41, "arms.left.spheres[2].center", "list of 3 numbers"},
     {"beta_guard_range", 54, "controller.beta_guard", "(0, 1]"},
     {"bool_type", 54, "controller.body_pairs", "true or false"},
+    {"unknown_yield_rule", 54, "controller.yield_rule",
+     "unknown yield rule 'politest' (expected priority, nearer_target or frees_sooner)"},
+    {"yield_arm_not_an_arm", 54, "controller.yield_arm", "'right' is not an arm (the arms are: left)"},
+    {"yield_after_not_positive", 54, "controller.yield_after", "must be > 0"},
+    {"nullspace_both_names", 55, "controller.null_space_repulsion", "older name of nullspace"},
 };
 
 TEST(ControlYamlMalformed, TheValidBaseIsAccepted) {

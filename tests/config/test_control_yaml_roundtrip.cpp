@@ -90,9 +90,25 @@ void expectSameModel(const ControlModel& a, const ControlModel& b) {
   }
   EXPECT_EQ(a.body.size(), b.body.size());
   EXPECT_EQ(a.ignored_pairs.size(), b.ignored_pairs.size());
-  EXPECT_EQ(a.controller.rate_hz, b.controller.rate_hz);
-  EXPECT_EQ(a.controller.mode, b.controller.mode);
-  EXPECT_EQ(a.controller.intra_arm_pairs, b.controller.intra_arm_pairs);
+  const sg::config::ControllerParameters& ca = a.controller;
+  const sg::config::ControllerParameters& cb = b.controller;
+  EXPECT_EQ(ca.rate_hz, cb.rate_hz);
+  EXPECT_EQ(ca.v_max, cb.v_max);
+  EXPECT_EQ(ca.alpha, cb.alpha);
+  EXPECT_EQ(ca.rho, cb.rho);
+  EXPECT_EQ(ca.damping, cb.damping);
+  EXPECT_EQ(ca.mode, cb.mode);
+  EXPECT_EQ(ca.beta_guard, cb.beta_guard);
+  EXPECT_EQ(ca.guard_clearance, cb.guard_clearance);
+  EXPECT_EQ(ca.nullspace, cb.nullspace);
+  EXPECT_EQ(ca.all_active_pairs, cb.all_active_pairs);
+  EXPECT_EQ(ca.intra_arm_pairs, cb.intra_arm_pairs);
+  EXPECT_EQ(ca.body_pairs, cb.body_pairs);
+  EXPECT_EQ(ca.yielding, cb.yielding);
+  EXPECT_EQ(ca.yield_rule, cb.yield_rule);
+  EXPECT_EQ(ca.yield_arm, cb.yield_arm);
+  EXPECT_EQ(ca.yield_after, cb.yield_after);
+  EXPECT_EQ(ca.yield_speed, cb.yield_speed);
   ASSERT_EQ(a.metrics.size(), b.metrics.size());
   EXPECT_EQ(a.metrics[0].gap_p95, b.metrics[0].gap_p95);
   EXPECT_EQ(a.metrics[0].fit_seconds, b.metrics[0].fit_seconds);
@@ -115,6 +131,7 @@ TEST(ControlYamlRoundTrip, RandomModelsGiveIdenticalBytes) {
     const ControlModel model = sg::test::syntheticModel(seed);
     const std::string first = sg::config::toControlYamlText(model);
     const ControlModel read_back = sg::config::parseControlYaml(first, "seed.yaml");
+    expectSameModel(model, read_back);
     const std::string second = sg::config::toControlYamlText(read_back);
     ASSERT_EQ(first, second) << "seed " << seed;
     const std::string third = sg::config::toControlYamlText(sg::config::parseControlYaml(second, "again.yaml"));

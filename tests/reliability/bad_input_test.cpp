@@ -251,6 +251,8 @@ std::vector<Row> badInputs() {
                         ErrorKind::RobotConfig, {"robot.yaml", "repulsion_threshold", "must be a number"}));
   rows.push_back(fitRow("RobotConfigNanMargin", base_urdf, kRobotConfig + std::string("margin: .nan\n"),
                         ErrorKind::RobotConfig, {"robot.yaml", "margin", "finite"}));
+  rows.push_back(fitRow("RobotConfigUnknownYieldRule", base_urdf, kRobotConfig + std::string("controller: {yield_rule: politest}\n"),
+                        ErrorKind::RobotConfig, {"robot.yaml", "controller.yield_rule", "unknown yield rule 'politest'"}));
   rows.push_back(fitRow("RobotConfigInvalidYaml", base_urdf, kRobotConfig + std::string("arms: [unclosed\n"),
                         ErrorKind::RobotConfig, {"robot.yaml", "line", "invalid YAML"}));
 
@@ -266,6 +268,8 @@ std::vector<Row> badInputs() {
                                 {"arms.left.max_velocity", "has 2 entries but must have 3"}));
   rows.push_back(controlYamlRow("ControlYamlJointsVsDof", malformedControlYaml("joints_vs_dof"),
                                 {"arms.left.joints", "has 3 entries but must have 4"}));
+  rows.push_back(controlYamlRow("ControlYamlYieldArmNotAnArm", malformedControlYaml("yield_arm_not_an_arm"),
+                                {"line 54", "controller.yield_arm", "'right' is not an arm"}));
   rows.push_back(controlYamlRow("ControlYamlSyntaxError", malformedControlYaml("syntax_error"), {"(syntax)", "malformed YAML"}));
   {
     Row row{"ControlYamlForAnotherUrdf",

@@ -2,7 +2,10 @@
 // with the key named, and the shipped configs/*.yaml fit the real robots.
 #include <gtest/gtest.h>
 
+#include <optional>
+
 #include "common/error.h"
+#include "config/control_model.h"
 #include "robot/robot_config.h"
 #include "support/test_support.h"
 #include "test_urdfs.h"
@@ -58,9 +61,14 @@ TEST(RobotConfig, ParsesEveryKey) {
   EXPECT_TRUE(c.fit.mirror);
   EXPECT_EQ(c.fit.seed, 7);
   EXPECT_DOUBLE_EQ(c.controller.rate_hz, 100);
-  EXPECT_EQ(c.controller.mode, "paper");
+  EXPECT_DOUBLE_EQ(c.controller.v_max, 0.3);
+  EXPECT_DOUBLE_EQ(c.controller.alpha, 5);
+  EXPECT_DOUBLE_EQ(c.controller.damping, 0.1);
+  EXPECT_DOUBLE_EQ(c.controller.rho, 0.06);  // repulsion_threshold
+  EXPECT_EQ(c.controller.mode, config::ControllerMode::Paper);
   EXPECT_DOUBLE_EQ(c.controller.beta_guard, 0.5);
-  EXPECT_FALSE(c.controller.body_pairs);
+  EXPECT_EQ(c.controller.body_pairs, std::optional<bool>(false));
+  EXPECT_FALSE(c.controller.bodyPairsOn());
   EXPECT_NE(c.simulation_yaml.find("same_target"), std::string::npos);
   EXPECT_NE(c.tuning_yaml.find("trials: 20"), std::string::npos);
 }
@@ -72,7 +80,19 @@ TEST(RobotConfig, MinimalConfigHasDefaults) {
   EXPECT_DOUBLE_EQ(c.repulsion_threshold, 0.05);
   EXPECT_DOUBLE_EQ(c.defaultMargin(), 0.025);
   EXPECT_EQ(c.fit.method, FitMethod::Optimized);
-  EXPECT_EQ(c.controller.mode, "guarded");
+  const config::ControllerParameters defaults;
+  EXPECT_EQ(c.controller.mode, config::ControllerMode::Guarded);
+  EXPECT_DOUBLE_EQ(c.controller.rho, 0.05);
+  EXPECT_EQ(c.controller.rate_hz, defaults.rate_hz);
+  EXPECT_EQ(c.controller.beta_guard, defaults.beta_guard);
+  EXPECT_FALSE(c.controller.nullspace);
+  EXPECT_FALSE(c.controller.body_pairs.has_value());
+  EXPECT_TRUE(c.controller.bodyPairsOn());
+  EXPECT_EQ(c.controller.yielding, defaults.yielding);
+  EXPECT_EQ(c.controller.yield_rule, defaults.yield_rule);
+  EXPECT_EQ(c.controller.yield_arm, defaults.yield_arm);
+  EXPECT_EQ(c.controller.yield_after, defaults.yield_after);
+  EXPECT_EQ(c.controller.yield_speed, defaults.yield_speed);
   EXPECT_TRUE(c.simulation_yaml.empty());
   EXPECT_DOUBLE_EQ(parseRobotConfig("arms: {arm: {base: a, tip: b}}\nmargin: 0.01", "x.yaml").defaultMargin(), 0.01);
 }
@@ -117,6 +137,86 @@ TEST(RobotConfig, StrictAboutKeysTypesAndValues) {
   expectConfigError("arms: [a, b]", "arms", "mapping");
   expectConfigError("arms: {left: {base: a, tip: b}\n", "line 2", "invalid YAML");
   expectConfigError("- just\n- a list\n", "(top level)", "mapping");
+}
+
+const std::string kTwoArms = "arms: {left: {base: t, tip: l}, right: {base: t, tip: r}}\n";
+
+TEST(RobotConfig, ReadsTheControllerKeysOfTheControlPointYaml) {
+  const RobotConfig c = parseRobotConfig(kTwoArms +
+                                             "repulsion_threshold: 0.07\n"
+                                             "controller:\n"
+                                             "  guard_clearance: 0.01\n"
+                                             "  nullspace: true\n"
+                                             "  all_active_pairs: true\n"
+                                             "  intra_arm_pairs: true\n"
+                                             "  body_pairs: true\n"
+                                             "  yielding: false\n"
+                                             "  yield_rule: priority\n"
+                                             "  yield_arm: left\n"
+                                             "  yield_after: 2.5\n"
+                                             "  yield_speed: 0.05\n",
+                                         "x.yaml");
+  const config::ControllerParameters& p = c.controller;
+  EXPECT_DOUBLE_EQ(p.rho, 0.07);
+  EXPECT_DOUBLE_EQ(p.guard_clearance, 0.01);
+  EXPECT_TRUE(p.nullspace);
+  EXPECT_TRUE(p.all_active_pairs);
+  EXPECT_TRUE(p.intra_arm_pairs);
+  EXPECT_EQ(p.body_pairs, std::optional<bool>(true));
+  EXPECT_FALSE(p.yielding);
+  EXPECT_EQ(p.yield_rule, config::YieldRule::Priority);
+  EXPECT_EQ(p.yield_arm, "left");
+  EXPECT_DOUBLE_EQ(p.yield_after, 2.5);
+  EXPECT_DOUBLE_EQ(p.yield_speed, 0.05);
+  EXPECT_EQ(parseRobotConfig(kTwoArms + "controller: {yield_rule: nearer_target}", "x.yaml").controller.yield_rule,
+            config::YieldRule::NearerTarget);
+  EXPECT_EQ(parseRobotConfig(kTwoArms + "controller: {yield_rule: frees_sooner}", "x.yaml").controller.yield_rule,
+            config::YieldRule::FreesSooner);
+}
+
+TEST(RobotConfig, OlderNullSpaceKeyIsASynonym) {
+  EXPECT_TRUE(parseRobotConfig(kTwoArms + "controller: {null_space_repulsion: true}", "x.yaml").controller.nullspace);
+  EXPECT_FALSE(parseRobotConfig(kTwoArms + "controller: {null_space_repulsion: false}", "x.yaml").controller.nullspace);
+  expectConfigError(kTwoArms + "controller: {nullspace: true, null_space_repulsion: true}",
+                    "controller.null_space_repulsion", "older name of nullspace");
+}
+
+TEST(RobotConfig, BodyPairsUnsetFollowTheModeSetHoldInBoth) {
+  auto controller = [](const std::string& map) {
+    return parseRobotConfig(kTwoArms + "controller: " + map, "x.yaml").controller;
+  };
+  EXPECT_FALSE(controller("{mode: paper}").body_pairs.has_value());
+  EXPECT_FALSE(controller("{mode: paper}").bodyPairsOn());
+  EXPECT_TRUE(controller("{mode: guarded}").bodyPairsOn());
+  EXPECT_TRUE(controller("{mode: paper, body_pairs: true}").bodyPairsOn());
+  EXPECT_FALSE(controller("{mode: guarded, body_pairs: false}").bodyPairsOn());
+}
+
+TEST(RobotConfig, BadControllerValuesNameTheFileAndKey) {
+  expectConfigError(kTwoArms + "controller: {yield_rule: politest}", "controller.yield_rule",
+                    "unknown yield rule 'politest' (expected priority, nearer_target or frees_sooner)");
+  expectConfigError(kTwoArms + "controller: {yield_arm: middle}", "controller.yield_arm",
+                    "'middle' is not an arm (the arms are: left, right)");
+  // Checked against this config's arms: a one-arm config has no "right".
+  expectConfigError("arms: {arm: {base: a, tip: b}}\ncontroller: {yield_arm: right}", "controller.yield_arm",
+                    "(the arms are: arm)");
+  expectConfigError(kTwoArms + "controller: {yield_arm: ''}", "controller.yield_arm", "must not be empty");
+  expectConfigError(kTwoArms + "controller: {yield_after: 0}", "controller.yield_after", "must be > 0");
+  expectConfigError(kTwoArms + "controller: {yield_after: .inf}", "controller.yield_after", "must be finite");
+  expectConfigError(kTwoArms + "controller: {yield_speed: -0.1}", "controller.yield_speed", "must be > 0");
+  expectConfigError(kTwoArms + "controller: {yielding: maybe}", "controller.yielding", "true or false");
+  expectConfigError(kTwoArms + "controller: {body_pairs: yes}", "controller.body_pairs", "true or false");
+  expectConfigError(kTwoArms + "controller: {beta_guard: 0}", "controller.beta_guard", "(0, 1]");
+  // rho is the top-level repulsion_threshold here.
+  expectConfigError(kTwoArms + "controller: {rho: 0.05}", "controller.rho", "repulsion_threshold");
+  expectConfigError(kTwoArms + "controller: 3", "controller", "must be a map");
+  // The message names the key alone, without the line of the control-point YAML's form.
+  try {
+    (void)parseRobotConfig(kTwoArms + "controller: {yield_after: 0}", "cfg.yaml");
+    ADD_FAILURE();
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(), "cfg.yaml: controller.yield_after: must be > 0, got 0");
+  }
 }
 
 TEST(RobotConfig, MissingFileIsAnIoError) {

@@ -86,6 +86,8 @@ TEST(RuntimeAllocations, ZeroPerTickInPaperAndGuardedModes) {
   for (const auto mode : {config::ControllerMode::Paper, config::ControllerMode::Guarded}) {
     for (const bool options : {false, true}) {
       config::ControlModel source = test::makeTwoArmModel(10, mode);
+      // Body pairs in paper mode too (unset, they are off there): the run should exercise them.
+      source.controller.body_pairs = true;
       source.controller.nullspace = options;
       source.controller.all_active_pairs = options;
       source.controller.intra_arm_pairs = options;
