@@ -74,6 +74,14 @@ class Chain {
   std::vector<ChainJoint> joints_;
   std::string tip_link_;
   Eigen::Isometry3d tip_offset_ = Eigen::Isometry3d::Identity();
+  // Per joint, what lets forward() skip work: an origin without rotation, an axis along a
+  // coordinate axis (then the joint's rotation only mixes two columns).
+  struct JointShape {
+    bool origin_unrotated = false;
+    int coordinate_axis = -1;  // 0..2, or -1 for a general axis
+    double axis_sign = 1.0;
+  };
+  std::vector<JointShape> shapes_;
 };
 
 }  // namespace sg::kin

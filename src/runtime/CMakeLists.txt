@@ -7,7 +7,9 @@ add_library(sphereguard_runtime
   formulas.cpp
   guard.cpp
   joint_limits.cpp
-  workspace.cpp)
+  pair_scan.cpp
+  workspace.cpp
+  yielding.cpp)
 add_library(sphereguard::runtime ALIAS sphereguard_runtime)
 target_link_libraries(sphereguard_runtime PUBLIC sphereguard::kinematics sphereguard::config sphereguard::common
   Eigen3::Eigen)

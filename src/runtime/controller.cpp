@@ -7,11 +7,18 @@
 #include "runtime/formulas.h"
 #include "runtime/guard.h"
 #include "runtime/joint_limits.h"
+#include "runtime/pair_scan.h"
+#include "runtime/yielding.h"
 
 namespace sg::runtime {
 namespace {
 
-constexpr double kInfinity = std::numeric_limits<double>::infinity();
+// The guard re-solves at most this often when its command breaks pairs it did not guard.
+constexpr int kGuardRounds = 3;
+// Damping of the null-space term's scalar gain (its response a = eᵀJ_c N J_cᵀe is about the
+// squared lever of the null-space motion on the control point, 0.01-0.3 m² on arm-sized
+// chains): where a is below about this, the null space cannot move the point and is left alone.
+constexpr double kNullSpaceDamping = 0.01;
 
 bool inputIsValid(const ControllerModel& model, const Input& input) {
   const double tolerance = model.options().position_tolerance;
@@ -28,59 +35,6 @@ bool inputIsValid(const ControllerModel& model, const Input& input) {
 
 void setSafeCommand(const ControllerModel& model, Output& output) {
   for (int a = 0; a < kArmCount; ++a) output.qdot[static_cast<size_t>(a)].setZero(model.dof(a));
-}
-
-struct PairEnd {
-  Eigen::Vector3d center;
-  double radius;
-  double margin;
-};
-
-PairEnd endA(const ControllerModel& model, const Workspace& workspace, const SpherePair& pair) {
-  const ModelSphere& sphere = model.arm(pair.arm_a).spheres[static_cast<size_t>(pair.sphere_a)];
-  return {workspace.arms[static_cast<size_t>(pair.arm_a)].centers.col(pair.sphere_a), sphere.radius, sphere.margin};
-}
-
-PairEnd endB(const ControllerModel& model, const Workspace& workspace, const SpherePair& pair) {
-  if (pair.arm_b == kBodyArm) {
-    const ModelBodySphere& sphere = model.body()[static_cast<size_t>(pair.sphere_b)];
-    return {sphere.center, sphere.radius, sphere.margin};
-  }
-  const ModelSphere& sphere = model.arm(pair.arm_b).spheres[static_cast<size_t>(pair.sphere_b)];
-  return {workspace.arms[static_cast<size_t>(pair.arm_b)].centers.col(pair.sphere_b), sphere.radius, sphere.margin};
-}
-
-double pairBeta(const ControllerModel& model, const Workspace& workspace, const SpherePair& pair) {
-  const PairEnd a = endA(model, workspace, pair);
-  const PairEnd b = endB(model, workspace, pair);
-  return sensitivityIndex(a.center, b.center, a.radius, b.radius, a.margin, b.margin);
-}
-
-// A pair's β and what the guard's β_guard is compared with: the index of the gap left above
-// the guard's clearance, (d − c)/(m_i + m_j) = β − c·w with w = 1/(m_i + m_j) (β when c = 0).
-struct PairIndices {
-  double beta, guard_index;
-};
-PairIndices pairIndices(const ControllerModel& model, const Workspace& workspace, const SpherePair& pair) {
-  const PairEnd a = endA(model, workspace, pair);
-  const PairEnd b = endB(model, workspace, pair);
-  const double beta = sensitivityIndex(a.center, b.center, a.radius, b.radius, a.margin, b.margin);
-  return {beta, beta - model.parameters().guard_clearance / (a.margin + b.margin)};
-}
-
-// Keeps the kMaxGuardPairs smallest β offered, sorted ascending (insertion into a tiny array).
-void offerGuardPair(Workspace& workspace, const SpherePair& pair, double beta) {
-  int count = workspace.guard_pair_count;
-  if (count == kMaxGuardPairs && !(beta < workspace.guard_betas[kMaxGuardPairs - 1])) return;
-  int slot = count < kMaxGuardPairs ? count : kMaxGuardPairs - 1;
-  while (slot > 0 && workspace.guard_betas[static_cast<size_t>(slot - 1)] > beta) {
-    workspace.guard_betas[static_cast<size_t>(slot)] = workspace.guard_betas[static_cast<size_t>(slot - 1)];
-    workspace.guard_pairs[static_cast<size_t>(slot)] = workspace.guard_pairs[static_cast<size_t>(slot - 1)];
-    --slot;
-  }
-  workspace.guard_betas[static_cast<size_t>(slot)] = beta;
-  workspace.guard_pairs[static_cast<size_t>(slot)] = pair;
-  if (count < kMaxGuardPairs) workspace.guard_pair_count = count + 1;
 }
 
 // Linear Jacobian of sphere `sphere_index`'s center into arm.point_jacobian (3 × frame).
@@ -106,48 +60,154 @@ void addPointRepulsion(const ControllerModel& model, Workspace& workspace, int a
 
 // The left (a) control point gets v·u, the right (b) one −v·u, u from b to a (DESIGN 2.4).
 void addPairRepulsion(const ControllerModel& model, Workspace& workspace, const SpherePair& pair, double speed) {
-  const PairEnd a = endA(model, workspace, pair);
-  const PairEnd b = endB(model, workspace, pair);
-  const Eigen::Vector3d u = repulsionDirection(a.center, b.center, model.fallbackDirection());
+  const Eigen::Vector3d u = repulsionDirection(pairCenterA(model, workspace, pair), pairCenterB(model, workspace, pair),
+                                               model.fallbackDirection());
   addPointRepulsion(model, workspace, pair.arm_a, pair.sphere_a, speed * u);
   if (pair.arm_b != kBodyArm) addPointRepulsion(model, workspace, pair.arm_b, pair.sphere_b, -speed * u);
 }
 
-double pairSpeed(const config::ControllerParameters& parameters, double beta) {
-  return beta <= 0.0 ? parameters.v_max : repulsiveSpeed(beta, parameters.v_max, parameters.alpha);
+// The control point of `arm` in the closest pair and the direction it is pushed (+u for
+// end a, −u for end b); sphere −1 when the arm carries no end of it.
+struct ControlPoint {
+  int sphere = -1;
+  Eigen::Vector3d push = Eigen::Vector3d::Zero();
+};
+ControlPoint controlPointOf(const ControllerModel& model, const Workspace& workspace, const SpherePair& pair, int arm) {
+  ControlPoint point;
+  if (pair.arm_a < 0) return point;
+  const Eigen::Vector3d u = repulsionDirection(pairCenterA(model, workspace, pair), pairCenterB(model, workspace, pair),
+                                               model.fallbackDirection());
+  // An intra-arm pair has both ends on this arm; its a end stands for it.
+  if (pair.arm_a == arm) {
+    point.sphere = pair.sphere_a;
+    point.push = u;
+  } else if (pair.arm_b == arm) {
+    point.sphere = pair.sphere_b;
+    point.push = -u;
+  }
+  return point;
 }
 
-void addAllActiveRepulsion(const ControllerModel& model, Workspace& workspace) {
-  const auto& parameters = model.parameters();
-  for (const SpherePair& pair : model.crossPairs()) {
-    const double beta = workspace.beta(pair.sphere_a, pair.sphere_b);
-    if (beta < 1.0) addPairRepulsion(model, workspace, pair, pairSpeed(parameters, beta));
-  }
-  for (const auto* pairs : {&model.intraPairs(), &model.bodyPairs()}) {
-    for (const SpherePair& pair : *pairs) {
-      const double beta = pairBeta(model, workspace, pair);
-      if (beta < 1.0) addPairRepulsion(model, workspace, pair, pairSpeed(parameters, beta));
+// DESIGN 2.6c: joint motion in the null space of J_e that moves the control point along its
+// push direction at `speed`: q̇ = κ·N·J_cᵀe with N the null-space projector, κ from the
+// point's response a = eᵀJ_c N J_cᵀe, damped where the null space has no leverage.
+// Returns the separation speed it gives the control point.
+double addNullSpaceRepulsion(const ControllerModel& model, Workspace& workspace, int arm_index,
+                             const ControlPoint& point, double speed) {
+  ArmWorkspace& arm = workspace.arms[static_cast<size_t>(arm_index)];
+  const int frame = computePointJacobian(model, workspace, arm_index, point.sphere);
+  if (frame == 0 || !(speed > 0.0)) return 0.0;
+  const int dof = model.dof(arm_index);
+  JointVector direction = JointVector::Zero(dof);
+  direction.head(frame) = arm.point_jacobian.transpose() * point.push;
+  // The exact null space: J_eᵀ = QR, and Q's columns past the first six are orthogonal to
+  // J_e's rows, so N = Q₂Q₂ᵀ moves no end effector at all (a damped I − J⁺J would leak
+  // λ²/(σ² + λ²) of the motion into it). An arm with six joints or fewer has none.
+  if (dof <= 6) return 0.0;
+  arm.null_qr.compute(arm.tip_jacobian.transpose());
+  JointVector coordinates = arm.null_qr.householderQ().transpose() * direction;
+  coordinates.head(6).setZero();
+  const JointVector null_direction = arm.null_qr.householderQ() * coordinates;
+  const double response = direction.dot(null_direction);
+  if (!(response > 0.0)) return 0.0;
+  const double kappa = speed * response / (response * response + kNullSpaceDamping * kNullSpaceDamping);
+  arm.qdot_command += kappa * null_direction;
+  return kappa * response;
+}
+
+// Guarded mode: the command's repulsive part (q̇ − J_e⁺ẋ_o) must move the control point
+// along its push direction at least as fast as q̇_rep does at rest; a shortfall is made up
+// by the least joint motion J_cᵀe·shortfall/‖J_cᵀe‖². Returns what was added [m/s].
+double applyRepulsionFloor(const ControllerModel& model, Workspace& workspace, int arm_index, const ControlPoint& point) {
+  ArmWorkspace& arm = workspace.arms[static_cast<size_t>(arm_index)];
+  const int frame = computePointJacobian(model, workspace, arm_index, point.sphere);
+  if (frame == 0) return 0.0;
+  JointVector lever = JointVector::Zero(frame);
+  lever.noalias() = arm.point_jacobian.transpose() * point.push;
+  const double lever2 = lever.squaredNorm();
+  if (!(lever2 > 1e-12)) return 0.0;
+  const double at_rest = lever.dot(arm.qdot_repulsion.head(frame));
+  const double now = lever.dot((arm.qdot_command - arm.qdot_plan).head(frame));
+  const double shortfall = at_rest - now;
+  if (!(shortfall > 0.0)) return 0.0;
+  arm.qdot_command.head(frame) += (shortfall / lever2) * lever;
+  return shortfall;
+}
+
+// One arm's nominal command (steps 5-6 of the header) into arm.qdot_command.
+void armCommand(const ControllerModel& model, Workspace& workspace, const Input& input, int arm_index, bool collision,
+                bool yielding, const SpherePair& closest, Diagnostics& diagnostics) {
+  const config::ControllerParameters& parameters = model.parameters();
+  const RuntimeOptions& options = model.options();
+  const ModelArm& arm = model.arm(arm_index);
+  ArmWorkspace& arm_workspace = workspace.arms[static_cast<size_t>(arm_index)];
+  ArmDiagnostics& arm_diagnostics = diagnostics.arms[static_cast<size_t>(arm_index)];
+  const ArmInput& arm_input = input.arms[static_cast<size_t>(arm_index)];
+  const Twist& plan = arm_input.twist;
+  const bool repulsed = arm_workspace.qdot_repulsion.squaredNorm() > 0.0;
+
+  if (collision) {
+    arm_workspace.qdot_command = arm_workspace.qdot_repulsion;
+    arm_diagnostics.s = 0.0;
+  } else if (yielding) {
+    retreatVelocity(model, workspace, arm_index, arm_input.q, arm_workspace.qdot_command);
+    arm_workspace.qdot_command += arm_workspace.qdot_repulsion;
+  } else {
+    const Eigen::Vector3d planned_linear = plan.head<3>();
+    const double planned_speed = planned_linear.norm();
+    const Twist repulsion_twist = arm_workspace.tip_jacobian.lazyProduct(arm_workspace.qdot_repulsion);
+    const double w = projectionBlend(planned_speed, options.blend_speed);
+    double s = 1.0;
+    if (repulsed && planned_speed > 0.0) {
+      arm_diagnostics.gamma = projectionAngle(repulsion_twist.head<3>(), planned_linear);
+      s = boundedProjectionScale(repulsion_twist.head<3>(), planned_linear, options.projection_scale_limit);
+    }
+    arm_diagnostics.s = s;
+    arm_diagnostics.blend = w;
+    arm_diagnostics.at_rest = !(planned_speed > 0.0);
+    const Twist blended = (1.0 - w) * plan + w * projectedTwist(plan, s);
+    applyDampedPseudoInverse<6>(arm_workspace.tip_jacobian, arm_workspace.llt6, blended, arm_workspace.qdot_command);
+    if (w < 1.0) arm_workspace.qdot_command += (1.0 - w) * arm_workspace.qdot_repulsion;
+    if (repulsed) {
+      const ControlPoint point = controlPointOf(model, workspace, closest, arm_index);
+      if (point.sphere >= 0) {
+        const double speed = diagnostics.repulsive_speed;
+        if (parameters.nullspace)
+          arm_diagnostics.nullspace_speed = addNullSpaceRepulsion(model, workspace, arm_index, point, speed);
+        if (parameters.mode == config::ControllerMode::Guarded) {
+          applyDampedPseudoInverse<6>(arm_workspace.tip_jacobian, arm_workspace.llt6, plan, arm_workspace.qdot_plan);
+          arm_diagnostics.floor_added = applyRepulsionFloor(model, workspace, arm_index, point);
+        }
+      }
     }
   }
+  if (!arm_workspace.qdot_command.allFinite()) arm_workspace.qdot_command.setZero();
+  arm_diagnostics.velocity_scale = scaleToVelocityLimits(arm_workspace.qdot_command, arm.max_velocity);
+  velocityBox(arm_input.q, arm.lower, arm.upper, arm.max_velocity, model.dt(), arm_workspace.box_lower,
+              arm_workspace.box_upper);
+  clampToBox(arm_workspace.qdot_command, arm_workspace.box_lower, arm_workspace.box_upper);
 }
 
-// Fills one guard constraint row: ḋ = n̂ᵀ(J_a q̇_A − J_b q̇_B).
-void addGuardConstraint(const ControllerModel& model, Workspace& workspace, int c, const SpherePair& pair) {
+// Fills guard constraint row c for `pair`: ḋ = n̂ᵀ(J_a q̇_A − J_b q̇_B).
+void setGuardConstraint(const ControllerModel& model, Workspace& workspace, int c, const SpherePair& pair) {
   GuardProblem& problem = workspace.guard;
-  const PairEnd a = endA(model, workspace, pair);
-  const PairEnd b = endB(model, workspace, pair);
-  const Eigen::Vector3d normal = repulsionDirection(a.center, b.center, model.fallbackDirection());
+  const Eigen::Vector3d a = pairCenterA(model, workspace, pair);
+  const Eigen::Vector3d b = pairCenterB(model, workspace, pair);
+  const Eigen::Vector3d normal = repulsionDirection(a, b, model.fallbackDirection());
   GuardConstraint& constraint = problem.constraints[static_cast<size_t>(c)];
   constraint = GuardConstraint{};
-  // The gap above the clearance the guard keeps (the gap itself when it keeps none).
-  constraint.gap = (a.center - b.center).norm() - a.radius - b.radius - model.parameters().guard_clearance;
+  const ModelSphere& sphere_a = model.arm(pair.arm_a).spheres[static_cast<size_t>(pair.sphere_a)];
+  const double radius_b = pair.arm_b == kBodyArm ? model.body()[static_cast<size_t>(pair.sphere_b)].radius
+                                                  : model.arm(pair.arm_b).spheres[static_cast<size_t>(pair.sphere_b)].radius;
+  const double gap = (a - b).norm() - sphere_a.radius - radius_b;
+  constraint.gap = gap - model.parameters().guard_clearance;
   problem.rows.row(c).setZero();
 
   auto offsetOf = [&](int arm) { return arm == kLeft ? 0 : model.dof(kLeft); };
   const int frame_a = computePointJacobian(model, workspace, pair.arm_a, pair.sphere_a);
   constraint.offset_a = offsetOf(pair.arm_a);
   constraint.columns_a = frame_a;
-  constraint.reach_a = model.arm(pair.arm_a).spheres[static_cast<size_t>(pair.sphere_a)].reach;
+  constraint.reach_a = sphere_a.reach;
   if (frame_a > 0)
     problem.rows.row(c).segment(constraint.offset_a, frame_a) +=
         normal.transpose().lazyProduct(workspace.arms[static_cast<size_t>(pair.arm_a)].point_jacobian);
@@ -162,12 +222,78 @@ void addGuardConstraint(const ControllerModel& model, Workspace& workspace, int 
   }
 }
 
+void computeMotions(const ControllerModel& model, Workspace& workspace, const BothArmsVector& command) {
+  const int left_dof = model.dof(kLeft);
+  for (int a = 0; a < kArmCount; ++a) {
+    ArmWorkspace& arm = workspace.arms[static_cast<size_t>(a)];
+    arm.solve_result = a == kLeft ? command.head(left_dof) : command.segment(left_dof, model.dof(kRight));
+    computeArmMotion(model.arm(a), arm.pose, arm.solve_result, arm.motion);
+  }
+}
+
+// Step 7: every pair checked under the nominal command; when some would lose more than the
+// promise allows, the QP on the most urgent ones, then every pair checked again under its
+// solution (pairs it breaks join the QP while there is room), and a final scaling for the rest.
+void applyGuardStep(const ControllerModel& model, Workspace& workspace, Diagnostics& diagnostics) {
+  const int left_dof = model.dof(kLeft);
+  const int right_dof = model.dof(kRight);
+  BothArmsVector& command = workspace.joint_command;
+  command.head(left_dof) = workspace.arms[kLeft].qdot_command;
+  command.tail(right_dof) = workspace.arms[kRight].qdot_command;
+  computeMotions(model, workspace, command);
+  const ScanResult selection = scanGuardPairs(model, workspace, ScanPurpose::Select);
+  diagnostics.guard_violations = selection.violations;
+  diagnostics.guard_pairs_checked = selection.pairs_checked;
+  if (selection.violations > 0) {
+    GuardProblem& problem = workspace.guard;
+    problem.lower.head(left_dof) = workspace.arms[kLeft].box_lower;
+    problem.lower.tail(right_dof) = workspace.arms[kRight].box_lower;
+    problem.upper.head(left_dof) = workspace.arms[kLeft].box_upper;
+    problem.upper.tail(right_dof) = workspace.arms[kRight].box_upper;
+    const BothArmsVector nominal = command;
+    int built = 0;
+    double scale = 1.0;
+    for (int round = 0; round < kGuardRounds; ++round) {
+      for (; built < workspace.guard_pair_count; ++built)
+        setGuardConstraint(model, workspace, built, workspace.guard_pairs[static_cast<size_t>(built)]);
+      problem.count = built;
+      command = nominal;
+      applyGuard(problem, command);
+      computeMotions(model, workspace, command);
+      const ScanResult check = scanGuardPairs(model, workspace, ScanPurpose::Verify);
+      diagnostics.guard_pairs_checked += check.pairs_checked;
+      scale = check.scale;
+      if (check.added == 0 || round + 1 == kGuardRounds) break;
+    }
+    if (scale < 1.0) command *= scale;
+    diagnostics.guard_acted = true;
+    diagnostics.guard_scale = scale < 1.0 ? scale : 1.0;
+    if (!command.allFinite()) {
+      command.setZero();
+      diagnostics.guard_scale = 0.0;
+    }
+    workspace.arms[kLeft].qdot_command = command.head(left_dof);
+    workspace.arms[kRight].qdot_command = command.tail(right_dof);
+  }
+  diagnostics.guard_pair_count = workspace.guard_pair_count;
+  for (int c = 0; c < workspace.guard_pair_count; ++c) {
+    const SpherePair& pair = workspace.guard_pairs[static_cast<size_t>(c)];
+    diagnostics.guard_pairs[static_cast<size_t>(c)] = pair;
+    const double radius_a = model.arm(pair.arm_a).spheres[static_cast<size_t>(pair.sphere_a)].radius;
+    const double radius_b = pair.arm_b == kBodyArm ? model.body()[static_cast<size_t>(pair.sphere_b)].radius
+                                                    : model.arm(pair.arm_b).spheres[static_cast<size_t>(pair.sphere_b)].radius;
+    diagnostics.guard_gaps[static_cast<size_t>(c)] =
+        (pairCenterA(model, workspace, pair) - pairCenterB(model, workspace, pair)).norm() - radius_a - radius_b;
+  }
+}
+
 }  // namespace
 
 const char* statusName(Status status) {
   switch (status) {
     case Status::Ok: return "ok";
     case Status::Repulsing: return "repulsing";
+    case Status::Yielding: return "yielding";
     case Status::Stopped: return "stopped";
     case Status::PredictedCollision: return "predicted_collision";
     case Status::InvalidInput: return "invalid_input";
@@ -186,146 +312,65 @@ Status update(const ControllerModel& model, Workspace& workspace, const Input& i
     return output.status;
   }
 
-  // 1. Kinematics of both arms.
+  // 1. Kinematics of both arms (and the factorization of J_e J_eᵀ + λ²I every solve uses).
   for (int a = 0; a < kArmCount; ++a) {
     const ModelArm& arm = model.arm(a);
     ArmWorkspace& arm_workspace = workspace.arms[static_cast<size_t>(a)];
     arm.chain.forward(input.arms[static_cast<size_t>(a)].q, arm_workspace.pose);
     arm.chain.tipJacobian(arm_workspace.pose, arm_workspace.tip_jacobian);
+    factorDampedGram<6>(arm_workspace.tip_jacobian, parameters.damping, arm_workspace.llt6);
     for (size_t i = 0; i < arm.spheres.size(); ++i)
       arm_workspace.centers.col(static_cast<Eigen::Index>(i)) =
           arm_workspace.pose.frames[static_cast<size_t>(arm.spheres[i].frame)] * arm.spheres[i].center;
     arm_workspace.qdot_repulsion.setZero(arm.chain.dof());
   }
+  updateGroupCenters(model, workspace);
 
-  // 2. The index of every evaluated pair; β_min and the guard's candidates.
-  const bool guarded = parameters.mode == config::ControllerMode::Guarded;
-  double beta_min = kInfinity;
-  SpherePair min_pair;
-  workspace.guard_pair_count = 0;
-  // `guard_index`: β less the guard's clearance (pairIndices); the guard takes the pairs
-  // whose index is below β_guard, the smallest first.
-  const double guard_clearance = parameters.guard_clearance;
-  auto consider = [&](const SpherePair& pair, double beta, double guard_index) {
-    if (beta < beta_min) {
-      beta_min = beta;
-      min_pair = pair;
-    }
-    if (guarded && guard_index < parameters.beta_guard) offerGuardPair(workspace, pair, guard_index);
-  };
-  const Eigen::Matrix3Xd& left_centers = workspace.arms[kLeft].centers;
-  const Eigen::Matrix3Xd& right_centers = workspace.arms[kRight].centers;
-  const Eigen::VectorXd& left_radii = model.arm(kLeft).radii;
-  for (Eigen::Index j = 0; j < right_centers.cols(); ++j) {
-    workspace.distance_column = (left_centers.colwise() - right_centers.col(j)).colwise().norm().transpose();
-    workspace.beta.col(j) =
-        ((workspace.distance_column.array() - left_radii.array() - model.arm(kRight).radii[j]) *
-             model.crossWeight().col(j).array() +
-         model.crossMask().col(j).array())
-            .matrix();
-    for (Eigen::Index i = 0; i < left_centers.cols(); ++i) {
-      const double beta = workspace.beta(i, j);
-      // crossWeight is 1/(m_i + m_j) (0 for an ignored pair, whose mask keeps β large).
-      const double guard_index = beta - guard_clearance * model.crossWeight()(i, j);
-      if (beta < beta_min || (guarded && guard_index < parameters.beta_guard))
-        consider({kLeft, static_cast<int>(i), kRight, static_cast<int>(j)}, beta, guard_index);
-    }
+  // 2. β_min and its pair.
+  const ClosestPair closest = findClosestPair(model, workspace);
+  diagnostics.beta_min = closest.beta;
+  diagnostics.pair = closest.pair;
+
+  // 3. Yielding.
+  observeArms(model, workspace, input);
+  const int yielder = updateYielding(model, workspace, input, closest);
+  diagnostics.yielding_arm = yielder;
+  diagnostics.blocked_time = workspace.yield.blocked_ticks * model.dt();
+  for (int a = 0; a < kArmCount; ++a) {
+    diagnostics.arms[static_cast<size_t>(a)].progress = workspace.memory[static_cast<size_t>(a)].progress;
+    diagnostics.arms[static_cast<size_t>(a)].blocked = workspace.memory[static_cast<size_t>(a)].blocked;
   }
-  for (const auto* pairs : {&model.intraPairs(), &model.bodyPairs()})
-    for (const SpherePair& pair : *pairs) {
-      const PairIndices indices = pairIndices(model, workspace, pair);
-      consider(pair, indices.beta, indices.guard_index);
-    }
-  diagnostics.beta_min = beta_min;
-  diagnostics.pair = min_pair;
 
-  // 3. Repulsion on the control points.
-  const bool predicted_collision = beta_min <= 0.0;
-  const double speed = beta_min < 1.0 ? pairSpeed(parameters, beta_min) : 0.0;
+  // 4. Repulsion on the control points.
+  const bool predicted_collision = closest.beta <= 0.0;
+  const double speed = repulsiveSpeed(closest.beta, parameters.v_max, parameters.alpha);
   diagnostics.repulsive_speed = speed;
   if (speed > 0.0) {
     if (parameters.all_active_pairs)
-      addAllActiveRepulsion(model, workspace);
+      forEachActivePair(model, workspace, [&](const SpherePair& pair, double beta) {
+        addPairRepulsion(model, workspace, pair, repulsiveSpeed(beta, parameters.v_max, parameters.alpha));
+      });
     else
-      addPairRepulsion(model, workspace, min_pair, speed);
+      addPairRepulsion(model, workspace, closest.pair, speed);
   }
 
-  // 4. Projection onto the plan, 5. limits.
-  for (int a = 0; a < kArmCount; ++a) {
-    const ModelArm& arm = model.arm(a);
-    ArmWorkspace& arm_workspace = workspace.arms[static_cast<size_t>(a)];
-    ArmDiagnostics& arm_diagnostics = diagnostics.arms[static_cast<size_t>(a)];
-    const Twist& plan = input.arms[static_cast<size_t>(a)].twist;
-    const double lambda = parameters.damping;
-    if (predicted_collision) {
-      arm_workspace.qdot_command = arm_workspace.qdot_repulsion;
-      arm_diagnostics.s = 0.0;
-    } else {
-      const Twist repulsion_twist = arm_workspace.tip_jacobian.lazyProduct(arm_workspace.qdot_repulsion);
-      const Eigen::Vector3d planned_linear = plan.head<3>();
-      const bool repulsed = arm_workspace.qdot_repulsion.squaredNorm() > 0.0;
-      if (planned_linear.norm() < model.options().at_rest_speed) {
-        arm_diagnostics.at_rest = true;
-        dampedLeastSquares<6>(arm_workspace.tip_jacobian, plan, lambda, arm_workspace.llt6, arm_workspace.solve_result);
-        arm_workspace.qdot_command = arm_workspace.qdot_repulsion + arm_workspace.solve_result;
-      } else {
-        double s = 1.0;
-        if (repulsed) {
-          arm_diagnostics.gamma = projectionAngle(repulsion_twist.head<3>(), planned_linear);
-          s = projectionScale(repulsion_twist.head<3>(), planned_linear);
-        }
-        arm_diagnostics.s = s;
-        const Twist new_twist = s * plan;
-        dampedLeastSquares<6>(arm_workspace.tip_jacobian, new_twist, lambda, arm_workspace.llt6,
-                              arm_workspace.solve_result);
-        arm_workspace.qdot_command = arm_workspace.solve_result;
-        if (parameters.nullspace && repulsed) {
-          // (I − J_e⁺J_e) q̇_rep = q̇_rep − J_e⁺ ẋ_rep
-          dampedLeastSquares<6>(arm_workspace.tip_jacobian, repulsion_twist, lambda, arm_workspace.llt6,
-                                arm_workspace.solve_result);
-          arm_workspace.qdot_command += arm_workspace.qdot_repulsion - arm_workspace.solve_result;
-        }
-      }
-    }
-    if (!arm_workspace.qdot_command.allFinite()) arm_workspace.qdot_command.setZero();
-    arm_diagnostics.velocity_scale = scaleToVelocityLimits(arm_workspace.qdot_command, arm.max_velocity);
-    velocityBox(input.arms[static_cast<size_t>(a)].q, arm.lower, arm.upper, arm.max_velocity, model.dt(),
-                arm_workspace.box_lower, arm_workspace.box_upper);
-    clampToBox(arm_workspace.qdot_command, arm_workspace.box_lower, arm_workspace.box_upper);
-  }
+  // 5-6. Each arm's command: projection (or retreat), null space, floor, limits.
+  for (int a = 0; a < kArmCount; ++a)
+    armCommand(model, workspace, input, a, predicted_collision, a == yielder, closest.pair, diagnostics);
 
-  // 6. The guard.
-  if (guarded && workspace.guard_pair_count > 0) {
-    GuardProblem& problem = workspace.guard;
-    const int left_dof = model.dof(kLeft);
-    const int right_dof = model.dof(kRight);
-    problem.count = workspace.guard_pair_count;
-    for (int c = 0; c < problem.count; ++c) {
-      addGuardConstraint(model, workspace, c, workspace.guard_pairs[static_cast<size_t>(c)]);
-      diagnostics.guard_pairs[static_cast<size_t>(c)] = workspace.guard_pairs[static_cast<size_t>(c)];
-      diagnostics.guard_gaps[static_cast<size_t>(c)] = problem.constraints[static_cast<size_t>(c)].gap;
-    }
-    diagnostics.guard_pair_count = problem.count;
-    problem.lower.head(left_dof) = workspace.arms[kLeft].box_lower;
-    problem.lower.tail(right_dof) = workspace.arms[kRight].box_lower;
-    problem.upper.head(left_dof) = workspace.arms[kLeft].box_upper;
-    problem.upper.tail(right_dof) = workspace.arms[kRight].box_upper;
-    workspace.joint_command.head(left_dof) = workspace.arms[kLeft].qdot_command;
-    workspace.joint_command.tail(right_dof) = workspace.arms[kRight].qdot_command;
-    const GuardResult result = applyGuard(problem, workspace.joint_command);
-    workspace.arms[kLeft].qdot_command = workspace.joint_command.head(left_dof);
-    workspace.arms[kRight].qdot_command = workspace.joint_command.tail(right_dof);
-    diagnostics.guard_acted = result.acted;
-    diagnostics.guard_scale = result.scale;
-  }
+  // 7. The guard.
+  if (parameters.mode == config::ControllerMode::Guarded) applyGuardStep(model, workspace, diagnostics);
 
   for (int a = 0; a < kArmCount; ++a) output.qdot[static_cast<size_t>(a)] = workspace.arms[static_cast<size_t>(a)].qdot_command;
+  recordPaths(model, workspace, input, yielder);
 
   if (predicted_collision)
     output.status = Status::PredictedCollision;
   else if (diagnostics.guard_acted && diagnostics.guard_scale < 1e-6)
     output.status = Status::Stopped;
-  else if (beta_min < 1.0 || diagnostics.guard_acted)
+  else if (yielder >= 0)
+    output.status = Status::Yielding;
+  else if (closest.beta < 1.0 || diagnostics.guard_acted)
     output.status = Status::Repulsing;
   else
     output.status = Status::Ok;

@@ -1,5 +1,5 @@
 #pragma once
-// The runtime self-collision avoidance controller (DESIGN.md 2.3-2.6a) for two arms.
+// The runtime self-collision avoidance controller (DESIGN.md 2.3-2.6c) for two arms.
 //
 //   sg::runtime::Controller controller(sg::runtime::ControllerModel::fromYaml("robot.yaml"));
 //   sg::runtime::Input input = controller.makeInput();
@@ -11,72 +11,40 @@
 // free function update(model, workspace, input, output) is the same call without the
 // owning object. After construction, update() allocates nothing and never throws.
 //
+// Execution assumption: update() is called once per tick of 1/rate_hz, with the joint
+// positions the robot has reached, and its command is held until the next call, which may
+// come up to RuntimeOptions::late_ticks ticks late. The guard's promise (guard.h) holds for
+// that whole hold time. The workspace remembers each arm's path and progress between ticks
+// (for yielding); call reset() when the motion restarts from elsewhere.
+//
 // One tick:
 //  1. forward kinematics, J_e, world sphere centers of both arms;
-//  2. β for every evaluated pair (left/right, and intra-arm / arm-vs-body when enabled),
-//     β_min and its pair;
-//  3. β_min < 1: repulsive speed v (V_max when β_min ≤ 0), v·u on the left control point,
-//     −v·u on the right one, q̇_rep = J_c⁺ v_k on joints 1..frame, distal joints zero
-//     (all_active_pairs: summed over every pair with β < 1);
-//  4. per arm: s = 1 + ẋ_rep,lin·v_o/‖v_o‖², q̇ = J_e⁺(s·ẋ_o) (+ (q̇_rep − J_e⁺J_e q̇_rep)
-//     with null_space_repulsion). An arm at rest (‖v_o‖ ≈ 0) gets q̇_rep + J_e⁺ẋ_o: the
-//     repulsion directly, and the planned angular velocity (the only part of the plan
-//     left) still tracked, instead of dropping it. β_min ≤ 0 (predicted collision): q̇ =
-//     q̇_rep only, the plan is dropped;
-//  5. velocity limits (uniform scaling per arm), then position limits (no joint may pass
+//  2. β_min and its pair over every evaluated pair (left/right; body pairs in guarded mode or
+//     when controller.body_pairs; intra-arm pairs when enabled), with a broad phase;
+//  3. yielding (guarded mode, DESIGN 2.6b): progress of each arm, mutual-block detection,
+//     which arm backs off;
+//  4. β_min < 1: repulsive speed v (the sigmoid, continuous through β = 0), v·u on the left
+//     control point, −v·u on the right one, q̇_rep = J_c⁺ v_k on joints 1..frame, distal
+//     joints zero (all_active_pairs: summed over every pair with β < 1);
+//  5. per arm, the bounded projection (DESIGN 2.6): with w = smoothstep(‖v_o‖/blend_speed)
+//     and s = clamp(1 + ẋ_rep,lin·v_o/‖v_o‖², ±projection_scale_limit),
+//         q̇ = (1 − w)·q̇_rep + J_e⁺[(1 − w)·ẋ_o + w·(s·v_o, clamp(s, −1, 1)·ω_o)],
+//     continuous in v_o from 0 (the at-rest fallback q̇_rep + J_e⁺ẋ_o) up (the paper's
+//     path-keeping projection). Then, with nullspace, the null-space term (DESIGN 2.6c); in
+//     guarded mode the floor: the command's repulsive part (q̇ − J_e⁺ẋ_o) moves the control
+//     point along the pair normal at least as fast as q̇_rep alone does (the at-rest
+//     fallback), adding the least joint motion that makes up a shortfall. The yielding arm
+//     gets its retreat + q̇_rep instead. β_min ≤ 0 (predicted collision): q̇ = q̇_rep only;
+//  6. velocity limits (uniform scaling per arm), then position limits (no joint may pass
 //     a limit within dt = 1/rate_hz);
-//  6. mode Guarded: the guard (guard.h) on the pairs with β < β_guard.
-#include <array>
-
+//  7. guarded mode: the guard (guard.h) on the pairs the command would break or that come
+//     into the guard zone, every other pair checked, the command scaled if it must.
+#include "runtime/controller_io.h"
 #include "runtime/controller_model.h"
 #include "runtime/runtime_types.h"
 #include "runtime/workspace.h"
 
 namespace sg::runtime {
-
-enum class Status {
-  Ok,                  // no pair in a repulsion zone: the plan is tracked
-  Repulsing,           // some pair has β < 1 (or the guard acted): command modified
-  Stopped,             // the guard found no safe motion but stopping (command ≈ 0)
-  PredictedCollision,  // β_min ≤ 0: spheres touch; repulsion only, the plan is dropped
-  InvalidInput,        // NaN/inf, wrong sizes or positions beyond the limits: zero command
-};
-
-const char* statusName(Status status);
-
-struct ArmInput {
-  JointVector q;                       // joint positions (size = the arm's dof)
-  Twist twist = Twist::Zero();         // planned end-effector twist ẋ_o, linear first, root frame
-};
-
-struct Input {
-  std::array<ArmInput, kArmCount> arms;  // [kLeft], [kRight]
-};
-
-struct ArmDiagnostics {
-  double gamma = 0;                    // γ [rad] (0 without repulsion on this arm)
-  double s = 1;                        // projection scale (1 without repulsion or at rest)
-  bool at_rest = false;                // ‖v_o‖ ≈ 0: q̇_rep applied directly
-  double velocity_scale = 1;           // uniform factor of the velocity-limit step
-};
-
-struct Diagnostics {
-  double beta_min = 0;                 // over all evaluated pairs (+inf when there are none)
-  SpherePair pair;                     // its pair (arm, sphere index each; arm_b = kBodyArm for the body)
-  double repulsive_speed = 0;          // v
-  std::array<ArmDiagnostics, kArmCount> arms{};
-  bool guard_acted = false;
-  double guard_scale = 1;              // final scaling of the guard toward stopping
-  int guard_pair_count = 0;
-  std::array<SpherePair, kMaxGuardPairs> guard_pairs{};
-  std::array<double, kMaxGuardPairs> guard_gaps{};  // their gaps d at this tick [m]
-};
-
-struct Output {
-  std::array<JointVector, kArmCount> qdot;  // joint velocity commands
-  Status status = Status::Ok;
-  Diagnostics diagnostics;
-};
 
 Status update(const ControllerModel& model, Workspace& workspace, const Input& input, Output& output);
 
@@ -94,6 +62,8 @@ class Controller {
     update(input, output);
     return output;
   }
+  // Forgets the recorded paths and the yielding state (Workspace::reset).
+  void reset() { workspace_.reset(); }
 
   const ControllerModel& model() const { return model_; }
   const Workspace& workspace() const { return workspace_; }

@@ -1,6 +1,7 @@
 #include "runtime/controller_model.h"
 
 #include <algorithm>
+#include <string>
 #include <cmath>
 #include <limits>
 #include <set>
@@ -18,7 +19,7 @@ LinkPair orderedPair(const std::string& a, const std::string& b) { return a < b 
 // Upper bound of ‖p − o_b‖ for every joint b ≤ frame, over all configurations: the path
 // from joint b's axis point to the sphere center runs through the later joints' origins,
 // each a fixed translation (revolute) or a bounded slide (prismatic).
-double sphereReach(const kin::Chain& chain, int frame, const Eigen::Vector3d& center) {
+double sphereReach(const kin::Chain& chain, int frame, const Eigen::Vector3d& center, double position_tolerance) {
   double reach = center.norm();
   bool prismatic = false;
   for (int k = 0; k < frame; ++k) {
@@ -26,7 +27,7 @@ double sphereReach(const kin::Chain& chain, int frame, const Eigen::Vector3d& ce
     if (k > 0) reach += joint.origin.translation().norm();
     if (joint.type == kin::JointType::Prismatic) {
       prismatic = true;
-      reach += std::max(std::abs(joint.lower), std::abs(joint.upper));
+      reach += std::max(std::abs(joint.lower), std::abs(joint.upper)) + position_tolerance;
     }
   }
   // A revolute-prismatic cross term of the Hessian has norm ≤ 1 (unit axes), not ≤ reach.
@@ -49,7 +50,15 @@ ControllerModel::ControllerModel(const config::ControlModel& model, RuntimeOptio
   if (!std::isfinite(parameters_.alpha)) fail("controller.alpha", "must be finite");
   if (!(parameters_.guard_clearance >= 0.0) || !std::isfinite(parameters_.guard_clearance))
     fail("controller.guard_clearance", "must be >= 0 [m]");
+  if (!(parameters_.yield_after > 0.0) || !std::isfinite(parameters_.yield_after))
+    fail("controller.yield_after", "must be > 0 [s]");
+  if (!(parameters_.yield_speed > 0.0) || !std::isfinite(parameters_.yield_speed))
+    fail("controller.yield_speed", "must be > 0 [m/s]");
   if (!(options_.guard_gain > 0.0 && options_.guard_gain < 1.0)) fail("guard_gain", "must be in (0, 1)");
+  if (options_.late_ticks < 0) fail("late_ticks", "must be >= 0");
+  if (!(options_.blend_speed > 0.0)) fail("blend_speed", "must be > 0");
+  if (!(options_.projection_scale_limit >= 1.0)) fail("projection_scale_limit", "must be >= 1");
+  if (options_.history_capacity < 2) fail("history_capacity", "must be >= 2");
 
   // Left is the arm named "left" when there is one, otherwise the first arm.
   int left = 0;
@@ -82,73 +91,163 @@ ControllerModel::ControllerModel(const config::ControlModel& model, RuntimeOptio
       if (sphere.frame < 0 || sphere.frame > dof) fail(sphere_element + ".frame", "out of range 0.." + std::to_string(dof));
       if (!(sphere.radius >= 0.0) || !(sphere.margin >= 0.0) || !sphere.center.allFinite())
         fail(sphere_element, "radius and margin must be >= 0 and the center finite");
-      arm.spheres.push_back({sphere.link, sphere.frame, sphere.center, sphere.radius, sphere.margin,
-                             sphereReach(arm.chain, sphere.frame, sphere.center)});
+      ModelSphere model_sphere;
+      model_sphere.link = sphere.link;
+      model_sphere.frame = sphere.frame;
+      model_sphere.center = sphere.center;
+      model_sphere.radius = sphere.radius;
+      model_sphere.margin = sphere.margin;
+      model_sphere.reach = sphereReach(arm.chain, sphere.frame, sphere.center, options_.position_tolerance);
+      arm.spheres.push_back(model_sphere);
     }
-    arm.radii.resize(static_cast<Eigen::Index>(arm.spheres.size()));
-    for (size_t s = 0; s < arm.spheres.size(); ++s) arm.radii[static_cast<Eigen::Index>(s)] = arm.spheres[s].radius;
     arms_.push_back(std::move(arm));
   }
-  for (const config::BodySphere& sphere : model.body)
-    body_.push_back({sphere.link, sphere.center, sphere.radius, sphere.margin});
+  for (const config::BodySphere& sphere : model.body) {
+    ModelBodySphere body_sphere;
+    body_sphere.link = sphere.link;
+    body_sphere.center = sphere.center;
+    body_sphere.radius = sphere.radius;
+    body_sphere.margin = sphere.margin;
+    body_.push_back(body_sphere);
+  }
 
   const Eigen::Vector3d mounts = arms_[0].chain.mount().translation() - arms_[1].chain.mount().translation();
   if (mounts.norm() > 1e-9) fallback_direction_ = mounts.normalized();
+  yield_arm_ = -1;
+  for (int a = 0; a < kArmCount; ++a)
+    if (arms_[static_cast<size_t>(a)].name == parameters_.yield_arm) yield_arm_ = a;
+  if (yield_arm_ < 0) {
+    // The default names the right arm; a robot whose arms have other names yields with its second arm.
+    if (parameters_.yield_arm != config::ControllerParameters{}.yield_arm)
+      fail("controller.yield_arm", "'" + parameters_.yield_arm + "' is not one of the arms (" + arms_[0].name + ", " +
+                                       arms_[1].name + ")");
+    yield_arm_ = kRight;
+  }
+  buildPairs(model, source);
+}
+
+int ControllerModel::pairCount(PairKind kind) const {
+  int count = 0;
+  for (const PairBlock& block : blocks_)
+    if (block.kind == kind) count += block.end - block.begin;
+  return count;
+}
+
+void ControllerModel::buildPairs(const config::ControlModel& model, const std::string& source) {
+  // Groups: the spheres of one frame of one arm, and the body spheres of one link.
+  auto finishGroup = [](SphereGroup& group, const std::vector<std::pair<Eigen::Vector3d, double>>& members) {
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    for (const auto& member : members) sum += member.first;
+    group.center = sum / static_cast<double>(members.size());
+    for (const auto& member : members) {
+      const double offset = (member.first - group.center).norm();
+      group.spread = std::max(group.spread, offset);
+      group.radius = std::max(group.radius, offset + member.second);
+    }
+  };
+  for (int a = 0; a < kArmCount; ++a) {
+    auto& spheres = arms_[static_cast<size_t>(a)].spheres;
+    for (int frame = 0; frame <= dof(a); ++frame) {
+      std::vector<std::pair<Eigen::Vector3d, double>> members;
+      SphereGroup group;
+      group.arm = a;
+      group.frame = frame;
+      for (auto& sphere : spheres)
+        if (sphere.frame == frame) {
+          members.emplace_back(sphere.center, sphere.radius);
+          group.reach = std::max(group.reach, sphere.reach);
+          sphere.group = static_cast<int>(groups_.size());
+        }
+      if (members.empty()) continue;
+      finishGroup(group, members);
+      groups_.push_back(group);
+    }
+  }
+  std::vector<std::string> body_links;
+  for (const auto& sphere : body_)
+    if (std::find(body_links.begin(), body_links.end(), sphere.link) == body_links.end()) body_links.push_back(sphere.link);
+  for (const std::string& link : body_links) {
+    std::vector<std::pair<Eigen::Vector3d, double>> members;
+    SphereGroup group;
+    for (auto& sphere : body_)
+      if (sphere.link == link) {
+        members.emplace_back(sphere.center, sphere.radius);
+        sphere.group = static_cast<int>(groups_.size());
+      }
+    finishGroup(group, members);
+    groups_.push_back(group);
+  }
 
   std::set<LinkPair> ignored;
   for (const config::IgnoredPair& pair : model.ignored_pairs) ignored.insert(orderedPair(pair.link_a, pair.link_b));
   auto isIgnored = [&](const std::string& a, const std::string& b) { return ignored.count(orderedPair(a, b)) > 0; };
-  auto marginSum = [&](double a, double b, const std::string& element) {
-    if (!(a + b > 0.0)) fail(element, "two spheres with zero margins: their index β is undefined");
-    return a + b;
+  auto weightOf = [&](double a, double b, const std::string& element) {
+    if (!(a + b > 0.0))
+      throw Error(ErrorKind::ControlYaml, source, element, "two spheres with zero margins: their index β is undefined");
+    return 1.0 / (a + b);
   };
-
-  const auto& left_spheres = arms_[0].spheres;
-  const auto& right_spheres = arms_[1].spheres;
-  const double inf = std::numeric_limits<double>::infinity();
-  cross_weight_.setZero(static_cast<Eigen::Index>(left_spheres.size()), static_cast<Eigen::Index>(right_spheres.size()));
-  cross_mask_.setConstant(cross_weight_.rows(), cross_weight_.cols(), inf);
-  for (size_t i = 0; i < left_spheres.size(); ++i) {
-    for (size_t j = 0; j < right_spheres.size(); ++j) {
-      const ModelSphere& a = left_spheres[i];
-      const ModelSphere& b = right_spheres[j];
-      // Two base-link spheres never move: no command can change their gap.
-      if ((a.frame == 0 && b.frame == 0) || isIgnored(a.link, b.link)) continue;
-      const auto row = static_cast<Eigen::Index>(i), col = static_cast<Eigen::Index>(j);
-      cross_weight_(row, col) = 1.0 / marginSum(a.margin, b.margin, "arms: spheres " + a.link + "/" + b.link);
-      cross_mask_(row, col) = 0.0;
-      cross_pairs_.push_back({kLeft, static_cast<int>(i), kRight, static_cast<int>(j)});
-    }
-  }
-  if (parameters_.intra_arm_pairs) {
-    for (int a = 0; a < kArmCount; ++a) {
-      const auto& spheres = arms_[static_cast<size_t>(a)].spheres;
-      for (size_t i = 0; i < spheres.size(); ++i) {
-        for (size_t j = i + 1; j < spheres.size(); ++j) {
-          // Spheres of one frame, or of two frames joined by one joint, keep (nearly) their
-          // distance whatever the command: only links at least two joints apart can be
-          // steered away from each other.
-          if (std::abs(spheres[i].frame - spheres[j].frame) < 2 || spheres[i].link == spheres[j].link ||
-              isIgnored(spheres[i].link, spheres[j].link))
-            continue;
-          marginSum(spheres[i].margin, spheres[j].margin, "arms: spheres " + spheres[i].link + "/" + spheres[j].link);
-          intra_pairs_.push_back({a, static_cast<int>(i), a, static_cast<int>(j)});
-        }
+  struct End {
+    const std::string* link;
+    double radius, margin;
+    int group, frame;
+  };
+  auto armEnd = [&](int a, int s) {
+    const ModelSphere& sphere = arms_[static_cast<size_t>(a)].spheres[static_cast<size_t>(s)];
+    return End{&sphere.link, sphere.radius, sphere.margin, sphere.group, sphere.frame};
+  };
+  // Appends the block of pairs between groups ga and gb that `accept` lets through.
+  auto addBlock = [&](int ga, int gb, PairKind kind, int arm_a, int count_a, int arm_b, int count_b, auto accept) {
+    PairBlock block;
+    block.group_a = ga;
+    block.group_b = gb;
+    block.kind = kind;
+    block.begin = static_cast<int>(pairs_.size());
+    block.min_weight = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < count_a; ++i) {
+      const End a = armEnd(arm_a, i);
+      if (a.group != ga) continue;
+      for (int j = 0; j < count_b; ++j) {
+        const End b = arm_b == kBodyArm
+                          ? End{&body_[static_cast<size_t>(j)].link, body_[static_cast<size_t>(j)].radius,
+                                body_[static_cast<size_t>(j)].margin, body_[static_cast<size_t>(j)].group, 0}
+                          : armEnd(arm_b, j);
+        if (b.group != gb || !accept(i, j, a, b) || isIgnored(*a.link, *b.link)) continue;
+        EvaluatedPair pair;
+        pair.pair = {arm_a, i, arm_b, j};
+        pair.radius_sum = a.radius + b.radius;
+        pair.weight = weightOf(a.margin, b.margin, "spheres " + *a.link + "/" + *b.link);
+        block.min_weight = std::min(block.min_weight, pair.weight);
+        pairs_.push_back(pair);
       }
     }
-  }
-  if (parameters_.bodyPairsOn()) {
-    for (int a = 0; a < kArmCount; ++a) {
-      const auto& spheres = arms_[static_cast<size_t>(a)].spheres;
-      for (size_t i = 0; i < spheres.size(); ++i) {
-        for (size_t b = 0; b < body_.size(); ++b) {
-          if (spheres[i].frame == 0 || isIgnored(spheres[i].link, body_[b].link)) continue;
-          marginSum(spheres[i].margin, body_[b].margin, "body: spheres " + spheres[i].link + "/" + body_[b].link);
-          body_pairs_.push_back({a, static_cast<int>(i), kBodyArm, static_cast<int>(b)});
-        }
+    block.end = static_cast<int>(pairs_.size());
+    if (block.end > block.begin) blocks_.push_back(block);
+  };
+  const int left_count = static_cast<int>(arms_[kLeft].spheres.size());
+  const int right_count = static_cast<int>(arms_[kRight].spheres.size());
+  const int body_count = static_cast<int>(body_.size());
+  const int group_count = static_cast<int>(groups_.size());
+  for (int ga = 0; ga < group_count; ++ga)
+    for (int gb = 0; gb < group_count; ++gb) {
+      const SphereGroup& a = groups_[static_cast<size_t>(ga)];
+      const SphereGroup& b = groups_[static_cast<size_t>(gb)];
+      if (a.arm == kLeft && b.arm == kRight) {
+        // Two base-link spheres never move: no command can change their gap.
+        if (a.frame == 0 && b.frame == 0) continue;
+        addBlock(ga, gb, PairKind::Cross, kLeft, left_count, kRight, right_count,
+                 [](int, int, const End&, const End&) { return true; });
+      } else if (parameters_.intra_arm_pairs && a.arm == b.arm && a.arm != kBodyArm && b.frame >= a.frame + 2) {
+        // Spheres of one frame, or of two frames joined by one joint, keep (nearly) their
+        // distance whatever the command: only links at least two joints apart can be
+        // steered away from each other.
+        const int count = a.arm == kLeft ? left_count : right_count;
+        addBlock(ga, gb, PairKind::IntraArm, a.arm, count, a.arm, count,
+                 [](int, int, const End& x, const End& y) { return *x.link != *y.link; });
+      } else if (parameters_.bodyPairsOn() && a.arm != kBodyArm && b.arm == kBodyArm && a.frame > 0) {
+        addBlock(ga, gb, PairKind::Body, a.arm, a.arm == kLeft ? left_count : right_count, kBodyArm, body_count,
+                 [](int, int, const End&, const End&) { return true; });
       }
     }
-  }
 }
 
 }  // namespace sg::runtime

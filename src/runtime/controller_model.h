@@ -1,8 +1,8 @@
 #pragma once
 // The immutable half of the runtime controller (Pinocchio's Model): both arms' chains and
 // control spheres, the controller parameters, and which sphere pairs are evaluated each
-// tick (ignored and static pairs already removed). Built once, shared by any number of
-// Workspaces; nothing in here changes per tick.
+// tick (ignored and static pairs already removed), grouped for a broad phase. Built once,
+// shared by any number of Workspaces; nothing in here changes per tick.
 #include <Eigen/Core>
 #include <filesystem>
 #include <string>
@@ -16,16 +16,35 @@ namespace sg::runtime {
 
 // Settings of the runtime that the control-point YAML does not carry.
 struct RuntimeOptions {
-  // Guard gain k: each guarded gap may shrink by at most this fraction per tick
-  // (d_{t+1} ≥ (1 − k) d_t). k = 0.5 halves the remaining gap at most, so a gap decays
-  // geometrically and never reaches zero, while an approach from far away is not braked
-  // before it is within a tick or two of the contact.
+  // Guard gain k: over the guard's horizon every pair may lose at most this fraction of its
+  // gap above the clearance (d_next − c ≥ (1 − k)(d − c)), so a gap decays geometrically
+  // and never reaches the clearance, while an approach from far away is not braked before
+  // it is within a few ticks of it.
   double guard_gain = 0.5;
+  // Execution assumption of the guard: the command of one tick is held until the next one,
+  // dt = 1/rate_hz, and at most `late_ticks` ticks late. The guard's promise holds for any
+  // hold time in [0, (1 + late_ticks)·dt] (its horizon).
+  int late_ticks = 1;
   // Joint positions this far outside their limits are still accepted (encoder noise,
   // a limit reached with a small overshoot); beyond it the input is invalid.
   double position_tolerance = 0.01;
-  // Below this planned linear speed [m/s] an arm counts as at rest (DESIGN 2.6).
-  double at_rest_speed = 1e-6;
+  // The projection (DESIGN 2.6) blends from the at-rest fallback (q̇_rep + J⁺ẋ_o) at
+  // ‖v_o‖ = 0 into the path-keeping projection at ‖v_o‖ ≥ blend_speed [m/s] (smoothstep),
+  // so the command is continuous in v_o.
+  double blend_speed = 0.05;
+  // |s| ≤ this: the projected linear velocity is at most this many times the planned one,
+  // forward or backward. The angular part uses clamp(s, −1, 1): never faster than planned.
+  double projection_scale_limit = 5.0;
+  // Yielding (DESIGN 2.6b): an arm whose planned linear speed is below idle_speed [m/s]
+  // counts as idle (at its goal); an arm that wants to move makes no progress while its
+  // tool's speed along the plan (averaged over progress_window [s]) stays below
+  // progress_fraction of the planned speed. The retreat retraces the arm's own recorded path,
+  // one point per history_spacing [m] of tool travel, at most history_capacity points.
+  double idle_speed = 0.01;
+  double progress_fraction = 0.25;
+  double progress_window = 0.25;
+  double history_spacing = 0.005;
+  int history_capacity = 2048;
 };
 
 struct ModelSphere {
@@ -35,9 +54,10 @@ struct ModelSphere {
   double radius = 0;
   double margin = 0;
   // Upper bound of the distance from the sphere center to any joint axis point of joints
-  // 1..frame, over all configurations: the curvature bound of the guard's second-order
-  // margin (see guard.h).
+  // 1..frame, over all configurations: bounds every second derivative of the center (the
+  // guard's curvature term, see guard.h) and the center's speed per unit joint speed.
   double reach = 0;
+  int group = -1;                                    // index into ControllerModel::groups()
 };
 
 struct ModelBodySphere {
@@ -45,6 +65,7 @@ struct ModelBodySphere {
   Eigen::Vector3d center = Eigen::Vector3d::Zero();  // root frame
   double radius = 0;
   double margin = 0;
+  int group = -1;
 };
 
 struct ModelArm {
@@ -52,17 +73,34 @@ struct ModelArm {
   kin::Chain chain;
   std::vector<ModelSphere> spheres;
   JointVector lower, upper, max_velocity;            // from the chain's joints
-  Eigen::VectorXd radii;                             // spheres[i].radius, for the vectorized β
 };
 
-// One evaluated pair. arm_b == kBodyArm means sphere_b indexes the body spheres.
-inline constexpr int kBodyArm = -1;
-struct SpherePair {
-  int arm_a = -1;
-  int sphere_a = -1;
-  int arm_b = -1;
-  int sphere_b = -1;
-  bool operator==(const SpherePair&) const = default;
+// Spheres that move together (one frame of one arm, or one body link): the broad phase
+// bounds all of them by one sphere.
+struct SphereGroup {
+  int arm = kBodyArm;                                // kLeft, kRight or kBodyArm
+  int frame = 0;                                     // the arm frame (0 for the body)
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();  // in that frame (root frame for the body)
+  double radius = 0;                                 // ≥ ‖c_i − center‖ + r_i for its spheres
+  double spread = 0;                                 // ≥ ‖c_i − center‖
+  double reach = 0;                                  // max reach of its spheres
+};
+
+enum class PairKind { Cross, IntraArm, Body };
+
+// An evaluated pair with what its index needs: β = (‖p_a − p_b‖ − radius_sum)·weight.
+struct EvaluatedPair {
+  SpherePair pair;
+  double radius_sum = 0;
+  double weight = 0;                                 // 1/(m_a + m_b)
+};
+
+// The pairs between two groups, a contiguous range of pairs().
+struct PairBlock {
+  int group_a = 0, group_b = 0;
+  int begin = 0, end = 0;
+  PairKind kind = PairKind::Cross;
+  double min_weight = 0;                             // smallest weight of its pairs
 };
 
 class ControllerModel {
@@ -70,7 +108,7 @@ class ControllerModel {
   // `source` names the model in error messages (the YAML path when read from a file).
   // Throws sg::Error(ControlYaml) when the model cannot drive the controller: not two
   // arms, more than kMaxDof joints, a sphere on a frame the chain does not have,
-  // non-positive margins or velocity limits.
+  // non-positive margins or velocity limits, a yield_arm that is not an arm.
   explicit ControllerModel(const config::ControlModel& model, RuntimeOptions options = {},
                            const std::string& source = "control model");
 
@@ -83,31 +121,33 @@ class ControllerModel {
   const config::ControllerParameters& parameters() const { return parameters_; }
   const RuntimeOptions& options() const { return options_; }
   double dt() const { return 1.0 / parameters_.rate_hz; }
+  // The guard's horizon (1 + late_ticks)·dt.
+  double horizon() const { return (1 + options_.late_ticks) * dt(); }
   // Direction used when two sphere centers coincide: from the right arm's mount to the left's.
   const Eigen::Vector3d& fallbackDirection() const { return fallback_direction_; }
+  // The arm that yields under YieldRule::Priority.
+  int yieldArm() const { return yield_arm_; }
 
-  // Left/right pairs: (β matrix entry) = distance · crossWeight + crossMask, where the
-  // weight is 1/(m_i+m_j) and the mask is 0 for evaluated pairs and +inf for ignored or
-  // static ones, so the whole n_left × n_right matrix is computed branch-free.
-  const Eigen::MatrixXd& crossWeight() const { return cross_weight_; }
-  const Eigen::MatrixXd& crossMask() const { return cross_mask_; }
-  const std::vector<SpherePair>& crossPairs() const { return cross_pairs_; }
-  // Pairs within one arm (only when parameters().intra_arm_pairs) and arm-vs-body pairs
-  // (only when parameters().body_pairs).
-  const std::vector<SpherePair>& intraPairs() const { return intra_pairs_; }
-  const std::vector<SpherePair>& bodyPairs() const { return body_pairs_; }
-  int pairCount() const {
-    return static_cast<int>(cross_pairs_.size() + intra_pairs_.size() + body_pairs_.size());
-  }
+  const std::vector<SphereGroup>& groups() const { return groups_; }
+  // Every evaluated pair, block by block: left/right pairs always; pairs within one arm
+  // when parameters().intra_arm_pairs; arm/body pairs when parameters().bodyPairsOn().
+  const std::vector<EvaluatedPair>& pairs() const { return pairs_; }
+  const std::vector<PairBlock>& blocks() const { return blocks_; }
+  int pairCount() const { return static_cast<int>(pairs_.size()); }
+  int pairCount(PairKind kind) const;
 
  private:
+  void buildPairs(const config::ControlModel& model, const std::string& source);
+
   std::vector<ModelArm> arms_;
   std::vector<ModelBodySphere> body_;
   config::ControllerParameters parameters_;
   RuntimeOptions options_;
   Eigen::Vector3d fallback_direction_ = Eigen::Vector3d::UnitY();
-  Eigen::MatrixXd cross_weight_, cross_mask_;
-  std::vector<SpherePair> cross_pairs_, intra_pairs_, body_pairs_;
+  int yield_arm_ = kRight;
+  std::vector<SphereGroup> groups_;
+  std::vector<EvaluatedPair> pairs_;
+  std::vector<PairBlock> blocks_;
 };
 
 }  // namespace sg::runtime

@@ -36,4 +36,23 @@ double projectionScale(const Eigen::Vector3d& repulsion_linear, const Eigen::Vec
   return 1.0 + repulsion_linear.dot(planned_linear) / planned_linear.squaredNorm();
 }
 
+double boundedProjectionScale(const Eigen::Vector3d& repulsion_linear, const Eigen::Vector3d& planned_linear,
+                              double limit) {
+  const double speed2 = planned_linear.squaredNorm();
+  if (!(speed2 > 0.0)) return 1.0;
+  return std::clamp(1.0 + repulsion_linear.dot(planned_linear) / speed2, -limit, limit);
+}
+
+double projectionBlend(double planned_speed, double blend_speed) {
+  const double t = std::clamp(planned_speed / blend_speed, 0.0, 1.0);
+  return t * t * (3.0 - 2.0 * t);
+}
+
+Twist projectedTwist(const Twist& plan, double s) {
+  Twist twist;
+  twist.head<3>() = s * plan.head<3>();
+  twist.tail<3>() = std::clamp(s, -1.0, 1.0) * plan.tail<3>();
+  return twist;
+}
+
 }  // namespace sg::runtime

@@ -10,34 +10,54 @@ constexpr int kMaxSweeps = 100;
 constexpr int kPasses = 2;
 // The frozen quadratic term is inflated a little so that the solution, whose own E differs
 // from the frozen one, usually passes the exact check without the final scaling.
-constexpr double kMarginInflation = 1.1;
-// For a pair already in contact, ḋ ≥ 0 is met with equality by the QP; a rounding-level
-// negative rate (a picometre per tick) must not flip the final check into a full stop.
-constexpr double kContactRateTolerance = 1e-12;
+constexpr double kCurvatureInflation = 1.1;
+// For a pair at or inside its clearance the QP meets H·aᵀq̇ ≥ E with equality; a
+// rounding-level shortfall (a picometre over the horizon) must not flip the final check
+// into a full stop.
+constexpr double kContactTolerance = 1e-12;
 
 double rowDot(const GuardProblem& problem, int c, const BothArmsVector& x) {
   return problem.rows.row(c).head(problem.size).dot(x.head(problem.size).transpose());
 }
 
-// k·d + dt·aᵀq̇ − E(q̇) for a pair with a gap, dt·aᵀq̇ for a pair in contact; ≥ 0 is the promise.
-double slack(const GuardProblem& problem, int c, const BothArmsVector& x) {
+double constraintSlack(const GuardProblem& problem, int c, const BothArmsVector& x) {
   const GuardConstraint& constraint = problem.constraints[static_cast<size_t>(c)];
-  const double rate = problem.dt * rowDot(problem, c, x);
-  if (!(constraint.gap > 0.0)) return rate + kContactRateTolerance;
-  return problem.gain * constraint.gap + rate - guardMargin(constraint, x, problem.dt);
+  return guardSlack(problem.gain, constraint.gap, problem.horizon, rowDot(problem, c, x),
+                    guardCurvature(constraint, x, problem.horizon));
 }
 
 }  // namespace
 
-double guardMargin(const GuardConstraint& c, const BothArmsVector& qdot, double dt) {
+double guardCurvature(const GuardConstraint& c, const BothArmsVector& qdot, double horizon) {
   const double travel_a = c.columns_a > 0 ? qdot.segment(c.offset_a, c.columns_a).lpNorm<1>() : 0.0;
   const double travel_b = c.columns_b > 0 ? qdot.segment(c.offset_b, c.columns_b).lpNorm<1>() : 0.0;
-  return 0.5 * dt * dt * (c.reach_a * travel_a * travel_a + c.reach_b * travel_b * travel_b);
+  return 0.5 * horizon * horizon * (c.reach_a * travel_a * travel_a + c.reach_b * travel_b * travel_b);
+}
+
+double guardSlack(double gain, double gap, double horizon, double rate, double curvature) {
+  if (!(gap > 0.0)) return horizon * rate - curvature + kContactTolerance;
+  return gain * gap + horizon * rate - curvature;
+}
+
+double guardAdmissibleScale(double gain, double gap, double horizon, double rate, double curvature) {
+  if (guardSlack(gain, gap, horizon, rate, curvature) >= 0.0) return 1.0;
+  const double g = horizon * rate;
+  double root = 0.0;
+  if (!(gap > 0.0)) {
+    // s·g − s²·E ≥ −tolerance: s ≤ g/E when the pair opens, else only s = 0.
+    root = (g > 0.0 && curvature > 0.0) ? g / curvature : 0.0;
+  } else {
+    // k·g₀ + s·g − s²·E ≥ 0, concave in s and positive at 0: s up to the positive root.
+    const double kd = gain * gap;
+    root = curvature > 0.0 ? (g + std::sqrt(g * g + 4.0 * curvature * kd)) / (2.0 * curvature) : -kd / g;
+  }
+  // Just inside the root, so that rounding cannot land on the wrong side.
+  return std::clamp(root * (1.0 - 1e-9), 0.0, 1.0);
 }
 
 bool guardSatisfied(const GuardProblem& problem, const BothArmsVector& qdot) {
   for (int c = 0; c < problem.count; ++c)
-    if (!(slack(problem, c, qdot) >= 0.0)) return false;
+    if (!(constraintSlack(problem, c, qdot) >= 0.0)) return false;
   return true;
 }
 
@@ -55,10 +75,9 @@ GuardResult applyGuard(const GuardProblem& problem, BothArmsVector& command) {
     for (int pass = 0; pass < kPasses; ++pass) {
       for (int c = 0; c < problem.count; ++c) {
         const GuardConstraint& constraint = problem.constraints[static_cast<size_t>(c)];
+        const double curvature = kCurvatureInflation * guardCurvature(constraint, x, problem.horizon);
         bound[static_cast<size_t>(c)] =
-            constraint.gap > 0.0
-                ? (kMarginInflation * guardMargin(constraint, x, problem.dt) - problem.gain * constraint.gap) / problem.dt
-                : 0.0;
+            (constraint.gap > 0.0 ? curvature - problem.gain * constraint.gap : curvature) / problem.horizon;
       }
       for (int sweep = 0; sweep < kMaxSweeps; ++sweep) {
         ++result.sweeps;
@@ -79,26 +98,14 @@ GuardResult applyGuard(const GuardProblem& problem, BothArmsVector& command) {
       }
       if (guardSatisfied(problem, x)) break;
     }
-    // Exact safety net: the largest c ∈ [0, 1] with k·d + c·g − c²·E ≥ 0 for every pair
-    // (g = dt·aᵀq̇, E = E(q̇); E(c·q̇) = c²·E(q̇)). The left side is concave in c and
-    // positive at c = 0, so the admissible c form an interval [0, c_max].
+    // Exact safety net: the largest s ∈ [0, 1] that keeps every pair's promise.
     double scale = 1.0;
     for (int c = 0; c < problem.count; ++c) {
       const GuardConstraint& constraint = problem.constraints[static_cast<size_t>(c)];
-      const double g = problem.dt * rowDot(problem, c, x);
-      if (!(constraint.gap > 0.0)) {
-        if (g < -kContactRateTolerance) scale = 0.0;
-        continue;
-      }
-      const double kd = problem.gain * constraint.gap;
-      const double e = guardMargin(constraint, x, problem.dt);
-      if (kd + g - e >= 0.0) continue;
-      const double root = e > 0.0 ? (g + std::sqrt(g * g + 4.0 * e * kd)) / (2.0 * e) : -kd / g;
-      scale = std::min(scale, root);
+      scale = std::min(scale, guardAdmissibleScale(problem.gain, constraint.gap, problem.horizon,
+                                                   rowDot(problem, c, x), guardCurvature(constraint, x, problem.horizon)));
     }
     if (scale < 1.0) {
-      // Just inside the root, so that rounding cannot land on the wrong side.
-      scale = std::max(0.0, scale * (1.0 - 1e-9));
       x.head(n) *= scale;
       result.scale = scale;
     }

@@ -1,25 +1,41 @@
 #pragma once
 // The guard of DESIGN.md 2.6a: the smallest change of the joint command q̇ = [q̇_L; q̇_R]
-// (least squares in joint space) such that no guarded pair's gap can close within a tick.
+// (least squares in joint space) that keeps a promise for the guarded pairs.
 //
-// Promise. For a guarded pair with gap d > 0, after integrating q ← q + q̇·dt,
-//     d_next ≥ (1 − k)·d > 0.
+// Execution assumption. The command is held from one tick to the next, dt = 1/rate_hz, and
+// may be late by up to RuntimeOptions::late_ticks ticks: the guard works over the horizon
+// H = (1 + late_ticks)·dt and its promise holds for any hold time t ∈ [0, H].
+//
+// Promise, for a pair with gap d = ‖p_i − p_j‖ − r_i − r_j and clearance c
+// (controller.guard_clearance), g = d − c:
+//     g > 0:  d(t) − c ≥ (1 − k)·g > 0  for t ∈ [0, H]   (k = RuntimeOptions::guard_gain)
+//     g ≤ 0:  d(t) ≥ d                   for t ∈ [0, H]   (a pair at or inside the clearance
+//                                                          does not get closer)
 // Why it holds: the distance ‖x‖ of the centers' difference is convex, so
-// ‖x + Δx‖ ≥ ‖x‖ + n̂ᵀΔx with n̂ = x/‖x‖ (the rotation of n̂ during the tick can only help).
-// The center displacement differs from its first-order part J·q̇·dt by at most
-// ½·reach·(dt·‖q̇_{1..frame}‖₁)², because every second derivative ∂²p/∂q_a∂q_b of a
-// revolute chain is ω_a × (ω_b × (p − o_b)), of norm ≤ ‖p − o_b‖ ≤ reach. Hence
-//     d_next ≥ d + dt·aᵀq̇ − E(q̇),  E(q̇) = ½dt²(reach_i‖q̇_i‖₁² + reach_j‖q̇_j‖₁²),
-// and the guard enforces  k·d + dt·aᵀq̇ − E(q̇) ≥ 0  (a = the row with ḋ = aᵀq̇).
+// ‖x + Δx‖ ≥ ‖x‖ + n̂ᵀΔx with n̂ = x/‖x‖ (the rotation of n̂ can only help). The center
+// displacement after t differs from its first-order part t·J·q̇ by at most
+// ½·reach·(t·‖q̇_{1..frame}‖₁)², because every second derivative ∂²p/∂q_a∂q_b of the chain
+// has norm ≤ ‖p − o‖ ≤ reach (revolute) or ≤ 1 (prismatic), whatever the configuration
+// along the way. Hence d(t) ≥ f(t) = d + t·aᵀq̇ − ½t²·R with ½H²·R = E(q̇) =
+// ½H²(reach_i‖q̇_i‖₁² + reach_j‖q̇_j‖₁²) and a the row with ḋ = aᵀq̇. f is concave, so
+// f(0) = d and f(H) ≥ target bound it on all of [0, H]. The guard therefore enforces
+//     g > 0:  k·g + H·aᵀq̇ − E(q̇) ≥ 0,      g ≤ 0:  H·aᵀq̇ − E(q̇) ≥ 0
+// (the second: a touching pair must open faster than curvature can close it, not only to
+// first order).
 //
 // Solution. The quadratic term is frozen at the current estimate, giving the QP
-//     min ‖q̇ − q̇_nom‖²  s.t.  aᵀq̇ ≥ (E − k·d)/dt (each pair),  lo ≤ q̇ ≤ hi,
+//     min ‖q̇ − q̇_nom‖²  s.t.  aᵀq̇ ≥ (E − k·g)/H (g > 0), aᵀq̇ ≥ E/H (g ≤ 0),  lo ≤ q̇ ≤ hi,
 // solved by dual coordinate ascent (Hildreth) with the box kept in the primal
 // (q̇ = clip(q̇_nom + Σλ_c a_c)); it is re-solved once with E of the solution. A final
-// exact check scales the command toward zero by the largest c ∈ [0, 1] that satisfies
-// every pair's quadratic inequality: q̇ = 0 always does (k·d > 0), and 0 lies in the box,
-// so the promise never depends on the iteration having converged. Pairs already in
-// contact (d ≤ 0) get ḋ ≥ 0 (do not make it worse).
+// exact check scales the command toward zero by the largest s ∈ [0, 1] that satisfies
+// every pair's quadratic inequality (k·g + s·H·aᵀq̇ − s²E is concave in s and positive at
+// 0; s·(H·aᵀq̇ − s·E) ≥ 0 for s ≤ H·aᵀq̇/E): q̇ = 0 always does, and 0 lies in the box, so
+// the promise never depends on the iteration having converged.
+//
+// Which pairs are guarded, and the pairs that are not, is the controller's business (see
+// guard_scan.h): it checks the promise on every evaluated pair, guards the ones the
+// command would break or that come into the guard zone, and scales the final command for
+// any that the guarded set could not hold.
 #include <array>
 
 #include "runtime/runtime_types.h"
@@ -27,7 +43,7 @@
 namespace sg::runtime {
 
 struct GuardConstraint {
-  double gap = 0;                 // d = ‖p_i − p_j‖ − r_i − r_j
+  double gap = 0;                 // g = d − c, the gap above the clearance
   int offset_a = 0, columns_a = 0;  // q̇ entries moving sphere i: [offset_a, offset_a + columns_a)
   int offset_b = 0, columns_b = 0;  // the same for sphere j (columns_b = 0 for a body sphere)
   double reach_a = 0, reach_b = 0;
@@ -36,7 +52,7 @@ struct GuardConstraint {
 struct GuardProblem {
   int size = 0;                   // n_left + n_right
   int count = 0;                  // constraints in use (≤ kMaxGuardPairs)
-  double dt = 0.02;
+  double horizon = 0.04;          // H
   double gain = 0.5;              // k
   std::array<GuardConstraint, kMaxGuardPairs> constraints{};
   // Row c: ḋ_c = rows.row(c) · q̇.
@@ -50,10 +66,16 @@ struct GuardResult {
   int sweeps = 0;                 // coordinate-ascent sweeps used
 };
 
-// Second-order margin E(q̇) of constraint `c` (see above).
-double guardMargin(const GuardConstraint& c, const BothArmsVector& qdot, double dt);
+// Curvature term E(q̇) of constraint `c` over the horizon (see above).
+double guardCurvature(const GuardConstraint& c, const BothArmsVector& qdot, double horizon);
 
-// True when q̇ keeps every constraint's promise: k·d + dt·aᵀq̇ − E(q̇) ≥ 0 (d > 0), aᵀq̇ ≥ 0 (d ≤ 0).
+// The promise's left side: k·g + H·aᵀq̇ − E(q̇) (g > 0) or H·aᵀq̇ − E(q̇) (g ≤ 0); ≥ 0 keeps it.
+double guardSlack(double gain, double gap, double horizon, double rate, double curvature);
+
+// Largest s ∈ [0, 1] with guardSlack(gain, gap, H, s·rate, s²·curvature) ≥ 0 (rate = aᵀq̇).
+double guardAdmissibleScale(double gain, double gap, double horizon, double rate, double curvature);
+
+// True when q̇ keeps every constraint's promise.
 bool guardSatisfied(const GuardProblem& problem, const BothArmsVector& qdot);
 
 // `command` holds the nominal command on entry (inside the box) and the guarded one on

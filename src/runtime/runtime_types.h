@@ -7,15 +7,27 @@
 namespace sg::runtime {
 
 inline constexpr int kMaxDof = 12;          // joints per arm
-inline constexpr int kMaxGuardPairs = 8;    // pairs the guard constrains in one tick (closest first)
+inline constexpr int kMaxGuardPairs = 16;   // pairs the guard constrains in one tick (most urgent first)
 inline constexpr int kArmCount = 2;         // left (0) and right (1)
 inline constexpr int kLeft = 0;
 inline constexpr int kRight = 1;
+inline constexpr int kBodyArm = -1;         // SpherePair::arm_b of a pair with a body sphere
 
 using JointVector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxDof, 1>;
 using BothArmsVector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, 2 * kMaxDof, 1>;
 using Twist = Eigen::Matrix<double, 6, 1>;  // linear (0-2) then angular (3-5), root frame
 using PointJacobian = Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::ColMajor, 3, kMaxDof>;
 using TipJacobian = Eigen::Matrix<double, 6, Eigen::Dynamic, Eigen::ColMajor, 6, kMaxDof>;
+
+// One evaluated sphere pair: sphere `sphere_a` of arm `arm_a` and sphere `sphere_b` of arm
+// `arm_b` (the same arm for an intra-arm pair), or of the body when arm_b == kBodyArm.
+// For a left/right pair, a is the left arm.
+struct SpherePair {
+  int arm_a = -1;
+  int sphere_a = -1;
+  int arm_b = -1;
+  int sphere_b = -1;
+  bool operator==(const SpherePair&) const = default;
+};
 
 }  // namespace sg::runtime

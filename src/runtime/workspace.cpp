@@ -11,20 +11,40 @@ Workspace::Workspace(const ControllerModel& model) {
     arm.point_jacobian.setZero(3, dof);
     arm.centers.setZero(3, static_cast<Eigen::Index>(model.arm(a).spheres.size()));
     arm.qdot_repulsion.setZero(dof);
+    arm.qdot_plan.setZero(dof);
     arm.qdot_command.setZero(dof);
     arm.solve_result.setZero(dof);
     arm.box_lower.setZero(dof);
     arm.box_upper.setZero(dof);
+    ArmMemory& arm_memory = memory[static_cast<size_t>(a)];
+    arm_memory.path.setZero(dof, model.options().history_capacity);
+    arm_memory.previous_q.setZero(dof);
   }
-  beta.setConstant(model.crossMask().rows(), model.crossMask().cols(), 0.0);
-  distance_column.setZero(model.crossMask().rows());
+  const auto groups = static_cast<Eigen::Index>(model.groups().size());
+  group_centers.setZero(3, groups);
+  group_speeds.setZero(groups);
+  group_curvatures.setZero(groups);
   guard.size = model.dof(kLeft) + model.dof(kRight);
   guard.rows.setZero(kMaxGuardPairs, guard.size);
   guard.lower.setZero(guard.size);
   guard.upper.setZero(guard.size);
-  guard.dt = model.dt();
+  guard.horizon = model.horizon();
   guard.gain = model.options().guard_gain;
   joint_command.setZero(guard.size);
+  reset();
+}
+
+void Workspace::reset() {
+  for (ArmMemory& arm_memory : memory) {
+    arm_memory.path_first = 0;
+    arm_memory.path_size = 0;
+    arm_memory.has_previous = false;
+    arm_memory.progress = 0;
+    arm_memory.planned_speed = 0;
+    arm_memory.idle = true;
+    arm_memory.blocked = false;
+  }
+  yield = YieldMemory{};
 }
 
 }  // namespace sg::runtime

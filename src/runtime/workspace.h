@@ -1,7 +1,10 @@
 #pragma once
 // The mutable half of the runtime controller (Pinocchio's Data): every buffer one tick
-// needs, sized once for a ControllerModel. update() only writes into these.
+// needs, sized once for a ControllerModel, and the little the controller remembers from one
+// tick to the next (each arm's recorded path and progress, the yielding state). update()
+// only writes into these.
 #include <Eigen/Cholesky>
+#include <Eigen/QR>
 #include <array>
 
 #include "kinematics/chain.h"
@@ -11,31 +14,84 @@
 
 namespace sg::runtime {
 
+// The velocity field of every frame of one arm under one joint command q̇: a point p fixed
+// to frame k moves at linear[k] + angular[k] × p (root frame), and travel[k] = Σ_{j≤k} |q̇_j|.
+struct ArmMotion {
+  std::array<Eigen::Vector3d, kMaxDof + 1> angular{};
+  std::array<Eigen::Vector3d, kMaxDof + 1> linear{};
+  std::array<double, kMaxDof + 1> travel{};
+  Eigen::Vector3d pointVelocity(int frame, const Eigen::Vector3d& p) const {
+    return linear[static_cast<size_t>(frame)] + angular[static_cast<size_t>(frame)].cross(p);
+  }
+};
+
 struct ArmWorkspace {
   kin::ChainPose pose;                 // forward kinematics of the current q
   TipJacobian tip_jacobian;            // J_e, 6 × n
   PointJacobian point_jacobian;        // J_c of the control point being processed, 3 × frame
   Eigen::Matrix3Xd centers;            // world sphere centers p_i, one column per sphere
   JointVector qdot_repulsion;          // q̇_rep
+  JointVector qdot_plan;               // J_e⁺ẋ_o: the plan alone
   JointVector qdot_command;            // q̇ after projection and limits
   JointVector solve_result;            // scratch of the damped least-squares solves
   JointVector box_lower, box_upper;    // velocity box of this tick (velocity and position limits)
+  ArmMotion motion;                    // velocity field of the command being checked by the guard
   Eigen::LLT<Eigen::Matrix3d> llt3;
-  Eigen::LLT<Eigen::Matrix<double, 6, 6>> llt6;
+  Eigen::LLT<Eigen::Matrix<double, 6, 6>> llt6;  // of J_e J_eᵀ + λ²I, once per tick
+  // QR of J_eᵀ: its last n − 6 Householder directions span the null space of J_e (nullspace).
+  Eigen::HouseholderQR<Eigen::Matrix<double, Eigen::Dynamic, 6, Eigen::ColMajor, kMaxDof, 6>> null_qr;
+};
+
+// What one arm remembers between ticks: its recorded path (a stack of joint positions, the
+// newest on top, one per history_spacing of tool travel; the oldest are dropped when full),
+// and how fast its tool has been progressing along its plan.
+struct ArmMemory {
+  Eigen::MatrixXd path;                // dof × history_capacity, a ring buffer
+  int path_first = 0;                  // column of the oldest point
+  int path_size = 0;
+  Eigen::Vector3d last_recorded_tip = Eigen::Vector3d::Zero();
+  bool has_previous = false;
+  JointVector previous_q;
+  Eigen::Vector3d previous_tip = Eigen::Vector3d::Zero();
+  Eigen::Vector3d previous_direction = Eigen::Vector3d::Zero();  // unit planned direction (0 when idle)
+  double progress = 0;                 // [m/s] averaged tool speed along the plan
+  double planned_speed = 0;            // [m/s] ‖v_o‖ of this tick
+  bool idle = true;                    // planned speed below RuntimeOptions::idle_speed
+  bool blocked = false;                // wants to move, makes no progress
+};
+
+enum class YieldPhase {
+  Free,       // nobody yields
+  Retreat,    // the yielding arm backs off along its path
+  Hold,       // ... and waits there while the other arm passes
+};
+
+struct YieldMemory {
+  YieldPhase phase = YieldPhase::Free;
+  int yielder = -1;                    // the arm that yields (−1: none)
+  int blocked_ticks = 0;               // consecutive ticks of a mutual block
+  int phase_ticks = 0;                 // ticks in the current phase
+  int episodes = 0;                    // yield decisions since the last reset
 };
 
 class Workspace {
  public:
   explicit Workspace(const ControllerModel& model);
+  // Forgets every arm's recorded path and the yielding state (a new task, or the robot was
+  // moved by something else). The first update after construction starts from this state.
+  void reset();
 
   std::array<ArmWorkspace, kArmCount> arms;
-  Eigen::MatrixXd beta;                // B = [β_ij], n_left × n_right (+inf for pairs not evaluated)
-  Eigen::VectorXd distance_column;     // scratch: distances of the left centers to one right center
+  std::array<ArmMemory, kArmCount> memory;
+  YieldMemory yield;
+  Eigen::Matrix3Xd group_centers;      // world center of each SphereGroup
+  Eigen::VectorXd group_speeds;        // bound of the speed of every sphere of each group (guard scan)
+  Eigen::VectorXd group_curvatures;    // ½H²·reach·travel² of each group (guard scan)
   GuardProblem guard;                  // the guard's constraints of this tick
   BothArmsVector joint_command;        // [q̇_L; q̇_R] through the guard
-  // The guard's candidate pairs: the kMaxGuardPairs smallest β below β_guard, sorted.
+  // The guard's pairs of this tick, most urgent first, and their urgency key.
   std::array<SpherePair, kMaxGuardPairs> guard_pairs{};
-  std::array<double, kMaxGuardPairs> guard_betas{};
+  std::array<double, kMaxGuardPairs> guard_keys{};
   int guard_pair_count = 0;
 };
 

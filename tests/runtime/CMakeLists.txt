@@ -1,13 +1,14 @@
 # The runtime controller: formulas by hand, the controller end to end, the guard's promise,
 # allocation counting, a fuzz run, and the installed package built by a user project.
 sg_add_test(test_runtime_controller
-  SOURCES formulas_test.cpp controller_test.cpp orthogonal_case_test.cpp yaml_factory_test.cpp
+  SOURCES formulas_test.cpp controller_test.cpp orthogonal_case_test.cpp yaml_factory_test.cpp projection_test.cpp
+    nullspace_test.cpp yielding_test.cpp
   LIBS sphereguard::runtime)
 
 # Own executable: it replaces the global operator new/delete to count allocations.
 sg_add_test(test_runtime_allocations SOURCES allocation_test.cpp LIBS sphereguard::runtime)
 
-sg_add_test(test_runtime_guard SOURCES guard_test.cpp LIBS sphereguard::runtime)
+sg_add_test(test_runtime_guard SOURCES guard_test.cpp guard_property_test.cpp LIBS sphereguard::runtime)
 
 sg_add_test(test_runtime_fuzz SOURCES fuzz_test.cpp LIBS sphereguard::runtime)
 

@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <random>
+#include <set>
+#include <tuple>
 
 #include "common/error.h"
 #include "runtime/controller.h"
@@ -114,9 +116,11 @@ TEST(RuntimeController, PredictedCollisionDropsThePlanAndRepulsesAtVmax) {
   // Centers 0.2 apart, radii sum 0.25: β = −1/3. The plan pushes further in; it is ignored.
   EXPECT_EQ(s.run(-0.4, 0, linear(0, -1, 0), linear(0, 1, 0)), Status::PredictedCollision);
   EXPECT_NEAR(s.output.diagnostics.beta_min, -1.0 / 3, 1e-12);
-  EXPECT_NEAR(s.output.diagnostics.repulsive_speed, 0.25, 1e-15);
-  EXPECT_NEAR(s.left(), 0.25 / kDamped, 1e-12);
-  EXPECT_NEAR(s.right(), -0.25 / kDamped, 1e-12);
+  // The sigmoid all the way down (no jump to V_max at β = 0): V_max/(1 + e^{(2β − 1)α}).
+  const double v = 0.25 / (1 + std::exp((-2.0 / 3 - 1) * 6));
+  EXPECT_NEAR(s.output.diagnostics.repulsive_speed, v, 1e-15);
+  EXPECT_NEAR(s.left(), v / kDamped, 1e-12);
+  EXPECT_NEAR(s.right(), -v / kDamped, 1e-12);
 }
 
 // Overlapping spheres (β ≤ 0) in either mode: the status says so, the command is the
@@ -125,8 +129,9 @@ TEST(RuntimeController, PredictedCollisionDropsThePlanAndRepulsesAtVmax) {
 TEST(RuntimeController, OverlapIsReportedAndAnswersWithRepulsionOnlyInBothModes) {
   Sliders guarded(config::ControllerMode::Guarded);
   EXPECT_EQ(guarded.run(-0.4, 0, linear(0, -1, 0), linear(0, 1, 0)), Status::PredictedCollision);
-  EXPECT_NEAR(guarded.left(), 0.25 / kDamped, 1e-12);
-  EXPECT_NEAR(guarded.right(), -0.25 / kDamped, 1e-12);
+  const double v = 0.25 / (1 + std::exp((-2.0 / 3 - 1) * 6));
+  EXPECT_NEAR(guarded.left(), v / kDamped, 1e-12);
+  EXPECT_NEAR(guarded.right(), -v / kDamped, 1e-12);
 
   for (auto mode : {config::ControllerMode::Paper, config::ControllerMode::Guarded}) {
     const ControllerModel model(test::makeTwoArmModel(10, mode));
@@ -181,6 +186,65 @@ TEST(RuntimeController, VelocityAndPositionLimits) {
   EXPECT_NEAR(s.left(), -0.3 / kDamped, 1e-12);
 }
 
+// all_active_pairs: the repulsion summed over every pair with β < 1, by hand. The left slider
+// carries a second sphere 0.15 m above the first; both are moved by the slide (J_c = (0, 1, 0)),
+// so q̇_rep,L = Σ v(β_ij)·u_ij,y/(1 + λ²) and q̇_rep,R = −the same.
+TEST(RuntimeController, AllActivePairsSumsEveryRepulsionOnce) {
+  config::ControlModel source = test::makeSliderModel(config::ControllerMode::Paper);
+  config::ControlSphere upper = source.arms[0].spheres[0];
+  upper.center = Eigen::Vector3d(0, 0, 0.15);
+  source.arms[0].spheres.push_back(upper);
+  source.controller.all_active_pairs = true;
+  source.controller.body_pairs = false;
+  auto sigmoid = [](double beta) { return beta < 1 ? 0.25 / (1 + std::exp((2 * beta - 1) * 6)) : 0.0; };
+  for (const double q_left : {-0.23, -0.3}) {
+    Sliders s(source);
+    s.run(q_left, 0, linear(0, 0.2, 0));
+    const double y = 0.6 + q_left;                  // the centers' y distance
+    const double high = std::hypot(y, 0.15);        // the upper sphere's center distance
+    const double v_low = sigmoid((y - 0.25) / 0.15), v_high = sigmoid((high - 0.25) / 0.15);
+    ASSERT_GT(v_low, 0.0);
+    ASSERT_GT(v_high, 0.0);
+    const double expected = (v_low + v_high * y / high) / kDamped;
+    EXPECT_NEAR(s.repulsion(kLeft), expected, 1e-12) << q_left;
+    EXPECT_NEAR(s.repulsion(kRight), -expected, 1e-12) << q_left;
+    // Without the option only the closest pair repels.
+    config::ControlModel single = source;
+    single.controller.all_active_pairs = false;
+    Sliders closest(single);
+    closest.run(q_left, 0, linear(0, 0.2, 0));
+    EXPECT_NEAR(closest.repulsion(kLeft), v_low / kDamped, 1e-12) << q_left;
+  }
+}
+
+// The reach of every sphere (the guard's curvature bound and speed bound) is at least the
+// distance from its center to every joint axis point before it, in any configuration.
+TEST(RuntimeModel, SphereReachBoundsTheDistanceToEveryJoint) {
+  for (const auto& source : {test::makeTwoArmModel(10), test::makeTwoArmModel(30, config::ControllerMode::Guarded, 2.7)}) {
+    const ControllerModel model(source);
+    std::mt19937_64 rng(41);
+    for (int a = 0; a < 2; ++a) {
+      const ModelArm& arm = model.arm(a);
+      std::vector<double> largest(arm.spheres.size(), 0.0);
+      for (int trial = 0; trial < 2000; ++trial) {
+        const JointVector q = test::randomConfiguration(arm, rng);
+        kin::ChainPose pose(arm.chain.dof());
+        arm.chain.forward(q, pose);
+        for (size_t s = 0; s < arm.spheres.size(); ++s) {
+          const Eigen::Vector3d p = pose.frames[static_cast<size_t>(arm.spheres[s].frame)] * arm.spheres[s].center;
+          for (int k = 0; k < arm.spheres[s].frame; ++k)
+            largest[s] = std::max(largest[s], (p - pose.origins.col(k)).norm());
+        }
+      }
+      for (size_t s = 0; s < arm.spheres.size(); ++s) {
+        EXPECT_GE(arm.spheres[s].reach, largest[s] - 1e-12) << arm.spheres[s].link;
+        // and it is the chain's length, not a loose constant: within the bend of the arm
+        EXPECT_LE(arm.spheres[s].reach, largest[s] * 1.6 + 1e-9) << arm.spheres[s].link;
+      }
+    }
+  }
+}
+
 TEST(RuntimeController, InvalidInputGivesZeroCommand) {
   Sliders s;
   auto expectInvalid = [&](Status status) {
@@ -201,11 +265,12 @@ TEST(RuntimeController, InvalidInputGivesZeroCommand) {
 TEST(RuntimeController, GuardKeepsTheGapOnSliders) {
   Sliders paper(config::ControllerMode::Paper);
   Sliders guarded(config::ControllerMode::Guarded);
-  // Gap 0.04 (β = 0.267 < β_guard = 0.3), both arms driven into each other at 1 m/s.
+  // Gap 0.04, both arms driven into each other at 1 m/s.
   const double q_left = -0.31;
   const double gap = 0.6 + q_left - 0.25;
   paper.run(q_left, 0, linear(0, -1, 0), linear(0, 1, 0));
   const double dt = 1.0 / 50;
+  const double horizon = 2 * dt;  // one late tick allowed
   const double paper_next = gap + dt * (paper.left() - paper.right());
   EXPECT_LT(paper_next, 0.5 * gap);  // paper would close more than half the gap in a tick
   EXPECT_FALSE(paper.output.diagnostics.guard_acted);
@@ -213,14 +278,17 @@ TEST(RuntimeController, GuardKeepsTheGapOnSliders) {
   guarded.run(q_left, 0, linear(0, -1, 0), linear(0, 1, 0));
   EXPECT_TRUE(guarded.output.diagnostics.guard_acted);
   EXPECT_EQ(guarded.output.diagnostics.guard_pair_count, 1);
+  EXPECT_EQ(guarded.output.diagnostics.guard_violations, 1);
   EXPECT_NEAR(guarded.output.diagnostics.guard_gaps[0], gap, 1e-12);
-  const double guarded_next = gap + dt * (guarded.left() - guarded.right());
-  EXPECT_GE(guarded_next, 0.5 * gap);
-  // Least squares: both arms give up the same amount, and no more than the margin needs.
+  // The promise over the horizon: held for 2·dt (one tick late) at least (1 − k) of the gap.
+  const double rate = guarded.left() - guarded.right();
+  EXPECT_GE(gap + horizon * rate, 0.5 * gap);
+  EXPECT_GE(gap + dt * rate, 0.75 * gap);  // on time: the concave bound halfway
+  // Least squares: both arms give up the same amount, and no more than the margin needs:
+  // H·ḋ ≥ 1.1·E − k·g, E = ½H²(q̇_L² + q̇_R²) of the nominal command (reach = 1 for a slider).
   EXPECT_NEAR(guarded.left() - paper.left(), -(guarded.right() - paper.right()), 1e-9);
-  // (the frozen margin is that of the nominal command, inflated by 1.1; reach = 1 for a slider)
-  const double margin = 0.5 * dt * dt * (paper.left() * paper.left() + paper.right() * paper.right());
-  EXPECT_LE(guarded_next, 0.5 * gap + 1.1 * margin + 1e-9);
+  const double curvature = 0.5 * horizon * horizon * (paper.left() * paper.left() + paper.right() * paper.right());
+  EXPECT_LE(gap + horizon * rate, 0.5 * gap + 1.1 * curvature + 1e-9);
 }
 
 // Both sliders driven into each other for 6 s: the sphere gap 0.35 + q_left − q_right
@@ -246,54 +314,79 @@ TEST(RuntimeController, GuardKeepsItsClearanceOnSliders) {
   EXPECT_GE(with_clearance, 0.03 - 1e-9);
   EXPECT_LE(with_clearance, 0.03 + 0.005);  // it does not stop far before the clearance
   EXPECT_LT(closestGapWhenDrivenTogether(0.0), 0.01);
-  // The guard takes a pair when the gap above its clearance is inside β_guard of the zone:
-  // at gap 0.06 (β = 0.4 > β_guard = 0.3), a clearance of 0.03 leaves (0.06 − 0.03)/0.15 = 0.2.
+  // A slow approach (0.1 m/s each, which the repulsion turns around: the nominal command keeps
+  // the promise) is guarded when its worst-case gap after the horizon, less the clearance, is
+  // inside β_guard of the zone: at gap 0.06 the command opens it by H·ḋ ≈ 0.04·0.18 m, and a
+  // clearance of 0.03 leaves (0.03 + 0.0073)/0.15 ≈ 0.25 < 0.3; without one, 0.45 > 0.3.
   config::ControlModel model = test::makeSliderModel(config::ControllerMode::Guarded);
   model.controller.guard_clearance = 0.03;
   Sliders s(model);
-  s.run(-0.29, 0, linear(0, -1, 0), linear(0, 1, 0));
+  s.run(-0.29, 0, linear(0, -0.1, 0), linear(0, 0.1, 0));
+  EXPECT_EQ(s.output.diagnostics.guard_violations, 0);
   EXPECT_EQ(s.output.diagnostics.guard_pair_count, 1);
-  EXPECT_NEAR(s.output.diagnostics.guard_gaps[0], 0.06 - 0.03, 1e-12);
+  EXPECT_NEAR(s.output.diagnostics.guard_gaps[0], 0.06, 1e-12);
+  EXPECT_FALSE(s.output.diagnostics.guard_acted);  // in the zone, but nothing to correct
   Sliders plain(config::ControllerMode::Guarded);
-  plain.run(-0.29, 0, linear(0, -1, 0), linear(0, 1, 0));
+  plain.run(-0.29, 0, linear(0, -0.1, 0), linear(0, 0.1, 0));
   EXPECT_EQ(plain.output.diagnostics.guard_pair_count, 0);
+  // The same gap at 1 m/s each: the command would close 0.064 m over the horizon, so the pair
+  // is guarded whatever its β (the old fixed-β rule missed exactly this).
+  plain.run(-0.29, 0, linear(0, -1, 0), linear(0, 1, 0));
+  EXPECT_EQ(plain.output.diagnostics.guard_violations, 1);
+  EXPECT_EQ(plain.output.diagnostics.guard_pair_count, 1);
+  EXPECT_TRUE(plain.output.diagnostics.guard_acted);
 }
 
 TEST(RuntimeModel, PairsWithoutIgnoredAndStaticOnes) {
   config::ControlModel source = test::makeTwoArmModel(10);
   source.controller.intra_arm_pairs = true;
   const ControllerModel full(source);
-  EXPECT_EQ(full.crossPairs().size(), 100u);
-  EXPECT_EQ(full.bodyPairs().size(), 20u);
-  for (const SpherePair& pair : full.intraPairs()) {
-    const ModelSphere& a = full.arm(pair.arm_a).spheres[static_cast<size_t>(pair.sphere_a)];
-    const ModelSphere& b = full.arm(pair.arm_b).spheres[static_cast<size_t>(pair.sphere_b)];
-    EXPECT_EQ(pair.arm_a, pair.arm_b);
-    EXPECT_GE(std::abs(a.frame - b.frame), 2) << a.link << " " << b.link;
-  }
-  EXPECT_FALSE(full.intraPairs().empty());
+  EXPECT_EQ(full.pairCount(PairKind::Cross), 100);
+  EXPECT_EQ(full.pairCount(PairKind::Body), 20);
+  EXPECT_GT(full.pairCount(PairKind::IntraArm), 0);
+  EXPECT_EQ(full.pairCount(), full.pairCount(PairKind::Cross) + full.pairCount(PairKind::Body) +
+                                  full.pairCount(PairKind::IntraArm));
+  std::set<std::tuple<int, int, int, int>> seen;
+  for (const PairBlock& block : full.blocks())
+    for (int p = block.begin; p < block.end; ++p) {
+      const SpherePair& pair = full.pairs()[static_cast<size_t>(p)].pair;
+      EXPECT_TRUE(seen.insert({pair.arm_a, pair.sphere_a, pair.arm_b, pair.sphere_b}).second) << "pair twice";
+      const ModelSphere& a = full.arm(pair.arm_a).spheres[static_cast<size_t>(pair.sphere_a)];
+      EXPECT_EQ(a.group, block.group_a);
+      if (block.kind == PairKind::IntraArm) {
+        const ModelSphere& b = full.arm(pair.arm_b).spheres[static_cast<size_t>(pair.sphere_b)];
+        EXPECT_EQ(pair.arm_a, pair.arm_b);
+        EXPECT_GE(std::abs(a.frame - b.frame), 2) << a.link << " " << b.link;
+        EXPECT_EQ(b.group, block.group_b);
+      } else if (block.kind == PairKind::Cross) {
+        EXPECT_EQ(pair.arm_a, kLeft);
+        EXPECT_EQ(pair.arm_b, kRight);
+      } else {
+        EXPECT_EQ(pair.arm_b, kBodyArm);
+        EXPECT_EQ(full.body()[static_cast<size_t>(pair.sphere_b)].group, block.group_b);
+      }
+    }
+
+  // Paper mode is the paper: its B matrix is left × right only, unless body pairs are asked for.
+  config::ControlModel paper_source = test::makeTwoArmModel(10, config::ControllerMode::Paper);
+  EXPECT_EQ(ControllerModel(paper_source).pairCount(PairKind::Body), 0);
+  paper_source.controller.body_pairs = true;
+  EXPECT_EQ(ControllerModel(paper_source).pairCount(PairKind::Body), 20);
+  config::ControlModel guarded_without = test::makeTwoArmModel(10);
+  guarded_without.controller.body_pairs = false;
+  EXPECT_EQ(ControllerModel(guarded_without).pairCount(PairKind::Body), 0);
 
   source.ignored_pairs.push_back({"right_link2", "left_link2", "never"});
   const ControllerModel ignored(source);
   int left_on_2 = 0;
   for (const auto& sphere : ignored.arm(kLeft).spheres) left_on_2 += sphere.link == "left_link2";
   ASSERT_GT(left_on_2, 0);
-  EXPECT_EQ(ignored.crossPairs().size(), 100u - static_cast<size_t>(left_on_2 * left_on_2));
-  for (const SpherePair& pair : ignored.crossPairs()) {
-    EXPECT_FALSE(ignored.arm(kLeft).spheres[static_cast<size_t>(pair.sphere_a)].link == "left_link2" &&
-                 ignored.arm(kRight).spheres[static_cast<size_t>(pair.sphere_b)].link == "right_link2");
+  EXPECT_EQ(ignored.pairCount(PairKind::Cross), 100 - left_on_2 * left_on_2);
+  for (const EvaluatedPair& pair : ignored.pairs()) {
+    if (pair.pair.arm_b != kRight || pair.pair.arm_a != kLeft) continue;
+    EXPECT_FALSE(ignored.arm(kLeft).spheres[static_cast<size_t>(pair.pair.sphere_a)].link == "left_link2" &&
+                 ignored.arm(kRight).spheres[static_cast<size_t>(pair.pair.sphere_b)].link == "right_link2");
   }
-  // An ignored pair's β is never evaluated (+inf in B), even when the spheres overlap.
-  Controller controller(ignored);
-  Input input = controller.makeInput();
-  Output output = controller.makeOutput();
-  controller.update(input, output);
-  for (int i = 0; i < 10; ++i)
-    for (int j = 0; j < 10; ++j) {
-      const bool skip = ignored.arm(kLeft).spheres[static_cast<size_t>(i)].link == "left_link2" &&
-                        ignored.arm(kRight).spheres[static_cast<size_t>(j)].link == "right_link2";
-      EXPECT_EQ(std::isinf(controller.workspace().beta(i, j)), skip);
-    }
 
   config::ControlModel swapped = test::makeTwoArmModel(4);
   std::swap(swapped.arms[0], swapped.arms[1]);

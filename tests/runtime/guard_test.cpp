@@ -1,6 +1,5 @@
-// The guard (DESIGN 2.6a): its small QP against analytic solutions, and its promise — no
-// guarded pair's gap reaches zero within the next tick — over many random configurations
-// near contact, checked by integrating q ← q + q̇·dt and recomputing the distances exactly.
+// The guard's small QP (DESIGN 2.6a) against analytic solutions; its promise over whole
+// ticks is guard_property_test.cpp.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -17,7 +16,7 @@ GuardProblem twoVariableProblem() {
   GuardProblem problem;
   problem.size = 2;
   problem.count = 1;
-  problem.dt = 0.02;
+  problem.horizon = 0.02;
   problem.gain = 0.5;
   problem.rows.setZero(kMaxGuardPairs, 2);
   problem.rows.row(0) << 1.0, 1.0;
@@ -72,74 +71,42 @@ TEST(RuntimeGuard, SecondOrderMarginIsIncluded) {
   command << -3.0, -1.0;
   applyGuard(problem, command);
   EXPECT_TRUE(guardSatisfied(problem, command));
-  const double margin = guardMargin(problem.constraints[0], command, problem.dt);
+  const double margin = guardCurvature(problem.constraints[0], command, problem.horizon);
   EXPECT_NEAR(margin, 0.5 * 0.0004 * (command[0] * command[0] + command[1] * command[1]), 1e-15);
   EXPECT_GE(0.02 + 0.02 * (command[0] + command[1]) - margin, 0.0);
 }
 
-struct Trial {
-  int guarded_pairs = 0;
-  int paper_violations = 0;  // pairs the unguarded command would have brought below (1 − k)·d
-  int paper_contacts = 0;    // ... or to d ≤ 0
-  int stops = 0;
-};
+// A pair at or inside the clearance (g ≤ 0) must open faster than curvature can close it:
+// H·aᵀq̇ ≥ E(q̇), not only aᵀq̇ ≥ 0.
+TEST(RuntimeGuard, TouchingPairGetsTheCurvatureTermToo) {
+  GuardProblem problem = twoVariableProblem();
+  problem.constraints[0].gap = -0.001;
+  problem.constraints[0].offset_a = 0;
+  problem.constraints[0].columns_a = 1;
+  problem.constraints[0].reach_a = 1.0;
+  problem.constraints[0].offset_b = 1;
+  problem.constraints[0].columns_b = 1;
+  problem.constraints[0].reach_b = 1.0;
+  BothArmsVector command(2);
+  command << 3.0, -3.0;  // first order: opens at 0 (x₁ + x₂ = 0), curvature closes it
+  EXPECT_FALSE(guardSatisfied(problem, command));
+  applyGuard(problem, command);
+  EXPECT_TRUE(guardSatisfied(problem, command));
+  const double rate = command[0] + command[1];
+  EXPECT_GE(problem.horizon * rate, guardCurvature(problem.constraints[0], command, problem.horizon) - 1e-12);
+  EXPECT_GT(rate, 0.0);
+}
 
-// One tick from random configurations near contact with random (often aggressive) plans.
-TEST(RuntimeGuard, NoGuardedGapReachesZeroWithinATick) {
-  const ControllerModel guarded_model(test::makeTwoArmModel(10, config::ControllerMode::Guarded));
-  const ControllerModel paper_model(test::makeTwoArmModel(10, config::ControllerMode::Paper));
-  Controller guarded(guarded_model), paper(paper_model);
-  Input input = guarded.makeInput();
-  Output out = guarded.makeOutput(), paper_out = paper.makeOutput();
-  std::mt19937_64 rng(2024);
-  std::uniform_real_distribution<double> unit(-1.0, 1.0);
-  const double dt = guarded_model.dt();
-  const double k = guarded_model.options().guard_gain;
-  Trial totals;
-  int cases = 0;
-  double worst_ratio = 1e9;  // min over guarded pairs of d_next / d
-  for (int attempt = 0; attempt < 300000 && cases < 5000; ++attempt) {
-    for (int a = 0; a < kArmCount; ++a) {
-      input.arms[static_cast<size_t>(a)].q = test::randomConfiguration(guarded_model.arm(a), rng);
-      for (int c = 0; c < 3; ++c) input.arms[static_cast<size_t>(a)].twist[c] = 2.5 * unit(rng);
-      for (int c = 3; c < 6; ++c) input.arms[static_cast<size_t>(a)].twist[c] = 6.0 * unit(rng);
-    }
-    guarded.update(input, out);
-    if (out.diagnostics.guard_pair_count == 0 || out.status == Status::PredictedCollision) continue;
-    paper.update(input, paper_out);
-    ++cases;
-    std::array<JointVector, 2> next, paper_next;
-    for (int a = 0; a < 2; ++a) {
-      next[static_cast<size_t>(a)] = input.arms[static_cast<size_t>(a)].q + dt * out.qdot[static_cast<size_t>(a)];
-      paper_next[static_cast<size_t>(a)] =
-          input.arms[static_cast<size_t>(a)].q + dt * paper_out.qdot[static_cast<size_t>(a)];
-      // The command stays within the velocity limits.
-      EXPECT_LE((out.qdot[static_cast<size_t>(a)].cwiseAbs() - guarded_model.arm(a).max_velocity).maxCoeff(), 1e-12);
-    }
-    totals.stops += out.status == Status::Stopped;
-    for (int c = 0; c < out.diagnostics.guard_pair_count; ++c) {
-      const SpherePair& pair = out.diagnostics.guard_pairs[static_cast<size_t>(c)];
-      const double gap = out.diagnostics.guard_gaps[static_cast<size_t>(c)];
-      ASSERT_GT(gap, 0.0);
-      const double gap_next = test::pairGap(guarded_model, pair, next);
-      ++totals.guarded_pairs;
-      EXPECT_GT(gap_next, 0.0) << "pair " << pair.arm_a << ":" << pair.sphere_a << " " << pair.arm_b << ":"
-                               << pair.sphere_b << " gap " << gap;
-      EXPECT_GE(gap_next, (1 - k) * gap * (1 - 1e-9));
-      worst_ratio = std::min(worst_ratio, gap_next / gap);
-      const double paper_gap = test::pairGap(guarded_model, pair, paper_next);
-      totals.paper_violations += paper_gap < (1 - k) * gap;
-      totals.paper_contacts += paper_gap <= 0.0;
-    }
-  }
-  std::printf("guard: %d cases, %d guarded pairs, worst d_next/d = %.4f (bound %.2f); paper command: %d pairs "
-              "below the bound, %d reached contact; %d stops\n",
-              cases, totals.guarded_pairs, worst_ratio, 1 - k, totals.paper_violations, totals.paper_contacts,
-              totals.stops);
-  EXPECT_GE(cases, 3000);
-  // The test is only meaningful if the unguarded command would often have broken the promise.
-  EXPECT_GT(totals.paper_violations, 100);
-  EXPECT_GT(totals.paper_contacts, 10);
+TEST(RuntimeGuard, AdmissibleScaleIsTheRootOfThePromise) {
+  // k·g + s·H·r − s²·E = 0 at the returned s: g = 0.01, k = 0.5, H = 0.04, r = −1, E = 0.002.
+  const double s = guardAdmissibleScale(0.5, 0.01, 0.04, -1.0, 0.002);
+  EXPECT_NEAR(0.005 + s * 0.04 * -1.0 - s * s * 0.002, 0.0, 1e-10);
+  EXPECT_GT(s, 0.0);
+  EXPECT_LT(s, 1.0);
+  EXPECT_EQ(guardAdmissibleScale(0.5, 0.01, 0.04, 0.1, 0.0), 1.0);   // already kept
+  EXPECT_EQ(guardAdmissibleScale(0.5, -0.01, 0.04, -0.1, 0.0), 0.0);  // inside, closing: stop
+  // Inside, opening at H·r = 0.004 against E = 0.008: s ≤ 0.5.
+  EXPECT_NEAR(guardAdmissibleScale(0.5, -0.01, 0.04, 0.1, 0.008), 0.5, 1e-8);
 }
 
 }  // namespace

@@ -1,8 +1,8 @@
 // The case the guard exists for (DESIGN 2.6a): the elbows swing sideways into each other
 // (a roll of both arms about their mount axes) while the hands move ahead (upward). The
 // paper's projection only rescales the planned twist, and with γ near π/2 it barely slows
-// the roll (here s > 1 even speeds it up), so the sphere gap closes to zero; the guarded
-// mode keeps it positive on the same run.
+// the roll (s stays near 1), so the sphere gap closes to zero; the guarded mode keeps it
+// positive on the same run.
 #include <gtest/gtest.h>
 
 #include "runtime/controller.h"
@@ -27,8 +27,8 @@ RunResult elbowsSwingIntoEachOther(config::ControllerMode mode) {
   const double roll = 1.2;    // elbows raised; the roll brings them down and inward
   input.arms[kLeft].q << roll, theta, 0, -2 * theta, 0, theta, 0;
   input.arms[kRight].q << -roll, -theta, 0, 2 * theta, 0, -theta, 0;  // mirror image
-  input.arms[kLeft].twist << 0, 0, 0.2, -1.5, 0, 0;   // hand up at 0.2 m/s, roll about x
-  input.arms[kRight].twist << 0, 0, 0.2, 1.5, 0, 0;
+  input.arms[kLeft].twist << 0, 0, 0.2, -2.0, 0, 0;   // hand up at 0.2 m/s, roll about x at 2 rad/s
+  input.arms[kRight].twist << 0, 0, 0.2, 2.0, 0, 0;
   RunResult result;
   double closest_beta = 1e9;
   for (int tick = 0; tick < 100; ++tick) {

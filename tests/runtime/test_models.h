@@ -24,7 +24,9 @@ inline const std::vector<double>& syntheticLinkLengths() {
   return lengths;
 }
 
-inline config::ArmModel makeSyntheticArm(const std::string& name, double mount_y, int spheres) {
+// `bend_limit`: the yaw joints' range ±bend_limit [rad]; beyond about 2.4 an arm can fold
+// onto itself (its intra-arm pairs come into reach).
+inline config::ArmModel makeSyntheticArm(const std::string& name, double mount_y, int spheres, double bend_limit = 2.0) {
   std::vector<kin::ChainJoint> joints;
   const auto& lengths = syntheticLinkLengths();
   for (int k = 0; k < 7; ++k) {
@@ -35,8 +37,8 @@ inline config::ArmModel makeSyntheticArm(const std::string& name, double mount_y
     joint.origin.translation() = Eigen::Vector3d(0, 0, k == 0 ? 0.05 : lengths[static_cast<size_t>(k - 1)]);
     const bool roll = k % 2 == 0;
     joint.axis = roll ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitX();
-    joint.lower = roll ? -2.8 : -2.0;
-    joint.upper = roll ? 2.8 : 2.0;
+    joint.lower = roll ? -2.8 : -bend_limit;
+    joint.upper = roll ? 2.8 : bend_limit;
     joint.max_velocity = 2.0;
     joint.link = name + "_link" + std::to_string(k + 1);
     joints.push_back(joint);
@@ -71,11 +73,12 @@ inline config::ArmModel makeSyntheticArm(const std::string& name, double mount_y
 }
 
 inline config::ControlModel makeTwoArmModel(int spheres_per_arm = 10,
-                                            config::ControllerMode mode = config::ControllerMode::Guarded) {
+                                            config::ControllerMode mode = config::ControllerMode::Guarded,
+                                            double bend_limit = 2.0) {
   config::ControlModel model;
   model.robot_name = "synthetic_two_arm";
-  model.arms.push_back(makeSyntheticArm("left", 0.3, spheres_per_arm));
-  model.arms.push_back(makeSyntheticArm("right", -0.3, spheres_per_arm));
+  model.arms.push_back(makeSyntheticArm("left", 0.3, spheres_per_arm, bend_limit));
+  model.arms.push_back(makeSyntheticArm("right", -0.3, spheres_per_arm, bend_limit));
   config::BodySphere torso;
   torso.link = "torso";
   torso.center = Eigen::Vector3d(-0.25, 0, 0);
@@ -127,6 +130,41 @@ inline config::ControlModel makeSliderModel(config::ControllerMode mode = config
     model.arms.push_back(arm);
   }
   model.controller.mode = mode;
+  return model;
+}
+
+// Two one-joint "arms" whose tools cross: the left one slides along world x on the line
+// y = 0 (base at x = −0.4, so its tool is at (q − 0.4, 0, 0)), the right one along world y on
+// x = 0 (tool at (0, q − 0.4, 0)); joint range [0, 0.8], 1 m/s. One sphere at each tool,
+// r = 0.05, m = 0.025. Driven from q = 0 to q = 0.8 at the same speed they meet at the origin
+// and, with speed scaling alone, stop there facing each other: neither can step aside.
+inline config::ControlModel makeCrossingSlidersModel() {
+  config::ControlModel model;
+  model.robot_name = "crossing_sliders";
+  for (const std::string side : {"left", "right"}) {
+    kin::ChainJoint joint;
+    joint.name = side + "_slide";
+    joint.type = kin::JointType::Prismatic;
+    joint.axis = side == "left" ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+    joint.lower = 0.0;
+    joint.upper = 0.8;
+    joint.max_velocity = 1.0;
+    joint.link = side + "_slider";
+    Eigen::Isometry3d mount = Eigen::Isometry3d::Identity();
+    mount.translation() = side == "left" ? Eigen::Vector3d(-0.4, 0, 0) : Eigen::Vector3d(0, -0.4, 0);
+    config::ArmModel arm;
+    arm.name = side;
+    arm.chain = kin::Chain(side + "_base", mount, {joint}, side + "_slider", Eigen::Isometry3d::Identity());
+    config::ControlSphere sphere;
+    sphere.link = side + "_slider";
+    sphere.frame = 1;
+    sphere.radius = 0.05;
+    sphere.margin = 0.025;
+    arm.spheres.push_back(sphere);
+    model.arms.push_back(arm);
+  }
+  model.controller.mode = config::ControllerMode::Guarded;
+  model.controller.guard_clearance = 0.01;
   return model;
 }
 

@@ -1,0 +1,94 @@
+#pragma once
+// The two passes of a tick over the evaluated sphere pairs, each with a broad phase on the
+// model's sphere groups (one bounding sphere per arm frame or body link):
+//
+//  1. findClosestPair: β_min and its pair (DESIGN 2.3). A block of pairs is skipped when its
+//     groups' bounding spheres prove every pair's β ≥ 1 (no repulsion there).
+//  2. scanGuardPairs: the guard's promise (guard.h) checked on every pair under a command,
+//     guarded or not. A block is skipped when its groups' speed bounds prove that every pair
+//     keeps the promise and stays out of the guard zone. `Select` collects the pairs to
+//     guard, most urgent first; `Verify` finds the pairs the guarded command still breaks.
+#include <limits>
+
+#include "runtime/controller_model.h"
+#include "runtime/workspace.h"
+
+namespace sg::runtime {
+
+// World centers of every sphere group (after the arms' forward kinematics).
+void updateGroupCenters(const ControllerModel& model, Workspace& workspace);
+
+// World center of each end of a pair.
+Eigen::Vector3d pairCenterA(const ControllerModel& model, const Workspace& workspace, const SpherePair& pair);
+Eigen::Vector3d pairCenterB(const ControllerModel& model, const Workspace& workspace, const SpherePair& pair);
+
+struct ClosestPair {
+  // Exact when below 1; at or above 1 a lower bound (the broad phase skipped those pairs),
+  // +inf when the model has no pairs.
+  double beta = std::numeric_limits<double>::infinity();
+  SpherePair pair;
+  double cross_beta = std::numeric_limits<double>::infinity();  // the same over left/right pairs
+  SpherePair cross_pair;
+};
+
+ClosestPair findClosestPair(const ControllerModel& model, const Workspace& workspace);
+
+// Lower bound of β over a block's pairs from its groups' bounding spheres.
+inline double blockBetaBound(const ControllerModel& model, const Workspace& workspace, const PairBlock& block) {
+  const SphereGroup& a = model.groups()[static_cast<size_t>(block.group_a)];
+  const SphereGroup& b = model.groups()[static_cast<size_t>(block.group_b)];
+  const double gap =
+      (workspace.group_centers.col(block.group_a) - workspace.group_centers.col(block.group_b)).norm() - a.radius - b.radius;
+  return gap * block.min_weight;
+}
+
+inline double pairBeta(const ControllerModel& model, const Workspace& workspace, const EvaluatedPair& pair) {
+  return ((pairCenterA(model, workspace, pair.pair) - pairCenterB(model, workspace, pair.pair)).norm() -
+          pair.radius_sum) *
+         pair.weight;
+}
+
+// Calls visit(pair, beta) for every evaluated pair with β < 1 (the all_active_pairs option).
+template <class Visit>
+void forEachActivePair(const ControllerModel& model, const Workspace& workspace, Visit visit) {
+  for (const PairBlock& block : model.blocks()) {
+    if (!(blockBetaBound(model, workspace, block) < 1.0)) continue;
+    for (int p = block.begin; p < block.end; ++p) {
+      const EvaluatedPair& pair = model.pairs()[static_cast<size_t>(p)];
+      const double beta = pairBeta(model, workspace, pair);
+      if (beta < 1.0) visit(pair.pair, beta);
+    }
+  }
+}
+
+// The velocity field of every frame of `arm` under the joint command q̇ (see ArmMotion).
+void computeArmMotion(const ModelArm& arm, const kin::ChainPose& pose, const JointVector& qdot, ArmMotion& motion);
+
+// One pair under the command whose motion is in workspace.arms[·].motion.
+struct PairOutlook {
+  Eigen::Vector3d normal;   // n̂, from b's center to a's
+  double gap = 0;           // g = d − clearance
+  double rate = 0;          // ḋ = n̂ᵀ(v_a − v_b)
+  double curvature = 0;     // E over the horizon
+  // Lower bound of g after the horizon: g + H·ḋ − E.
+  double worstGap(double horizon) const { return gap + horizon * rate - curvature; }
+};
+PairOutlook pairOutlook(const ControllerModel& model, const Workspace& workspace, const EvaluatedPair& pair);
+
+enum class ScanPurpose { Select, Verify };
+
+struct ScanResult {
+  int violations = 0;       // pairs whose promise the command breaks
+  int added = 0;            // Verify: of those, the ones appended to the guarded set
+  double scale = 1.0;       // Verify: largest s ∈ [0, 1] such that s·q̇ keeps every pair's promise
+  int pairs_checked = 0;    // pairs evaluated one by one (the rest were skipped by the broad phase)
+};
+
+// Checks every pair under the command whose motion is in workspace.arms[·].motion.
+// Select: fills workspace.guard_pairs with the pairs the command breaks or whose worst-case
+// index after the horizon, (g + H·ḋ − E)/(m_a + m_b), is below β_guard; the kMaxGuardPairs
+// with the smallest worst-case gap. Verify: appends the pairs the command breaks that are not
+// guarded yet (while there is room) and computes the scale that keeps them all.
+ScanResult scanGuardPairs(const ControllerModel& model, Workspace& workspace, ScanPurpose purpose);
+
+}  // namespace sg::runtime

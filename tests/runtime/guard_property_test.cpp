@@ -1,0 +1,177 @@
+// The guard's promise (guard.h) as a property of whole ticks: random configurations of the
+// synthetic two-arm robot (arms that can fold onto themselves, so intra-arm pairs come
+// close too), random plans up to and beyond the joint velocity limits, and after each tick
+// EVERY evaluated pair (left/right, arm/body, intra-arm; guarded or not) recomputed from
+// scratch at t = dt (on time) and t = 2·dt (one tick late). No pair may go from above the
+// clearance to contact, and none may lose more than the promised fraction of its gap above
+// the clearance. The same ticks under the paper's controller show the test has teeth.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <random>
+
+#include "runtime/controller.h"
+#include "runtime/test_models.h"
+
+namespace sg::runtime {
+namespace {
+
+long propertyTicks() {
+  if (const char* text = std::getenv("SPHEREGUARD_PROPERTY_TICKS")) return std::max(1L, std::atol(text));
+  return 1'000'000;
+}
+
+struct ArmCenters {
+  std::array<Eigen::Matrix3Xd, kArmCount> arms;
+};
+
+// Forward kinematics from scratch (not the controller's workspace).
+ArmCenters centersAt(const ControllerModel& model, const std::array<JointVector, 2>& q) {
+  ArmCenters centers;
+  for (int a = 0; a < kArmCount; ++a) {
+    const ModelArm& arm = model.arm(a);
+    kin::ChainPose pose(arm.chain.dof());
+    arm.chain.forward(q[static_cast<size_t>(a)], pose);
+    centers.arms[static_cast<size_t>(a)].resize(3, static_cast<Eigen::Index>(arm.spheres.size()));
+    for (size_t s = 0; s < arm.spheres.size(); ++s)
+      centers.arms[static_cast<size_t>(a)].col(static_cast<Eigen::Index>(s)) =
+          pose.frames[static_cast<size_t>(arm.spheres[s].frame)] * arm.spheres[s].center;
+  }
+  return centers;
+}
+
+double gapOf(const ControllerModel& model, const SpherePair& pair, const ArmCenters& centers) {
+  const Eigen::Vector3d a = centers.arms[static_cast<size_t>(pair.arm_a)].col(pair.sphere_a);
+  const double r_a = model.arm(pair.arm_a).spheres[static_cast<size_t>(pair.sphere_a)].radius;
+  if (pair.arm_b == kBodyArm) {
+    const ModelBodySphere& body = model.body()[static_cast<size_t>(pair.sphere_b)];
+    return (a - body.center).norm() - r_a - body.radius;
+  }
+  const Eigen::Vector3d b = centers.arms[static_cast<size_t>(pair.arm_b)].col(pair.sphere_b);
+  return (a - b).norm() - r_a - model.arm(pair.arm_b).spheres[static_cast<size_t>(pair.sphere_b)].radius;
+}
+
+config::ControlModel propertyModel(config::ControllerMode mode) {
+  config::ControlModel source = test::makeTwoArmModel(10, mode, 2.7);
+  source.controller.intra_arm_pairs = true;
+  source.controller.body_pairs = true;
+  source.controller.guard_clearance = 0.01;
+  return source;
+}
+
+struct Counts {
+  long ticks = 0, pair_checks = 0;
+  long near_pairs = 0;                // pairs within 5 cm of the clearance before the tick
+  std::array<long, 3> near_by_kind{};  // cross, intra-arm, body
+  long crossings = 0;                 // above the clearance → gap ≤ 0 (on time or late)
+  long promise_breaks = 0;            // lost more than k of the gap above the clearance
+  long inside_closings = 0;           // at or inside the clearance and got closer
+  long guard_ticks = 0, scaled_ticks = 0, stopped_ticks = 0;
+  long multi_pair_ticks = 0;          // ≥ 2 violations held by the QP without any scaling
+  int most_guarded = 0;
+  double worst_ratio = 1e9;           // min (d_next − c)/(d − c) over pairs above the clearance
+  long paper_crossings = 0;           // the paper's command on the same ticks
+};
+
+TEST(RuntimeGuardProperty, NoPairGoesFromAboveTheClearanceToContact) {
+  const ControllerModel model(propertyModel(config::ControllerMode::Guarded));
+  const ControllerModel paper_model(propertyModel(config::ControllerMode::Paper));
+  ASSERT_GT(model.pairCount(PairKind::IntraArm), 0);
+  Controller guarded(model), paper(paper_model);
+  Input input = guarded.makeInput();
+  Output out = guarded.makeOutput(), paper_out = paper.makeOutput();
+  std::mt19937_64 rng(2026);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const double dt = model.dt();
+  const double k = model.options().guard_gain;
+  const double clearance = model.parameters().guard_clearance;
+  Counts counts;
+  const long ticks = propertyTicks();
+  for (long tick = 0; tick < ticks; ++tick) {
+    for (int a = 0; a < kArmCount; ++a) {
+      ArmInput& arm = input.arms[static_cast<size_t>(a)];
+      arm.q = test::randomConfiguration(model.arm(a), rng);
+      if (tick % 2 == 0) {
+        // A Cartesian plan at the speeds of a fast arm (2.5 m/s, 6 rad/s per axis).
+        for (int c = 0; c < 3; ++c) arm.twist[c] = 2.5 * unit(rng);
+        for (int c = 3; c < 6; ++c) arm.twist[c] = 6.0 * unit(rng);
+      } else {
+        // A plan asking for joint speeds up to 1.5× the velocity limits.
+        JointVector qdot(model.dof(a));
+        for (int j = 0; j < qdot.size(); ++j) qdot[j] = 1.5 * model.arm(a).max_velocity[j] * unit(rng);
+        kin::ChainPose pose(model.dof(a));
+        model.arm(a).chain.forward(arm.q, pose);
+        Eigen::MatrixXd jacobian(6, model.dof(a));
+        model.arm(a).chain.tipJacobian(pose, jacobian);
+        arm.twist = jacobian * qdot;
+      }
+    }
+    guarded.update(input, out);
+    paper.update(input, paper_out);
+    ++counts.ticks;
+    counts.guard_ticks += out.diagnostics.guard_acted;
+    counts.scaled_ticks += out.diagnostics.guard_acted && out.diagnostics.guard_scale < 1.0;
+    counts.stopped_ticks += out.status == Status::Stopped;
+    counts.most_guarded = std::max(counts.most_guarded, out.diagnostics.guard_pair_count);
+    counts.multi_pair_ticks += out.diagnostics.guard_violations >= 2 && out.diagnostics.guard_scale == 1.0;
+
+    const std::array<JointVector, 2> q{input.arms[0].q, input.arms[1].q};
+    const ArmCenters now = centersAt(model, q);
+    const ArmCenters on_time = centersAt(model, {q[0] + dt * out.qdot[0], q[1] + dt * out.qdot[1]});
+    const ArmCenters late = centersAt(model, {q[0] + 2 * dt * out.qdot[0], q[1] + 2 * dt * out.qdot[1]});
+    const ArmCenters paper_next = centersAt(model, {q[0] + dt * paper_out.qdot[0], q[1] + dt * paper_out.qdot[1]});
+    for (const PairBlock& block : model.blocks()) {
+      for (int p = block.begin; p < block.end; ++p) {
+        const SpherePair& pair = model.pairs()[static_cast<size_t>(p)].pair;
+        const double d = gapOf(model, pair, now);
+        ++counts.pair_checks;
+        if (d - clearance < 0.05) {
+          ++counts.near_pairs;
+          ++counts.near_by_kind[static_cast<size_t>(block.kind)];
+        }
+        const double d1 = gapOf(model, pair, on_time), d2 = gapOf(model, pair, late);
+        if (d > clearance) {
+          if (!(d1 > 0.0) || !(d2 > 0.0)) {
+            ++counts.crossings;
+            ADD_FAILURE() << "tick " << tick << " pair " << pair.arm_a << ":" << pair.sphere_a << " " << pair.arm_b
+                          << ":" << pair.sphere_b << " gap " << d << " -> " << d1 << " (late " << d2 << ")";
+          }
+          const double bound = (1 - k) * (d - clearance) * (1 - 1e-9);
+          if (d1 - clearance < bound || d2 - clearance < bound) ++counts.promise_breaks;
+          if (d - clearance < 0.05)
+            counts.worst_ratio = std::min(counts.worst_ratio, (std::min(d1, d2) - clearance) / (d - clearance));
+          if (gapOf(model, pair, paper_next) <= 0.0) ++counts.paper_crossings;
+        } else if (d1 < d - 1e-12 || d2 < d - 1e-12) {
+          ++counts.inside_closings;
+        }
+      }
+    }
+  }
+  std::printf(
+      "guard property: %ld ticks, %ld pair checks, %ld pairs within 5 cm of the clearance (cross %ld, intra-arm %ld, "
+      "body %ld); %ld crossed to contact, %ld broke the promise, %ld inside the clearance got closer; worst (d'-c)/(d-c) "
+      "%.4f (bound %.2f); guard acted on %ld ticks (%ld scaled, %ld stopped, %ld held >= 2 violations unscaled, most "
+      "pairs %d); paper command on the same ticks: %ld pairs crossed to contact in one tick\n",
+      counts.ticks, counts.pair_checks, counts.near_pairs, counts.near_by_kind[0], counts.near_by_kind[1],
+      counts.near_by_kind[2], counts.crossings, counts.promise_breaks, counts.inside_closings, counts.worst_ratio, 1 - k,
+      counts.guard_ticks, counts.scaled_ticks, counts.stopped_ticks, counts.multi_pair_ticks, counts.most_guarded,
+      counts.paper_crossings);
+  EXPECT_EQ(counts.crossings, 0);
+  EXPECT_EQ(counts.promise_breaks, 0);
+  EXPECT_EQ(counts.inside_closings, 0);
+  // The run must have been hard: many near pairs of every kind, and a paper command that
+  // would have let pairs through.
+  EXPECT_GT(counts.near_by_kind[0], ticks / 10);
+  EXPECT_GT(counts.near_by_kind[1], 0);
+  EXPECT_GT(counts.near_by_kind[2], 0);
+  EXPECT_GT(counts.paper_crossings, 0);
+  // Several pairs at once, held by the QP rather than by stopping (a guard limited to one pair
+  // would have to scale every such tick).
+  EXPECT_GE(counts.most_guarded, 4);
+  EXPECT_GT(counts.multi_pair_ticks, 0);
+}
+
+}  // namespace
+}  // namespace sg::runtime

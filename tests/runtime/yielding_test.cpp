@@ -1,0 +1,137 @@
+// Yielding (DESIGN 2.6b) on two sliders whose tools cross at the origin: with speed scaling
+// alone they meet there and stop facing each other for good; with yielding one backs off
+// along its own path, the other passes, and both arrive. The rules pick the arm they say.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "runtime/controller.h"
+#include "runtime/test_models.h"
+
+namespace sg::runtime {
+namespace {
+
+struct CrossingRun {
+  std::array<double, 2> final_error{};
+  std::array<double, 2> arrival{-1, -1};  // [s] first within 1 cm of the goal
+  int first_yielder = -1;
+  double first_yield_time = -1;
+  int yield_ticks = 0;
+  double min_gap = 1e9;
+  std::vector<double> trace;              // both joint positions per tick (determinism)
+};
+
+// Each arm's planner drives its tool to q = 0.8 (P-gain 1.5/s, at most 0.2 m/s), as a user's
+// loop would; the controller's command is integrated exactly.
+// `goal_offset` is added to the goal distances the arms report (when they report them).
+CrossingRun runCrossing(const config::ControlModel& source, bool give_goal_distances = false,
+                        std::array<double, 2> goal_offset = {0.0, 0.0}) {
+  const ControllerModel model(source);
+  Controller controller(model);
+  Input input = controller.makeInput();
+  Output output = controller.makeOutput();
+  std::array<double, 2> q = {0.0, 0.0};
+  CrossingRun run;
+  const double dt = model.dt();
+  for (int tick = 0; tick < 1000; ++tick) {
+    for (int a = 0; a < 2; ++a) {
+      const double error = 0.8 - q[static_cast<size_t>(a)];
+      double speed = 1.5 * error;
+      speed = std::clamp(speed, -0.2, 0.2);
+      input.arms[static_cast<size_t>(a)].q[0] = q[static_cast<size_t>(a)];
+      input.arms[static_cast<size_t>(a)].twist.setZero();
+      input.arms[static_cast<size_t>(a)].twist[a == 0 ? 0 : 1] = speed;
+      input.arms[static_cast<size_t>(a)].goal_distance =
+          give_goal_distances ? std::abs(error) + goal_offset[static_cast<size_t>(a)]
+                              : std::numeric_limits<double>::quiet_NaN();
+      if (std::abs(error) < 0.01 && run.arrival[static_cast<size_t>(a)] < 0) run.arrival[static_cast<size_t>(a)] = tick * dt;
+    }
+    controller.update(input, output);
+    if (output.diagnostics.yielding_arm >= 0) {
+      ++run.yield_ticks;
+      if (run.first_yielder < 0) {
+        run.first_yielder = output.diagnostics.yielding_arm;
+        run.first_yield_time = tick * dt;
+      }
+    }
+    for (int a = 0; a < 2; ++a) q[static_cast<size_t>(a)] += dt * output.qdot[static_cast<size_t>(a)][0];
+    const double distance = std::hypot(q[0] - 0.4, q[1] - 0.4);
+    run.min_gap = std::min(run.min_gap, distance - 0.1);
+    run.trace.push_back(q[0]);
+    run.trace.push_back(q[1]);
+  }
+  for (int a = 0; a < 2; ++a) run.final_error[static_cast<size_t>(a)] = std::abs(0.8 - q[static_cast<size_t>(a)]);
+  return run;
+}
+
+TEST(RuntimeYielding, CrossingArmsDeadlockWithoutItAndPassWithIt) {
+  config::ControlModel without = test::makeCrossingSlidersModel();
+  without.controller.yielding = false;
+  const CrossingRun stuck = runCrossing(without);
+  const CrossingRun passed = runCrossing(test::makeCrossingSlidersModel());
+  std::printf("crossing sliders: without yielding final errors %.3f / %.3f m; with yielding %.3f / %.3f m, arrivals "
+              "%.2f / %.2f s, arm %d yielded first at %.2f s (%d ticks), min gap %.4f m\n",
+              stuck.final_error[0], stuck.final_error[1], passed.final_error[0], passed.final_error[1],
+              passed.arrival[0], passed.arrival[1], passed.first_yielder, passed.first_yield_time, passed.yield_ticks,
+              passed.min_gap);
+  EXPECT_GT(std::max(stuck.final_error[0], stuck.final_error[1]), 0.2);  // a true deadlock
+  EXPECT_EQ(stuck.yield_ticks, 0);
+  EXPECT_LT(passed.final_error[0], 0.01);
+  EXPECT_LT(passed.final_error[1], 0.01);
+  EXPECT_GT(passed.yield_ticks, 0);
+  // It waits the configured block time (1 s) before yielding, not less.
+  EXPECT_GE(passed.first_yield_time, 1.0);
+  // The guard's clearance holds throughout (sphere gap ≥ 1 cm).
+  EXPECT_GE(passed.min_gap, 0.01 - 1e-9);
+  // Deterministic.
+  EXPECT_EQ(runCrossing(test::makeCrossingSlidersModel()).trace, passed.trace);
+}
+
+TEST(RuntimeYielding, RulesPickTheArmTheySay) {
+  for (const char* arm : {"left", "right"}) {
+    config::ControlModel source = test::makeCrossingSlidersModel();
+    source.controller.yield_rule = config::YieldRule::Priority;
+    source.controller.yield_arm = arm;
+    const CrossingRun run = runCrossing(source);
+    EXPECT_EQ(run.first_yielder, std::string(arm) == "left" ? kLeft : kRight) << arm;
+    EXPECT_LT(std::max(run.final_error[0], run.final_error[1]), 0.01) << arm;
+  }
+  // The arm that reports being nearer its target yields; without goal distances the rule
+  // falls back to the fixed arm.
+  config::ControlModel nearer = test::makeCrossingSlidersModel();
+  nearer.controller.yield_rule = config::YieldRule::NearerTarget;
+  nearer.controller.yield_arm = "left";
+  EXPECT_EQ(runCrossing(nearer, true, {0.0, -0.05}).first_yielder, kRight);
+  EXPECT_EQ(runCrossing(nearer, true, {-0.05, 0.0}).first_yielder, kLeft);
+  EXPECT_EQ(runCrossing(nearer, false).first_yielder, kLeft);
+  nearer.controller.yield_arm = "right";
+  EXPECT_EQ(runCrossing(nearer, false).first_yielder, kRight);
+}
+
+TEST(RuntimeYielding, ResetForgetsThePath) {
+  const ControllerModel model(test::makeCrossingSlidersModel());
+  Controller controller(model);
+  Input input = controller.makeInput();
+  Output output = controller.makeOutput();
+  for (int tick = 0; tick < 20; ++tick) {
+    input.arms[kLeft].q[0] = 0.01 * tick;
+    input.arms[kLeft].twist[0] = 0.2;
+    controller.update(input, output);
+  }
+  EXPECT_GT(controller.workspace().memory[kLeft].path_size, 10);
+  controller.reset();
+  EXPECT_EQ(controller.workspace().memory[kLeft].path_size, 0);
+  EXPECT_EQ(controller.workspace().yield.phase, YieldPhase::Free);
+  // A jump no command could make also forgets the path.
+  for (int tick = 0; tick < 20; ++tick) {
+    input.arms[kLeft].q[0] = 0.01 * tick;
+    controller.update(input, output);
+  }
+  input.arms[kLeft].q[0] = 0.7;
+  controller.update(input, output);
+  EXPECT_EQ(controller.workspace().memory[kLeft].path_size, 1);
+}
+
+}  // namespace
+}  // namespace sg::runtime
