@@ -1,5 +1,6 @@
 #include "runtime/controller.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <utility>
@@ -134,6 +135,41 @@ double applyRepulsionFloor(const ControllerModel& model, Workspace& workspace, i
   return shortfall;
 }
 
+// The plan alone, q̇_plan = J_e⁺ẋ_o, of both arms and its velocity field (guarded mode).
+void computePlanMotions(const ControllerModel& model, Workspace& workspace, const Input& input) {
+  for (int a = 0; a < kArmCount; ++a) {
+    ArmWorkspace& arm = workspace.arms[static_cast<size_t>(a)];
+    applyDampedPseudoInverse<6>(arm.tip_jacobian, arm.llt6, input.arms[static_cast<size_t>(a)].twist, arm.qdot_plan);
+    computeArmMotion(model.arm(a), arm.pose, arm.qdot_plan, arm.motion);
+  }
+}
+
+// Guarded mode: the speed at which the plans close a pair's gap (needs computePlanMotions).
+double planClosingSpeed(const ControllerModel& model, const Workspace& workspace, const SpherePair& pair) {
+  const Eigen::Vector3d a = pairCenterA(model, workspace, pair);
+  const Eigen::Vector3d b = pairCenterB(model, workspace, pair);
+  const Eigen::Vector3d normal = repulsionDirection(a, b, model.fallbackDirection());
+  const ModelSphere& sphere_a = model.arm(pair.arm_a).spheres[static_cast<size_t>(pair.sphere_a)];
+  Eigen::Vector3d relative = workspace.arms[static_cast<size_t>(pair.arm_a)].motion.pointVelocity(sphere_a.frame, a);
+  if (pair.arm_b != kBodyArm) {
+    const ModelSphere& sphere_b = model.arm(pair.arm_b).spheres[static_cast<size_t>(pair.sphere_b)];
+    relative -= workspace.arms[static_cast<size_t>(pair.arm_b)].motion.pointVelocity(sphere_b.frame, b);
+  }
+  return -normal.dot(relative);
+}
+
+// Guarded mode: the repulsion of a pair answers its approach. It is the sigmoid, but at most
+// approach_share of the speed at which the plans close the gap, split over the pair's moving
+// ends. The guard keeps every gap open on its own; the repulsion is there to slow an approach
+// early and smoothly. At full strength it would cancel slow approaches altogether: an arm
+// whose goal lies inside the other arm's repulsion zone would stop short of it for good, and
+// two arms creeping toward their goals would hold each other still.
+double answeringSpeed(const ControllerModel& model, const Workspace& workspace, const SpherePair& pair, double sigmoid) {
+  const double ends = pair.arm_b == kBodyArm ? 1.0 : 2.0;
+  const double closing = planClosingSpeed(model, workspace, pair);
+  return std::clamp(model.options().approach_share * closing / ends, 0.0, sigmoid);
+}
+
 // One arm's nominal command (steps 5-6 of the header) into arm.qdot_command.
 void armCommand(const ControllerModel& model, Workspace& workspace, const Input& input, int arm_index, bool collision,
                 bool yielding, const SpherePair& closest, Diagnostics& diagnostics) {
@@ -174,10 +210,8 @@ void armCommand(const ControllerModel& model, Workspace& workspace, const Input&
         const double speed = diagnostics.repulsive_speed;
         if (parameters.nullspace)
           arm_diagnostics.nullspace_speed = addNullSpaceRepulsion(model, workspace, arm_index, point, speed);
-        if (parameters.mode == config::ControllerMode::Guarded) {
-          applyDampedPseudoInverse<6>(arm_workspace.tip_jacobian, arm_workspace.llt6, plan, arm_workspace.qdot_plan);
+        if (parameters.mode == config::ControllerMode::Guarded)
           arm_diagnostics.floor_added = applyRepulsionFloor(model, workspace, arm_index, point);
-        }
       }
     }
   }
@@ -341,14 +375,21 @@ Status update(const ControllerModel& model, Workspace& workspace, const Input& i
     diagnostics.arms[static_cast<size_t>(a)].blocked = workspace.memory[static_cast<size_t>(a)].blocked;
   }
 
-  // 4. Repulsion on the control points.
+  // 4. Repulsion on the control points (guarded: at most a share of the pair's approach).
   const bool predicted_collision = closest.beta <= 0.0;
-  const double speed = repulsiveSpeed(closest.beta, parameters.v_max, parameters.alpha);
+  const bool guarded = parameters.mode == config::ControllerMode::Guarded;
+  if (guarded) computePlanMotions(model, workspace, input);
+  auto pairSpeed = [&](const SpherePair& pair, double beta) {
+    const double sigmoid = repulsiveSpeed(beta, parameters.v_max, parameters.alpha);
+    return guarded && beta > 0.0 && sigmoid > 0.0 ? answeringSpeed(model, workspace, pair, sigmoid) : sigmoid;
+  };
+  const double speed = pairSpeed(closest.pair, closest.beta);
   diagnostics.repulsive_speed = speed;
-  if (speed > 0.0) {
+  if (speed > 0.0 || (parameters.all_active_pairs && closest.beta < 1.0)) {
     if (parameters.all_active_pairs)
       forEachActivePair(model, workspace, [&](const SpherePair& pair, double beta) {
-        addPairRepulsion(model, workspace, pair, repulsiveSpeed(beta, parameters.v_max, parameters.alpha));
+        const double pair_speed = pairSpeed(pair, beta);
+        if (pair_speed > 0.0) addPairRepulsion(model, workspace, pair, pair_speed);
       });
     else
       addPairRepulsion(model, workspace, closest.pair, speed);

@@ -31,10 +31,15 @@ struct RuntimeOptions {
   // The projection (DESIGN 2.6) blends from the at-rest fallback (q̇_rep + J⁺ẋ_o) at
   // ‖v_o‖ = 0 into the path-keeping projection at ‖v_o‖ ≥ blend_speed [m/s] (smoothstep),
   // so the command is continuous in v_o.
-  double blend_speed = 0.05;
+  double blend_speed = 0.01;
   // |s| ≤ this: the projected linear velocity is at most this many times the planned one,
   // forward or backward. The angular part uses clamp(s, −1, 1): never faster than planned.
   double projection_scale_limit = 5.0;
+  // Guarded mode: a pair's repulsion is the sigmoid, but at most this share of the speed at
+  // which the plans close its gap (split over its two ends): the repulsion slows an approach,
+  // never cancels it, and leaves alone pairs the plans do not bring closer. The guard keeps
+  // the clearance; yielding resolves what slowing cannot.
+  double approach_share = 0.5;
   // Yielding (DESIGN 2.6b): an arm whose planned linear speed is below idle_speed [m/s]
   // counts as idle (at its goal); an arm that wants to move makes no progress while its
   // tool's speed along the plan (averaged over progress_window [s]) stays below

@@ -29,6 +29,7 @@ void RuntimeController::step(const std::array<ArmTickState, 2>& arms, Controller
   for (int a = 0; a < 2; ++a) {
     state_->input.arms[a].q = arms[a].q;
     state_->input.arms[a].twist = arms[a].planned;
+    state_->input.arms[a].goal_distance = arms[a].goal_distance;
   }
   const runtime::Status status = state_->controller.update(state_->input, state_->output);
   const runtime::Output& o = state_->output;

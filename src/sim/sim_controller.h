@@ -26,6 +26,7 @@ struct ArmTickState {
   kin::ChainPose pose;           // forward kinematics at q
   Eigen::MatrixXd tip_jacobian;  // 6 × dof
   Twist planned = Twist::Zero(); // the nominal planner's ẋ_o
+  double goal_distance = 0;      // [m] of the tool from the planner's target
 };
 
 struct ControllerOutput {

@@ -101,6 +101,7 @@ RunResult Simulator::run(const Scenario& scenario, SimController& controller, co
       sample.q[a] = arms[a].q;
       sample.ee[a] = arms[a].pose.tip.translation();
       sample.target_error[a] = (planners[a].target() - sample.ee[a]).norm();
+      arms[a].goal_distance = sample.target_error[a];
       sample.planned_speed[a] = arms[a].planned.head<3>().norm();
       both_within = both_within && sample.target_error[a] < options.metrics.tolerance;
     }
