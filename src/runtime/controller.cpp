@@ -135,7 +135,8 @@ double applyRepulsionFloor(const ControllerModel& model, Workspace& workspace, i
   return shortfall;
 }
 
-// The plan alone, q̇_plan = J_e⁺ẋ_o, of both arms and its velocity field (guarded mode).
+// The plan alone, q̇_plan = J_e⁺ẋ_o, of both arms and its velocity field (for the guarded
+// repulsion and for judging progress).
 void computePlanMotions(const ControllerModel& model, Workspace& workspace, const Input& input) {
   for (int a = 0; a < kArmCount; ++a) {
     ArmWorkspace& arm = workspace.arms[static_cast<size_t>(a)];
@@ -217,8 +218,6 @@ void armCommand(const ControllerModel& model, Workspace& workspace, const Input&
   }
   if (!arm_workspace.qdot_command.allFinite()) arm_workspace.qdot_command.setZero();
   arm_diagnostics.velocity_scale = scaleToVelocityLimits(arm_workspace.qdot_command, arm.max_velocity);
-  velocityBox(arm_input.q, arm.lower, arm.upper, arm.max_velocity, model.dt(), arm_workspace.box_lower,
-              arm_workspace.box_upper);
   clampToBox(arm_workspace.qdot_command, arm_workspace.box_lower, arm_workspace.box_upper);
 }
 
@@ -357,8 +356,11 @@ Status update(const ControllerModel& model, Workspace& workspace, const Input& i
       arm_workspace.centers.col(static_cast<Eigen::Index>(i)) =
           arm_workspace.pose.frames[static_cast<size_t>(arm.spheres[i].frame)] * arm.spheres[i].center;
     arm_workspace.qdot_repulsion.setZero(arm.chain.dof());
+    velocityBox(input.arms[static_cast<size_t>(a)].q, arm.lower, arm.upper, arm.max_velocity, model.dt(),
+                arm_workspace.box_lower, arm_workspace.box_upper);
   }
   updateGroupCenters(model, workspace);
+  computePlanMotions(model, workspace, input);
 
   // 2. β_min and its pair.
   const ClosestPair closest = findClosestPair(model, workspace);
@@ -378,7 +380,6 @@ Status update(const ControllerModel& model, Workspace& workspace, const Input& i
   // 4. Repulsion on the control points (guarded: at most a share of the pair's approach).
   const bool predicted_collision = closest.beta <= 0.0;
   const bool guarded = parameters.mode == config::ControllerMode::Guarded;
-  if (guarded) computePlanMotions(model, workspace, input);
   auto pairSpeed = [&](const SpherePair& pair, double beta) {
     const double sigmoid = repulsiveSpeed(beta, parameters.v_max, parameters.alpha);
     return guarded && beta > 0.0 && sigmoid > 0.0 ? answeringSpeed(model, workspace, pair, sigmoid) : sigmoid;

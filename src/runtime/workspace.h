@@ -70,7 +70,8 @@ struct YieldMemory {
   YieldPhase phase = YieldPhase::Free;
   int yielder = -1;                    // the arm that yields (−1: none)
   int blocked_ticks = 0;               // consecutive ticks of a mutual block
-  int phase_ticks = 0;                 // ticks in the current phase
+  int phase_ticks = 0;                 // ticks since the yield began (or the roles swapped)
+  int hold_ticks = 0;                  // consecutive ticks in Hold
   int episodes = 0;                    // yield decisions since the last reset
 };
 

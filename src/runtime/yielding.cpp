@@ -3,6 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include "runtime/joint_limits.h"
+#include <cstdio>
+#include <cstdlib>
+
+
 namespace sg::runtime {
 namespace {
 
@@ -100,6 +105,7 @@ void endYield(YieldMemory& yield) {
   yield.yielder = -1;
   yield.blocked_ticks = 0;
   yield.phase_ticks = 0;
+  yield.hold_ticks = 0;
 }
 
 }  // namespace
@@ -124,14 +130,24 @@ void observeArms(const ControllerModel& model, Workspace& workspace, const Input
       }
     }
     memory.planned_speed = planned.norm();
-    memory.idle = memory.planned_speed < options.idle_speed;
+    // What the plan alone would make of this tick within the joint limits. An arm that its own
+    // limits hold back is not blocked by the other one: if it cannot get anywhere on its plan,
+    // it counts as idle like one at its goal.
+    const ArmWorkspace& arm_workspace = workspace.arms[static_cast<size_t>(a)];
+    JointVector reachable = arm_workspace.qdot_plan;
+    clampToBox(reachable, arm_workspace.box_lower, arm_workspace.box_upper);
+    const double expected =
+        memory.planned_speed > 0.0
+            ? (arm_workspace.tip_jacobian.topRows<3>() * reachable).dot(planned) / memory.planned_speed
+            : 0.0;
+    memory.idle = memory.planned_speed < options.idle_speed || expected < options.idle_speed;
     if (memory.has_previous) {
       const double progress = (tip - memory.previous_tip).dot(memory.previous_direction) / dt;
       memory.progress += smoothing * (progress - memory.progress);
     } else {
       memory.progress = memory.planned_speed;  // no evidence of a block yet
     }
-    memory.blocked = !memory.idle && memory.progress < options.progress_fraction * memory.planned_speed;
+    memory.blocked = !memory.idle && memory.progress < options.progress_fraction * expected;
     memory.previous_q = q;
     memory.previous_tip = tip;
     memory.previous_direction = memory.idle ? Eigen::Vector3d::Zero() : Eigen::Vector3d(planned / memory.planned_speed);
@@ -173,8 +189,10 @@ int updateYielding(const ControllerModel& model, Workspace& workspace, const Inp
   const int other = 1 - yield.yielder;
   const ArmMemory& passing = workspace.memory[static_cast<size_t>(other)];
   ++yield.phase_ticks;
-  // The other arm has passed: it rests at its goal. Resume (after at least one tick of yielding).
-  if (passing.idle && yield.phase_ticks > 1) {
+  // The other arm has passed: it rests at its goal, or it has been out of reach for a block
+  // time and is getting on. Resume (after at least one tick of yielding).
+  yield.hold_ticks = yield.phase == YieldPhase::Hold ? yield.hold_ticks + 1 : 0;
+  if ((passing.idle && yield.phase_ticks > 1) || (yield.hold_ticks >= after_ticks && !passing.blocked)) {
     endYield(yield);
     return -1;
   }
@@ -184,7 +202,8 @@ int updateYielding(const ControllerModel& model, Workspace& workspace, const Inp
     return -1;
   }
   const bool path_left = workspace.memory[static_cast<size_t>(yield.yielder)].path_size > 0;
-  yield.phase = (interacting || passing.blocked) && path_left ? YieldPhase::Retreat : YieldPhase::Hold;
+  // Back off while the arms still interact; wait once they do not.
+  yield.phase = interacting && path_left ? YieldPhase::Retreat : YieldPhase::Hold;
   // The yielder cannot back off any further and the other is still blocked: swap roles.
   yield.blocked_ticks = !path_left && passing.blocked && interacting ? yield.blocked_ticks + 1 : 0;
   if (yield.blocked_ticks >= after_ticks) {
