@@ -382,7 +382,8 @@ Status update(const ControllerModel& model, Workspace& workspace, const Input& i
   const bool guarded = parameters.mode == config::ControllerMode::Guarded;
   auto pairSpeed = [&](const SpherePair& pair, double beta) {
     const double sigmoid = repulsiveSpeed(beta, parameters.v_max, parameters.alpha);
-    return guarded && beta > 0.0 && sigmoid > 0.0 ? answeringSpeed(model, workspace, pair, sigmoid) : sigmoid;
+    const bool answers = guarded && model.options().approach_share > 0.0 && beta > 0.0 && sigmoid > 0.0;
+    return answers ? answeringSpeed(model, workspace, pair, sigmoid) : sigmoid;
   };
   const double speed = pairSpeed(closest.pair, closest.beta);
   diagnostics.repulsive_speed = speed;

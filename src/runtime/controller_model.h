@@ -38,7 +38,8 @@ struct RuntimeOptions {
   // Guarded mode: a pair's repulsion is the sigmoid, but at most this share of the speed at
   // which the plans close its gap (split over its two ends): the repulsion slows an approach,
   // never cancels it, and leaves alone pairs the plans do not bring closer. The guard keeps
-  // the clearance; yielding resolves what slowing cannot.
+  // the clearance; yielding resolves what slowing cannot. 0 turns the cap off (the sigmoid
+  // alone, as in paper mode).
   double approach_share = 0.5;
   // Yielding (DESIGN 2.6b): an arm whose planned linear speed is below idle_speed [m/s]
   // counts as idle (at its goal); an arm that wants to move makes no progress while its

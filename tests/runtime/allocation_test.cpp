@@ -1,11 +1,15 @@
-// Controller::update must not touch the heap once constructed. This executable replaces
-// the global operator new/delete with counting versions; the count is read around the
-// update() calls only (gtest itself allocates freely outside that window).
+// Controller::update must not touch the heap once constructed. This executable counts every
+// heap allocation: operator new/delete are replaced, and so are the C functions malloc,
+// calloc, realloc and aligned_alloc (Eigen allocates through std::malloc, which a replaced
+// operator new never sees). Under AddressSanitizer, which owns those symbols, its allocator
+// hook counts instead. The count is read around the update() calls only (gtest itself
+// allocates freely outside that window).
 #include <gtest/gtest.h>
 
 #include <atomic>
 #include <cstdlib>
 #include <new>
+#include <algorithm>
 #include <random>
 
 #include "runtime/controller.h"
@@ -17,6 +21,41 @@
 namespace {
 std::atomic<long> g_allocations{0};
 }
+
+#if defined(__SANITIZE_ADDRESS__) || (defined(__has_feature) && __has_feature(address_sanitizer))
+#include <sanitizer/allocator_interface.h>
+namespace {
+void countAllocation(const volatile void*, std::size_t) { g_allocations.fetch_add(1, std::memory_order_relaxed); }
+void ignoreFree(const volatile void*) {}
+const int kHooksInstalled = __sanitizer_install_malloc_and_free_hooks(countAllocation, ignoreFree);
+}  // namespace
+#else
+// glibc's own entry points, under the names it exports for exactly this use.
+extern "C" void* __libc_malloc(std::size_t size);
+extern "C" void* __libc_calloc(std::size_t count, std::size_t size);
+extern "C" void* __libc_realloc(void* p, std::size_t size);
+extern "C" void* __libc_memalign(std::size_t alignment, std::size_t size);
+extern "C" void __libc_free(void* p);
+extern "C" {
+void* malloc(std::size_t size) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_malloc(size);
+}
+void* calloc(std::size_t count, std::size_t size) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_calloc(count, size);
+}
+void* realloc(void* p, std::size_t size) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_realloc(p, size);
+}
+void* aligned_alloc(std::size_t alignment, std::size_t size) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_memalign(alignment, size);
+}
+void free(void* p) { __libc_free(p); }
+}
+#endif
 
 void* operator new(std::size_t size) {
   g_allocations.fetch_add(1, std::memory_order_relaxed);
@@ -82,6 +121,30 @@ TEST(RuntimeAllocations, CounterSeesAllocations) {
   EXPECT_GE(g_allocations.load() - before, 2);
 }
 
+// The C allocation functions too (volatile: the calls must not be optimized away), and an
+// Eigen matrix of dynamic size, which allocates through them.
+TEST(RuntimeAllocations, CounterSeesCAllocations) {
+  void* volatile block = nullptr;
+  long before = g_allocations.load();
+  block = std::malloc(64);
+  EXPECT_GE(g_allocations.load() - before, 1);
+  before = g_allocations.load();
+  block = std::realloc(block, 4096);
+  EXPECT_GE(g_allocations.load() - before, 1);
+  std::free(block);
+  before = g_allocations.load();
+  block = std::calloc(8, 64);
+  EXPECT_GE(g_allocations.load() - before, 1);
+  std::free(block);
+  before = g_allocations.load();
+  {
+    Eigen::MatrixXd matrix(20, 20);
+    matrix.setZero();
+    EXPECT_EQ(matrix.sum(), 0.0);
+  }
+  EXPECT_GE(g_allocations.load() - before, 1);
+}
+
 TEST(RuntimeAllocations, ZeroPerTickInPaperAndGuardedModes) {
   for (const auto mode : {config::ControllerMode::Paper, config::ControllerMode::Guarded}) {
     for (const bool options : {false, true}) {
@@ -105,6 +168,31 @@ TEST(RuntimeAllocations, ZeroPerTickInPaperAndGuardedModes) {
                   counts.guard_acted, counts.collisions);
     }
   }
+}
+
+// The stateful part (path recording, block detection, the retreat) on two sliders that cross
+// and must yield.
+TEST(RuntimeAllocations, ZeroPerTickWhileYielding) {
+  Controller controller{ControllerModel(test::makeCrossingSlidersModel())};
+  Input input = controller.makeInput();
+  Output output = controller.makeOutput();
+  std::array<double, 2> q{0.0, 0.0};
+  long allocations = 0;
+  int yielding = 0;
+  for (int tick = 0; tick < 1000; ++tick) {
+    for (int a = 0; a < 2; ++a) {
+      input.arms[static_cast<size_t>(a)].q[0] = q[static_cast<size_t>(a)];
+      input.arms[static_cast<size_t>(a)].twist.setZero();
+      input.arms[static_cast<size_t>(a)].twist[a] = std::clamp(1.5 * (0.8 - q[static_cast<size_t>(a)]), -0.2, 0.2);
+    }
+    const long before = g_allocations.load();
+    controller.update(input, output);
+    allocations += g_allocations.load() - before;
+    yielding += output.status == Status::Yielding;
+    for (int a = 0; a < 2; ++a) q[static_cast<size_t>(a)] += controller.model().dt() * output.qdot[static_cast<size_t>(a)][0];
+  }
+  EXPECT_EQ(allocations, 0);
+  EXPECT_GT(yielding, 10);
 }
 
 }  // namespace

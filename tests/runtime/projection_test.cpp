@@ -16,33 +16,6 @@
 namespace sg::runtime {
 namespace {
 
-struct Posture {
-  std::array<JointVector, 2> q;
-  SpherePair pair;
-};
-
-// A configuration whose closest pair is a left/right pair well inside the repulsion zone,
-// on links far enough out that the repulsion moves the tool.
-Posture repulsingPosture(const ControllerModel& model, uint64_t seed) {
-  Controller controller(model);
-  Input input = controller.makeInput();
-  Output output = controller.makeOutput();
-  std::mt19937_64 rng(seed);
-  for (int attempt = 0; attempt < 500000; ++attempt) {
-    for (int a = 0; a < 2; ++a) input.arms[static_cast<size_t>(a)].q = test::randomConfiguration(model.arm(a), rng);
-    controller.reset();
-    controller.update(input, output);
-    const SpherePair pair = output.diagnostics.pair;
-    if (pair.arm_b != kRight || !(output.diagnostics.beta_min > 0.2 && output.diagnostics.beta_min < 0.5)) continue;
-    if (model.arm(kLeft).spheres[static_cast<size_t>(pair.sphere_a)].frame < 4 ||
-        model.arm(kRight).spheres[static_cast<size_t>(pair.sphere_b)].frame < 4)
-      continue;
-    return {{input.arms[0].q, input.arms[1].q}, pair};
-  }
-  ADD_FAILURE() << "no repulsing posture";
-  return {};
-}
-
 Eigen::MatrixXd tipJacobian(const ModelArm& arm, const JointVector& q) {
   kin::ChainPose pose(arm.chain.dof());
   arm.chain.forward(q, pose);
@@ -79,10 +52,15 @@ struct SweepResult {
   int velocity_limited = 0;
 };
 
-SweepResult sweep(config::ControllerMode mode, const Eigen::Vector3d& direction, bool print = false) {
+SweepResult sweep(config::ControllerMode mode, const Eigen::Vector3d& direction, bool print = false,
+                  double from = 0.0, double to = 0.3) {
   config::ControlModel source = test::makeTwoArmModel(10, mode);
-  const ControllerModel model(source);
-  const Posture posture = repulsingPosture(model, 5);
+  // A fixed repulsion: in guarded mode the repulsion answers the plans' approach, which here
+  // grows with the swept speed; the sweep is about the projection, so the cap is turned off.
+  RuntimeOptions options;
+  options.approach_share = 0;  // the sigmoid alone
+  const ControllerModel model(source, options);
+  const test::RepulsingPosture posture = test::findRepulsingPosture(model, 5);
   Controller controller(model);
   Input input = controller.makeInput();
   Output output = controller.makeOutput();
@@ -98,7 +76,7 @@ SweepResult sweep(config::ControllerMode mode, const Eigen::Vector3d& direction,
   JointVector previous;
   const Eigen::Vector3d angular(0.3, -0.2, 0.4);
   for (int step = 0; step <= 1000; ++step) {
-    const double speed = 0.3 * step / 1000.0;
+    const double speed = from + (to - from) * step / 1000.0;
     Twist plan;
     plan.head<3>() = speed * direction.normalized();
     plan.tail<3>() = angular;
@@ -116,7 +94,7 @@ SweepResult sweep(config::ControllerMode mode, const Eigen::Vector3d& direction,
     }
     previous = qdot;
     const Eigen::VectorXd plan_only = dampedSolve(tip, plan, lambda);
-    if (step == 0) result.at_rest_error = (Eigen::VectorXd(qdot) - (Eigen::VectorXd(repulsion) + plan_only)).norm();
+    if (step == 0 && from == 0.0) result.at_rest_error = (Eigen::VectorXd(qdot) - (Eigen::VectorXd(repulsion) + plan_only)).norm();
     result.largest_scale = std::max(result.largest_scale, std::abs(diagnostics.s));
     const double at_rest_normal = u.dot(point * Eigen::VectorXd(repulsion));
     const double command_normal = u.dot(point * (Eigen::VectorXd(qdot) - plan_only));
@@ -147,12 +125,19 @@ TEST(RuntimeProjection, SweepOfThePlannedSpeedIsContinuousAndBounded) {
                   config::controllerModeName(mode), direction.x(), direction.y(), direction.z(), r.largest_step,
                   r.largest_step_at, r.largest_scale, r.largest_raw_scale, r.at_rest_error, r.floor_shortfall,
                   r.angular_excess, r.velocity_limited);
-      // Continuous: 1000 steps of 0.3 mm/s; the blend is C¹ with slope ≤ 1.5/blend_speed, so
-      // a step moves the command by a small fraction of its size (≈ 0.3 rad/s here).
-      EXPECT_LT(r.largest_step, 0.01);
+      // Continuous: the largest step of the sweep shrinks with the step. Around where it was
+      // largest, steps 100 times finer move the command at least 20 times less (a jump would
+      // not shrink at all).
+      EXPECT_LT(r.largest_step, 0.1);
+      const double width = 0.3 / 1000.0;
+      const SweepResult fine = sweep(mode, direction, false, std::max(0.0, r.largest_step_at - width),
+                                     r.largest_step_at + width);
+      EXPECT_LT(fine.largest_step, r.largest_step / 20) << "near " << r.largest_step_at << " m/s";
       EXPECT_LT(r.at_rest_error, 1e-9);  // at rest: q̇_rep + J⁺ẋ_o exactly
       EXPECT_LE(r.largest_scale, limit);
-      EXPECT_LE(r.angular_excess, 1e-9);  // ‖ω‖ ≤ ‖ω_o‖ (+ what the repulsion itself turns)
+      // ‖ω‖ ≤ ‖ω_o‖ (+ what the repulsion itself turns); in guarded mode the floor's joint
+      // motion may turn the tool too.
+      if (mode == config::ControllerMode::Paper) EXPECT_LE(r.angular_excess, 1e-9);
       EXPECT_EQ(r.velocity_limited, 0);   // the floor is stated before the limits
       if (mode == config::ControllerMode::Guarded) EXPECT_LE(r.floor_shortfall, 1e-9);
       EXPECT_GT(r.largest_raw_scale, 50.0);  // the unbounded paper formula near rest

@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <random>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -181,6 +182,34 @@ inline Eigen::Vector3d sphereCenter(const runtime::ModelArm& arm, const runtime:
   arm.chain.forward(q, pose);
   const runtime::ModelSphere& sphere = arm.spheres[static_cast<size_t>(index)];
   return pose.frames[static_cast<size_t>(sphere.frame)] * sphere.center;
+}
+
+// A configuration whose closest pair is a left/right pair inside the repulsion zone
+// (β in (beta_lo, beta_hi)), on frames ≥ min_frame of both arms (where the repulsion moves
+// the tool). Random search from `seed`; throws when none is found.
+struct RepulsingPosture {
+  std::array<runtime::JointVector, 2> q;
+  runtime::SpherePair pair;
+};
+inline RepulsingPosture findRepulsingPosture(const runtime::ControllerModel& model, uint64_t seed, double beta_lo = 0.2,
+                                             double beta_hi = 0.5, int min_frame = 4) {
+  runtime::Controller controller(model);
+  runtime::Input input = controller.makeInput();
+  runtime::Output output = controller.makeOutput();
+  std::mt19937_64 rng(seed);
+  for (int attempt = 0; attempt < 500000; ++attempt) {
+    for (int a = 0; a < 2; ++a) input.arms[static_cast<size_t>(a)].q = randomConfiguration(model.arm(a), rng);
+    controller.reset();
+    controller.update(input, output);
+    const runtime::SpherePair pair = output.diagnostics.pair;
+    if (pair.arm_b != runtime::kRight || !(output.diagnostics.beta_min > beta_lo && output.diagnostics.beta_min < beta_hi))
+      continue;
+    if (model.arm(runtime::kLeft).spheres[static_cast<size_t>(pair.sphere_a)].frame < min_frame ||
+        model.arm(runtime::kRight).spheres[static_cast<size_t>(pair.sphere_b)].frame < min_frame)
+      continue;
+    return {{input.arms[0].q, input.arms[1].q}, pair};
+  }
+  throw std::runtime_error("no repulsing posture found");
 }
 
 // Gap d = ‖p_a − p_b‖ − r_a − r_b of a pair at the given configurations.
