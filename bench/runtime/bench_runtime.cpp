@@ -51,7 +51,11 @@ std::array<JointVector, 2> benchPosture() {
 }
 
 void runUpdate(benchmark::State& state, sg::config::ControllerMode mode) {
-  const ControllerModel model(sg::test::makeTwoArmModel(static_cast<int>(state.range(0)), mode));
+  sg::config::ControlModel source = sg::test::makeTwoArmModel(static_cast<int>(state.range(0)), mode);
+  // The same input every iteration would look like two arms making no progress, and after a
+  // second the yielding layer would take over: a steady tick is measured without it.
+  source.controller.yielding = false;
+  const ControllerModel model(source);
   Controller controller(model);
   Input input = controller.makeInput();
   Output output = controller.makeOutput();
@@ -69,6 +73,9 @@ void runUpdate(benchmark::State& state, sg::config::ControllerMode mode) {
   }
   state.counters["beta_min"] = output.diagnostics.beta_min;
   state.counters["guard_pairs"] = output.diagnostics.guard_pair_count;
+  state.counters["violations"] = output.diagnostics.guard_violations;
+  state.counters["checked"] = output.diagnostics.guard_pairs_checked;
+  state.counters["acted"] = output.diagnostics.guard_acted;
   state.counters["pairs"] = model.pairCount();
 }
 

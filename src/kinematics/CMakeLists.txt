@@ -6,3 +6,8 @@ target_include_directories(sphereguard_kinematics PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/sphereguard>)
 set_target_properties(sphereguard_kinematics PROPERTIES EXPORT_NAME kinematics OUTPUT_NAME sphereguard_kinematics)
+# The per-tick code: fully optimized whatever the build type's level (the controller runs in
+# a user's real-time loop), and sqrt without errno (never read; the check costs a branch).
+if(CMAKE_BUILD_TYPE MATCHES "Rel")
+  target_compile_options(sphereguard_kinematics PRIVATE -O3 -fno-math-errno)
+endif()

@@ -172,8 +172,15 @@ double answeringSpeed(const ControllerModel& model, const Workspace& workspace, 
 }
 
 // One arm's nominal command (steps 5-6 of the header) into arm.qdot_command.
+// What the null-space term works on for one arm: the closest left/right pair whose sphere on
+// this arm the null space can move, and its repulsive speed (0: nothing to do).
+struct NullSpaceTarget {
+  SpherePair pair;
+  double speed = 0;
+};
+
 void armCommand(const ControllerModel& model, Workspace& workspace, const Input& input, int arm_index, bool collision,
-                bool yielding, const SpherePair& closest, Diagnostics& diagnostics) {
+                bool yielding, const SpherePair& closest, const NullSpaceTarget& null_target, Diagnostics& diagnostics) {
   const config::ControllerParameters& parameters = model.parameters();
   const RuntimeOptions& options = model.options();
   const ModelArm& arm = model.arm(arm_index);
@@ -205,15 +212,14 @@ void armCommand(const ControllerModel& model, Workspace& workspace, const Input&
     const Twist blended = (1.0 - w) * plan + w * projectedTwist(plan, s);
     applyDampedPseudoInverse<6>(arm_workspace.tip_jacobian, arm_workspace.llt6, blended, arm_workspace.qdot_command);
     if (w < 1.0) arm_workspace.qdot_command += (1.0 - w) * arm_workspace.qdot_repulsion;
-    if (repulsed) {
+    if (parameters.nullspace && null_target.speed > 0.0) {
+      const ControlPoint point = controlPointOf(model, workspace, null_target.pair, arm_index);
+      if (point.sphere >= 0)
+        arm_diagnostics.nullspace_speed = addNullSpaceRepulsion(model, workspace, arm_index, point, null_target.speed);
+    }
+    if (repulsed && parameters.mode == config::ControllerMode::Guarded) {
       const ControlPoint point = controlPointOf(model, workspace, closest, arm_index);
-      if (point.sphere >= 0) {
-        const double speed = diagnostics.repulsive_speed;
-        if (parameters.nullspace)
-          arm_diagnostics.nullspace_speed = addNullSpaceRepulsion(model, workspace, arm_index, point, speed);
-        if (parameters.mode == config::ControllerMode::Guarded)
-          arm_diagnostics.floor_added = applyRepulsionFloor(model, workspace, arm_index, point);
-      }
+      if (point.sphere >= 0) arm_diagnostics.floor_added = applyRepulsionFloor(model, workspace, arm_index, point);
     }
   }
   if (!arm_workspace.qdot_command.allFinite()) arm_workspace.qdot_command.setZero();
@@ -398,8 +404,19 @@ Status update(const ControllerModel& model, Workspace& workspace, const Input& i
   }
 
   // 5-6. Each arm's command: projection (or retreat), null space, floor, limits.
+  std::array<NullSpaceTarget, kArmCount> null_targets{};
+  if (parameters.nullspace)
+    for (int a = 0; a < kArmCount; ++a)
+      if (closest.elbow_beta[static_cast<size_t>(a)] < 1.0) {
+        null_targets[static_cast<size_t>(a)].pair = closest.elbow_pair[static_cast<size_t>(a)];
+        // The full sigmoid: motion in the null space leaves the planned path and speed alone, so
+        // it need not be held to a share of the approach.
+        null_targets[static_cast<size_t>(a)].speed =
+            repulsiveSpeed(closest.elbow_beta[static_cast<size_t>(a)], parameters.v_max, parameters.alpha);
+      }
   for (int a = 0; a < kArmCount; ++a)
-    armCommand(model, workspace, input, a, predicted_collision, a == yielder, closest.pair, diagnostics);
+    armCommand(model, workspace, input, a, predicted_collision, a == yielder, closest.pair,
+               null_targets[static_cast<size_t>(a)], diagnostics);
 
   // 7. The guard.
   if (parameters.mode == config::ControllerMode::Guarded) applyGuardStep(model, workspace, diagnostics);

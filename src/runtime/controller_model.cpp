@@ -152,12 +152,16 @@ void ControllerModel::buildPairs(const config::ControlModel& model, const std::s
       SphereGroup group;
       group.arm = a;
       group.frame = frame;
-      for (auto& sphere : spheres)
-        if (sphere.frame == frame) {
-          members.emplace_back(sphere.center, sphere.radius);
-          group.reach = std::max(group.reach, sphere.reach);
-          sphere.group = static_cast<int>(groups_.size());
-        }
+      group.first_member = static_cast<int>(group_members_.size());
+      for (size_t i = 0; i < spheres.size(); ++i) {
+        ModelSphere& sphere = spheres[i];
+        if (sphere.frame != frame) continue;
+        members.emplace_back(sphere.center, sphere.radius);
+        group.reach = std::max(group.reach, sphere.reach);
+        sphere.group = static_cast<int>(groups_.size());
+        group_members_.push_back(static_cast<int>(i));
+      }
+      group.member_count = static_cast<int>(members.size());
       if (members.empty()) continue;
       finishGroup(group, members);
       groups_.push_back(group);
@@ -169,11 +173,15 @@ void ControllerModel::buildPairs(const config::ControlModel& model, const std::s
   for (const std::string& link : body_links) {
     std::vector<std::pair<Eigen::Vector3d, double>> members;
     SphereGroup group;
-    for (auto& sphere : body_)
-      if (sphere.link == link) {
-        members.emplace_back(sphere.center, sphere.radius);
-        sphere.group = static_cast<int>(groups_.size());
-      }
+    group.first_member = static_cast<int>(group_members_.size());
+    for (size_t i = 0; i < body_.size(); ++i) {
+      ModelBodySphere& sphere = body_[i];
+      if (sphere.link != link) continue;
+      members.emplace_back(sphere.center, sphere.radius);
+      sphere.group = static_cast<int>(groups_.size());
+      group_members_.push_back(static_cast<int>(i));
+    }
+    group.member_count = static_cast<int>(members.size());
     finishGroup(group, members);
     groups_.push_back(group);
   }

@@ -90,6 +90,7 @@ struct SphereGroup {
   double radius = 0;                                 // ≥ ‖c_i − center‖ + r_i for its spheres
   double spread = 0;                                 // ≥ ‖c_i − center‖
   double reach = 0;                                  // max reach of its spheres
+  int first_member = 0, member_count = 0;            // its spheres: groupMembers()[first, first + count)
 };
 
 enum class PairKind { Cross, IntraArm, Body };
@@ -135,6 +136,8 @@ class ControllerModel {
   int yieldArm() const { return yield_arm_; }
 
   const std::vector<SphereGroup>& groups() const { return groups_; }
+  // Sphere indices (into the group's arm's spheres, or body()) of every group, group by group.
+  const std::vector<int>& groupMembers() const { return group_members_; }
   // Every evaluated pair, block by block: left/right pairs always; pairs within one arm
   // when parameters().intra_arm_pairs; arm/body pairs when parameters().bodyPairsOn().
   const std::vector<EvaluatedPair>& pairs() const { return pairs_; }
@@ -152,6 +155,7 @@ class ControllerModel {
   Eigen::Vector3d fallback_direction_ = Eigen::Vector3d::UnitY();
   int yield_arm_ = kRight;
   std::vector<SphereGroup> groups_;
+  std::vector<int> group_members_;
   std::vector<EvaluatedPair> pairs_;
   std::vector<PairBlock> blocks_;
 };

@@ -10,6 +10,44 @@ namespace {
 
 const SphereGroup& groupOf(const ControllerModel& model, int index) { return model.groups()[static_cast<size_t>(index)]; }
 
+// The broad phase's second level pays when a block has many pairs for its spheres: one test
+// per sphere against the other group's bounding sphere, then only the pairs of spheres left.
+bool sphereLevelPays(const SphereGroup& a, const SphereGroup& b) {
+  return a.member_count + b.member_count < a.member_count * b.member_count;
+}
+
+size_t safeSlot(int arm) { return arm == kBodyArm ? static_cast<size_t>(kArmCount) : static_cast<size_t>(arm); }
+
+Eigen::Vector3d memberCenter(const ControllerModel& model, const Workspace& workspace, const SphereGroup& group, int sphere) {
+  if (group.arm == kBodyArm) return model.body()[static_cast<size_t>(sphere)].center;
+  return workspace.arms[static_cast<size_t>(group.arm)].centers.col(sphere);
+}
+
+double memberRadius(const ControllerModel& model, const SphereGroup& group, int sphere) {
+  if (group.arm == kBodyArm) return model.body()[static_cast<size_t>(sphere)].radius;
+  return model.arm(group.arm).spheres[static_cast<size_t>(sphere)].radius;
+}
+
+// Marks the spheres of `group` for which `is_safe(sphere, gap bound to the other group)` holds.
+template <class IsSafe>
+void markSafeSpheres(const ControllerModel& model, Workspace& workspace, const SphereGroup& group, int other_index,
+                     IsSafe is_safe) {
+  const SphereGroup& other = groupOf(model, other_index);
+  const Eigen::Vector3d other_center = workspace.group_centers.col(other_index);
+  auto& safe = workspace.sphere_safe[safeSlot(group.arm)];
+  for (int m = 0; m < group.member_count; ++m) {
+    const int sphere = model.groupMembers()[static_cast<size_t>(group.first_member + m)];
+    const double gap = (memberCenter(model, workspace, group, sphere) - other_center).norm() -
+                       memberRadius(model, group, sphere) - other.radius;
+    safe[sphere] = is_safe(sphere, gap);
+  }
+}
+
+bool pairMarkedSafe(const Workspace& workspace, const SpherePair& pair) {
+  return workspace.sphere_safe[safeSlot(pair.arm_a)][pair.sphere_a] ||
+         workspace.sphere_safe[safeSlot(pair.arm_b)][pair.sphere_b];
+}
+
 // Bounds of every group's sphere speeds and curvature terms under the command in
 // workspace.arms[·].motion: a sphere of the group at p moves at V + Ω × p, and
 // ‖p − C‖ ≤ spread, so its speed is at most ‖V + Ω × C‖ + ‖Ω‖·spread.
@@ -76,7 +114,7 @@ Eigen::Vector3d pairCenterB(const ControllerModel& model, const Workspace& works
   return workspace.arms[static_cast<size_t>(pair.arm_b)].centers.col(pair.sphere_b);
 }
 
-ClosestPair findClosestPair(const ControllerModel& model, const Workspace& workspace) {
+ClosestPair findClosestPair(const ControllerModel& model, Workspace& workspace) {
   ClosestPair closest;
   // The skipped blocks with the smallest bounds (overall and among left/right blocks): their
   // bounds are ≥ 1, and they only matter when nothing evaluated comes below them.
@@ -86,8 +124,18 @@ ClosestPair findClosestPair(const ControllerModel& model, const Workspace& works
   const PairBlock* nearest_skipped = nullptr;
   auto evaluate = [&](const PairBlock& block) {
     const bool cross = block.kind == PairKind::Cross;
+    const SphereGroup& group_a = groupOf(model, block.group_a);
+    const SphereGroup& group_b = groupOf(model, block.group_b);
+    const bool sphere_level = sphereLevelPays(group_a, group_b);
+    if (sphere_level) {
+      // A sphere whose gap to the other group's bounding sphere already makes β ≥ 1.
+      auto far = [&](int, double gap) { return gap * block.min_weight >= 1.0; };
+      markSafeSpheres(model, workspace, group_a, block.group_b, far);
+      markSafeSpheres(model, workspace, group_b, block.group_a, far);
+    }
     for (int p = block.begin; p < block.end; ++p) {
       const EvaluatedPair& pair = model.pairs()[static_cast<size_t>(p)];
+      if (sphere_level && pairMarkedSafe(workspace, pair.pair)) continue;
       const double beta = pairBeta(model, workspace, pair);
       if (beta < closest.beta) {
         closest.beta = beta;
@@ -96,6 +144,18 @@ ClosestPair findClosestPair(const ControllerModel& model, const Workspace& works
       if (cross && beta < closest.cross_beta) {
         closest.cross_beta = beta;
         closest.cross_pair = pair.pair;
+      }
+      if (cross) {
+        const int frame_left = model.arm(kLeft).spheres[static_cast<size_t>(pair.pair.sphere_a)].frame;
+        const int frame_right = model.arm(kRight).spheres[static_cast<size_t>(pair.pair.sphere_b)].frame;
+        if (frame_left > 0 && frame_left < model.dof(kLeft) && beta < closest.elbow_beta[kLeft]) {
+          closest.elbow_beta[kLeft] = beta;
+          closest.elbow_pair[kLeft] = pair.pair;
+        }
+        if (frame_right > 0 && frame_right < model.dof(kRight) && beta < closest.elbow_beta[kRight]) {
+          closest.elbow_beta[kRight] = beta;
+          closest.elbow_pair[kRight] = pair.pair;
+        }
       }
     }
   };
@@ -147,38 +207,59 @@ void computeArmMotion(const ModelArm& arm, const kin::ChainPose& pose, const Joi
   }
 }
 
-PairOutlook pairOutlook(const ControllerModel& model, const Workspace& workspace, const EvaluatedPair& evaluated) {
-  const SpherePair& pair = evaluated.pair;
-  const double horizon = model.horizon();
-  const Eigen::Vector3d a = pairCenterA(model, workspace, pair);
-  const Eigen::Vector3d b = pairCenterB(model, workspace, pair);
-  PairOutlook outlook;
-  outlook.normal = repulsionDirection(a, b, model.fallbackDirection());
-  outlook.gap = (a - b).norm() - evaluated.radius_sum - model.parameters().guard_clearance;
-  const ModelSphere& sphere_a = model.arm(pair.arm_a).spheres[static_cast<size_t>(pair.sphere_a)];
-  const ArmMotion& motion_a = workspace.arms[static_cast<size_t>(pair.arm_a)].motion;
-  Eigen::Vector3d relative = motion_a.pointVelocity(sphere_a.frame, a);
-  double curvature = sphere_a.reach * motion_a.travel[static_cast<size_t>(sphere_a.frame)] *
-                     motion_a.travel[static_cast<size_t>(sphere_a.frame)];
-  if (pair.arm_b != kBodyArm) {
-    const ModelSphere& sphere_b = model.arm(pair.arm_b).spheres[static_cast<size_t>(pair.sphere_b)];
-    const ArmMotion& motion_b = workspace.arms[static_cast<size_t>(pair.arm_b)].motion;
-    relative -= motion_b.pointVelocity(sphere_b.frame, b);
-    curvature += sphere_b.reach * motion_b.travel[static_cast<size_t>(sphere_b.frame)] *
-                 motion_b.travel[static_cast<size_t>(sphere_b.frame)];
+namespace {
+
+// Each sphere's velocity and curvature factor under the command in arms[·].motion, once per
+// scan instead of once per pair.
+void updateSphereMotions(const ControllerModel& model, Workspace& workspace) {
+  for (int a = 0; a < kArmCount; ++a) {
+    ArmWorkspace& arm = workspace.arms[static_cast<size_t>(a)];
+    const auto& spheres = model.arm(a).spheres;
+    for (size_t i = 0; i < spheres.size(); ++i) {
+      const auto column = static_cast<Eigen::Index>(i);
+      const auto frame = static_cast<size_t>(spheres[i].frame);
+      arm.sphere_velocities.col(column) = arm.motion.linear[frame] + arm.motion.angular[frame].cross(arm.centers.col(column));
+      arm.sphere_curvatures[column] = spheres[i].reach * arm.motion.travel[frame] * arm.motion.travel[frame];
+    }
   }
+}
+
+// pairOutlook from the per-sphere caches.
+PairOutlook cachedOutlook(const ControllerModel& model, const Workspace& workspace, const EvaluatedPair& evaluated,
+                          double half_horizon2, double clearance) {
+  const SpherePair& pair = evaluated.pair;
+  const ArmWorkspace& arm_a = workspace.arms[static_cast<size_t>(pair.arm_a)];
+  Eigen::Vector3d difference = arm_a.centers.col(pair.sphere_a);
+  Eigen::Vector3d relative = arm_a.sphere_velocities.col(pair.sphere_a);
+  double curvature = arm_a.sphere_curvatures[pair.sphere_a];
+  if (pair.arm_b == kBodyArm) {
+    difference -= model.body()[static_cast<size_t>(pair.sphere_b)].center;
+  } else {
+    const ArmWorkspace& arm_b = workspace.arms[static_cast<size_t>(pair.arm_b)];
+    difference -= arm_b.centers.col(pair.sphere_b);
+    relative -= arm_b.sphere_velocities.col(pair.sphere_b);
+    curvature += arm_b.sphere_curvatures[pair.sphere_b];
+  }
+  PairOutlook outlook;
+  const double distance = difference.norm();
+  outlook.normal = distance > 1e-9 ? Eigen::Vector3d(difference / distance) : model.fallbackDirection();
+  outlook.gap = distance - evaluated.radius_sum - clearance;
   outlook.rate = outlook.normal.dot(relative);
-  outlook.curvature = 0.5 * horizon * horizon * curvature;
+  outlook.curvature = half_horizon2 * curvature;
   return outlook;
 }
 
+}  // namespace
+
 ScanResult scanGuardPairs(const ControllerModel& model, Workspace& workspace, ScanPurpose purpose) {
   updateGroupMotionBounds(model, workspace);
+  updateSphereMotions(model, workspace);
   const auto& parameters = model.parameters();
   const double gain = model.options().guard_gain;
   const double horizon = model.horizon();
   const double clearance = parameters.guard_clearance;
   const bool select = purpose == ScanPurpose::Select;
+  const double half_horizon2 = 0.5 * horizon * horizon;
   if (select) workspace.guard_pair_count = 0;
   ScanResult result;
   for (const PairBlock& block : model.blocks()) {
@@ -192,9 +273,31 @@ ScanResult scanGuardPairs(const ControllerModel& model, Workspace& workspace, Sc
     if (bound_gap > 0.0 && gain * bound_gap - closing >= 0.0 &&
         (!select || (bound_gap - closing) * block.min_weight >= parameters.beta_guard))
       continue;
+    const bool sphere_level = sphereLevelPays(group_a, group_b);
+    if (sphere_level) {
+      // The same test, one sphere against the other group: its speed and curvature term
+      // instead of its group's.
+      auto markAgainst = [&](const SphereGroup& group, int other) {
+        const double other_closing =
+            horizon * workspace.group_speeds[other] + workspace.group_curvatures[other];
+        markSafeSpheres(model, workspace, group, other, [&](int sphere, double gap) {
+          double closing = other_closing;
+          if (group.arm != kBodyArm) {
+            const ArmWorkspace& arm = workspace.arms[static_cast<size_t>(group.arm)];
+            closing += horizon * arm.sphere_velocities.col(sphere).norm() + half_horizon2 * arm.sphere_curvatures[sphere];
+          }
+          gap -= clearance;
+          return gap > 0.0 && gain * gap - closing >= 0.0 &&
+                 (!select || (gap - closing) * block.min_weight >= parameters.beta_guard);
+        });
+      };
+      markAgainst(group_a, block.group_b);
+      markAgainst(group_b, block.group_a);
+    }
     for (int p = block.begin; p < block.end; ++p) {
       const EvaluatedPair& pair = model.pairs()[static_cast<size_t>(p)];
-      const PairOutlook outlook = pairOutlook(model, workspace, pair);
+      if (sphere_level && pairMarkedSafe(workspace, pair.pair)) continue;
+      const PairOutlook outlook = cachedOutlook(model, workspace, pair, half_horizon2, clearance);
       ++result.pairs_checked;
       const double slack = guardSlack(gain, outlook.gap, horizon, outlook.rate, outlook.curvature);
       const bool violated = !(slack >= 0.0);

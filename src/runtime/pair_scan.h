@@ -8,6 +8,7 @@
 //     guarded or not. A block is skipped when its groups' speed bounds prove that every pair
 //     keeps the promise and stays out of the guard zone. `Select` collects the pairs to
 //     guard, most urgent first; `Verify` finds the pairs the guarded command still breaks.
+#include <array>
 #include <limits>
 
 #include "runtime/controller_model.h"
@@ -29,9 +30,14 @@ struct ClosestPair {
   SpherePair pair;
   double cross_beta = std::numeric_limits<double>::infinity();  // the same over left/right pairs
   SpherePair cross_pair;
+  // Per arm, the closest left/right pair whose sphere on that arm the arm's null space can
+  // move (frames 1 .. dof − 1: a sphere on the last link moves with the end effector).
+  std::array<double, kArmCount> elbow_beta{std::numeric_limits<double>::infinity(),
+                                           std::numeric_limits<double>::infinity()};
+  std::array<SpherePair, kArmCount> elbow_pair{};
 };
 
-ClosestPair findClosestPair(const ControllerModel& model, const Workspace& workspace);
+ClosestPair findClosestPair(const ControllerModel& model, Workspace& workspace);
 
 // Lower bound of β over a block's pairs from its groups' bounding spheres.
 inline double blockBetaBound(const ControllerModel& model, const Workspace& workspace, const PairBlock& block) {
@@ -64,7 +70,7 @@ void forEachActivePair(const ControllerModel& model, const Workspace& workspace,
 // The velocity field of every frame of `arm` under the joint command q̇ (see ArmMotion).
 void computeArmMotion(const ModelArm& arm, const kin::ChainPose& pose, const JointVector& qdot, ArmMotion& motion);
 
-// One pair under the command whose motion is in workspace.arms[·].motion.
+// One pair under a command (its velocity field in workspace.arms[·].motion).
 struct PairOutlook {
   Eigen::Vector3d normal;   // n̂, from b's center to a's
   double gap = 0;           // g = d − clearance
@@ -73,7 +79,6 @@ struct PairOutlook {
   // Lower bound of g after the horizon: g + H·ḋ − E.
   double worstGap(double horizon) const { return gap + horizon * rate - curvature; }
 };
-PairOutlook pairOutlook(const ControllerModel& model, const Workspace& workspace, const EvaluatedPair& pair);
 
 enum class ScanPurpose { Select, Verify };
 

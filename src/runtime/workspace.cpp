@@ -10,6 +10,8 @@ Workspace::Workspace(const ControllerModel& model) {
     arm.tip_jacobian.setZero(6, dof);
     arm.point_jacobian.setZero(3, dof);
     arm.centers.setZero(3, static_cast<Eigen::Index>(model.arm(a).spheres.size()));
+    arm.sphere_velocities.setZero(3, static_cast<Eigen::Index>(model.arm(a).spheres.size()));
+    arm.sphere_curvatures.setZero(static_cast<Eigen::Index>(model.arm(a).spheres.size()));
     arm.qdot_repulsion.setZero(dof);
     arm.qdot_plan.setZero(dof);
     arm.qdot_command.setZero(dof);
@@ -20,6 +22,9 @@ Workspace::Workspace(const ControllerModel& model) {
     arm_memory.path.setZero(dof, model.options().history_capacity);
     arm_memory.previous_q.setZero(dof);
   }
+  for (int a = 0; a < kArmCount; ++a)
+    sphere_safe[static_cast<size_t>(a)].setConstant(static_cast<Eigen::Index>(model.arm(a).spheres.size()), false);
+  sphere_safe[kArmCount].setConstant(static_cast<Eigen::Index>(model.body().size()), false);
   const auto groups = static_cast<Eigen::Index>(model.groups().size());
   group_centers.setZero(3, groups);
   group_speeds.setZero(groups);

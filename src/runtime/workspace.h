@@ -36,6 +36,8 @@ struct ArmWorkspace {
   JointVector solve_result;            // scratch of the damped least-squares solves
   JointVector box_lower, box_upper;    // velocity box of this tick (velocity and position limits)
   ArmMotion motion;                    // velocity field of the command being checked by the guard
+  Eigen::Matrix3Xd sphere_velocities;  // each sphere center's velocity under that command
+  Eigen::VectorXd sphere_curvatures;   // each sphere's reach·travel², the guard's curvature factor
   Eigen::LLT<Eigen::Matrix3d> llt3;
   Eigen::LLT<Eigen::Matrix<double, 6, 6>> llt6;  // of J_e J_eᵀ + λ²I, once per tick
   // QR of J_eᵀ: its last n − 6 Householder directions span the null space of J_e (nullspace).
@@ -88,6 +90,9 @@ class Workspace {
   Eigen::Matrix3Xd group_centers;      // world center of each SphereGroup
   Eigen::VectorXd group_speeds;        // bound of the speed of every sphere of each group (guard scan)
   Eigen::VectorXd group_curvatures;    // ½H²·reach·travel² of each group (guard scan)
+  // Scratch of the broad phase's second level: spheres of a block that its other group's
+  // bounding sphere already proves safe, per arm and for the body (index kArmCount).
+  std::array<Eigen::Matrix<bool, Eigen::Dynamic, 1>, kArmCount + 1> sphere_safe;
   GuardProblem guard;                  // the guard's constraints of this tick
   BothArmsVector joint_command;        // [q̇_L; q̇_R] through the guard
   // The guard's pairs of this tick, most urgent first, and their urgency key.
