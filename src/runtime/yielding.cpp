@@ -13,6 +13,8 @@ namespace {
 
 // A point of the path counts as reached within this joint distance [rad or m].
 constexpr double kPathPointReached = 2e-3;
+// [m/s] a retreat that opens the blocking pair's gap slower than this does not free it.
+constexpr double kFreeingRate = 1e-3;
 
 void pushPathPoint(ArmMemory& memory, const JointVector& q) {
   const int capacity = static_cast<int>(memory.path.cols());
@@ -172,10 +174,14 @@ int updateYielding(const ControllerModel& model, Workspace& workspace, const Inp
     const bool nobody_progresses = (left.idle || left.blocked) && (right.idle || right.blocked);
     yield.blocked_ticks = interacting && someone_wants_to_move && nobody_progresses ? yield.blocked_ticks + 1 : 0;
     if (yield.blocked_ticks < after_ticks) return -1;
+    // The chosen arm yields only if backing off along its path opens the blocking pair (a
+    // pair on the other arm's shoulder is not freed by this arm's hand retreating); else the
+    // other arm, if it can; else nobody.
     int yielder = chooseYielder(model, workspace, input, closest);
-    if (workspace.memory[static_cast<size_t>(yielder)].path_size == 0) yielder = 1 - yielder;
-    if (workspace.memory[static_cast<size_t>(yielder)].path_size == 0) {
-      yield.blocked_ticks = 0;  // neither arm has a path to back along
+    auto frees = [&](int arm) { return retreatOpening(model, workspace, arm, input, closest.cross_pair) > kFreeingRate; };
+    if (!frees(yielder)) yielder = 1 - yielder;
+    if (!frees(yielder)) {
+      yield.blocked_ticks = 0;
       return -1;
     }
     yield.phase = YieldPhase::Retreat;
