@@ -47,6 +47,8 @@ struct RuntimeOptions {
   // progress_fraction of the planned speed. The retreat retraces the arm's own recorded path,
   // one point per history_spacing [m] of tool travel, at most history_capacity points.
   double idle_speed = 0.01;
+  // An arm that reports (ArmInput::goal_distance) being within this of its goal [m] is idle too.
+  double arrival_distance = 0.01;
   double progress_fraction = 0.25;
   double progress_window = 0.25;
   double history_spacing = 0.005;

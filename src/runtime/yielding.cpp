@@ -142,7 +142,9 @@ void observeArms(const ControllerModel& model, Workspace& workspace, const Input
         memory.planned_speed > 0.0
             ? (arm_workspace.tip_jacobian.topRows<3>() * reachable).dot(planned) / memory.planned_speed
             : 0.0;
-    memory.idle = memory.planned_speed < options.idle_speed || expected < options.idle_speed;
+    const double goal_distance = input.arms[static_cast<size_t>(a)].goal_distance;
+    memory.idle = memory.planned_speed < options.idle_speed || expected < options.idle_speed ||
+                  (std::isfinite(goal_distance) && goal_distance < options.arrival_distance);
     if (memory.has_previous) {
       const double progress = (tip - memory.previous_tip).dot(memory.previous_direction) / dt;
       memory.progress += smoothing * (progress - memory.progress);
