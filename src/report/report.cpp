@@ -263,15 +263,16 @@ ReportFiles writeSimReport(const SimReportInput& input, const std::filesystem::p
   const double beta_guard = input.model->controller.beta_guard;
   std::string html = "<section id=\"simulation\">\n<h2>Simulation</h2>\n";
   html += "<p class=\"note\">Both arms driven to conflicting targets, one column per controller. beta is the "
-          "sensitivity index of the closest sphere pair: repulsion acts below 1, the guard below beta_guard = " +
+          "sensitivity index of the closest sphere pair: repulsion acts below 1, and at 0 the spheres touch. The guard "
+          "(guarded mode) checks every pair under the command and takes those the command would bring too close, or "
+          "whose worst-case index after one tick falls below beta_guard = " +
           htmlEscape(formatFixed(beta_guard, 2)) +
-          ", and at 0 the spheres touch. The true mesh distance is the ground truth on the real link meshes.";
+          " (dashed). The true mesh distance is the ground truth on the real link meshes.";
   const double guard_clearance = input.model->controller.guard_clearance;
   if (guard_clearance > 0)
     html += " The guard keeps every guarded sphere gap at least its clearance, " +
             htmlEscape(formatMillimeters(guard_clearance)) +
-            " (dashed in the distance row): it takes the pairs whose gap above that clearance, over m_i + m_j, is "
-            "below beta_guard.";
+            " (dashed in the distance row), for the tick and one late tick.";
   html += "</p>\n";
   for (const auto& scenario : scenarios) {
     std::vector<const sim::Trace*> runs;
