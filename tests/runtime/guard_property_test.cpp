@@ -171,6 +171,7 @@ TEST(RuntimeGuardProperty, NoPairGoesFromAboveTheClearanceToContact) {
   // would have to scale every such tick).
   EXPECT_GE(counts.most_guarded, 4);
   EXPECT_GT(counts.multi_pair_ticks, 0);
+  EXPECT_LT(counts.scaled_ticks, counts.guard_ticks / 100);
 }
 
 }  // namespace

@@ -84,10 +84,11 @@ TEST(RuntimeNullSpace, MovesTheControlPointAwayKeepingTheEndEffector) {
       EXPECT_GT(null.output.diagnostics.arms[kLeft].nullspace_speed, 0.0);
       // The pair opens faster with the term (in guarded mode the floor may already have made up
       // the same total: then never slower, and the floor adds less).
-      if (mode == config::ControllerMode::Paper)
+      if (mode == config::ControllerMode::Paper) {
         EXPECT_GT(null.separation, plain.separation) << "attempt " << attempt;
-      else
+      } else {
         EXPECT_GE(null.separation, plain.separation - 1e-6) << "attempt " << attempt;
+      }
       gained += null.separation - plain.separation;
       // The end effectors do what they did without it (up to the damping's leakage). In
       // guarded mode the floor, which does move them, has less to add.
@@ -102,7 +103,9 @@ TEST(RuntimeNullSpace, MovesTheControlPointAwayKeepingTheEndEffector) {
                 config::controllerModeName(mode), cases, cases ? gained / cases : 0.0, worst_tip_change);
     EXPECT_GE(cases, 50);
     EXPECT_GT(gained / std::max(cases, 1), mode == config::ControllerMode::Paper ? 0.01 : 0.0);
-    if (mode == config::ControllerMode::Paper) EXPECT_LT(worst_tip_change, 0.02);
+    if (mode == config::ControllerMode::Paper) {
+      EXPECT_LT(worst_tip_change, 0.02);
+    }
   }
 }
 

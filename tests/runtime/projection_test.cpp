@@ -116,7 +116,7 @@ SweepResult sweep(config::ControllerMode mode, const Eigen::Vector3d& direction,
 TEST(RuntimeProjection, SweepOfThePlannedSpeedIsContinuousAndBounded) {
   const double limit = RuntimeOptions{}.projection_scale_limit;
   // Toward the other arm (the repulsion opposes the plan: s < 0 near rest) and sideways.
-  for (const Eigen::Vector3d direction : {Eigen::Vector3d(0, -1, 0.2), Eigen::Vector3d(1, 0, 0.3)}) {
+  for (const Eigen::Vector3d& direction : {Eigen::Vector3d(0, -1, 0.2), Eigen::Vector3d(1, 0, 0.3)}) {
     for (const auto mode : {config::ControllerMode::Guarded, config::ControllerMode::Paper}) {
       const SweepResult r = sweep(mode, direction, mode == config::ControllerMode::Guarded);
       std::printf("sweep %s, direction (%.1f %.1f %.1f): largest step %.5f rad/s at %.4f m/s, |s| <= %.3f "
@@ -137,9 +137,13 @@ TEST(RuntimeProjection, SweepOfThePlannedSpeedIsContinuousAndBounded) {
       EXPECT_LE(r.largest_scale, limit);
       // ‖ω‖ ≤ ‖ω_o‖ (+ what the repulsion itself turns); in guarded mode the floor's joint
       // motion may turn the tool too.
-      if (mode == config::ControllerMode::Paper) EXPECT_LE(r.angular_excess, 1e-9);
+      if (mode == config::ControllerMode::Paper) {
+        EXPECT_LE(r.angular_excess, 1e-9);
+      }
       EXPECT_EQ(r.velocity_limited, 0);   // the floor is stated before the limits
-      if (mode == config::ControllerMode::Guarded) EXPECT_LE(r.floor_shortfall, 1e-9);
+      if (mode == config::ControllerMode::Guarded) {
+        EXPECT_LE(r.floor_shortfall, 1e-9);
+      }
       EXPECT_GT(r.largest_raw_scale, 50.0);  // the unbounded paper formula near rest
     }
   }
