@@ -3,6 +3,7 @@
 // within the velocity limits, and zero for invalid inputs.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -28,7 +29,8 @@ TEST(RuntimeFuzz, MillionRandomInputsGiveBoundedFiniteCommands) {
   std::uniform_int_distribution<int> pick(0, 99);
   const double specials[] = {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(),
                              -std::numeric_limits<double>::infinity(), 1e300};
-  long statuses[5] = {0, 0, 0, 0, 0};
+  // One count per Status value (InvalidInput is the last one).
+  std::array<long, static_cast<size_t>(Status::InvalidInput) + 1> statuses{};
   const int total = 1000000;
   for (int n = 0; n < total; ++n) {
     Controller& controller = n % 2 == 0 ? guarded : paper;
@@ -51,7 +53,7 @@ TEST(RuntimeFuzz, MillionRandomInputsGiveBoundedFiniteCommands) {
       if (kind == 97) arm_input.twist.setZero();
     }
     const Status status = controller.update(input, output);
-    ++statuses[static_cast<int>(status)];
+    ++statuses.at(static_cast<size_t>(status));
     for (int a = 0; a < kArmCount; ++a) {
       const JointVector& qdot = output.qdot[static_cast<size_t>(a)];
       ASSERT_EQ(qdot.size(), 7);
@@ -62,9 +64,12 @@ TEST(RuntimeFuzz, MillionRandomInputsGiveBoundedFiniteCommands) {
       }
     }
   }
-  std::printf("fuzz: ok %ld, repulsing %ld, stopped %ld, predicted collision %ld, invalid %ld\n", statuses[0],
-              statuses[1], statuses[2], statuses[3], statuses[4]);
-  // Every status but Stopped (which needs a guard left with no safe motion) must have occurred.
+  auto count = [&](Status s) { return statuses[static_cast<size_t>(s)]; };
+  std::printf("fuzz: ok %ld, repulsing %ld, yielding %ld, stopped %ld, predicted collision %ld, invalid %ld\n",
+              count(Status::Ok), count(Status::Repulsing), count(Status::Yielding), count(Status::Stopped),
+              count(Status::PredictedCollision), count(Status::InvalidInput));
+  // Every status but Stopped (which needs a guard left with no safe motion) and Yielding
+  // (which needs consecutive ticks of a real motion) must have occurred.
   EXPECT_GT(statuses[static_cast<int>(Status::Ok)], 0);
   EXPECT_GT(statuses[static_cast<int>(Status::Repulsing)], 0);
   EXPECT_GT(statuses[static_cast<int>(Status::PredictedCollision)], 0);
