@@ -1,8 +1,8 @@
 #pragma once
 // The formulas of DESIGN.md 2.3-2.6, one function each, so that tests can check every one
 // against hand-computed values and the controller uses exactly the same code.
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
+#include <cmath>
 
 #include "runtime/runtime_types.h"
 
@@ -43,31 +43,72 @@ Twist projectedTwist(const Twist& plan, double s);
 
 // J⁺y = Jᵀ(JJᵀ + λ²I)⁻¹y, the damped least-squares pseudo-inverse, for a Rows × n Jacobian
 // (Rows = 3 or 6), in two steps so that one factorization serves several right-hand sides.
-// The Rows × Rows solve is fixed-size and `llt` the caller's preallocated factorization: no
-// heap allocation.
+// The Rows × Rows Cholesky factor is fixed-size, written out with plain loops (Eigen's LLT
+// took a fifth of a tick on its 6 × 6 solves), and lives in the caller's workspace: no heap
+// allocation.
 template <int Rows>
 using RowsJacobian = Eigen::Matrix<double, Rows, Eigen::Dynamic, Eigen::ColMajor, Rows, kMaxDof>;
 
+// L·Lᵀ = G for a symmetric G (lower triangle read). A pivot that is not positive (λ = 0 and
+// a singular J) gives that direction a zero inverse instead of a NaN, so the solve stays
+// finite and leaves that direction out.
 template <int Rows>
-void factorDampedGram(const RowsJacobian<Rows>& jacobian, double lambda, Eigen::LLT<Eigen::Matrix<double, Rows, Rows>>& llt) {
+struct GramFactor {
+  double lower[Rows][Rows] = {};
+  double inverse_diagonal[Rows] = {};
+
+  void compute(const Eigen::Matrix<double, Rows, Rows>& gram) {
+    for (int j = 0; j < Rows; ++j) {
+      double pivot = gram(j, j);
+      for (int k = 0; k < j; ++k) pivot -= lower[j][k] * lower[j][k];
+      const double root = pivot > 0.0 ? std::sqrt(pivot) : 0.0;
+      lower[j][j] = root;
+      inverse_diagonal[j] = root > 0.0 ? 1.0 / root : 0.0;
+      for (int i = j + 1; i < Rows; ++i) {
+        double value = gram(i, j);
+        for (int k = 0; k < j; ++k) value -= lower[i][k] * lower[j][k];
+        lower[i][j] = value * inverse_diagonal[j];
+      }
+    }
+  }
+
+  // G⁻¹y: L z = y forward, then Lᵀ w = z backward.
+  Eigen::Matrix<double, Rows, 1> solve(const Eigen::Matrix<double, Rows, 1>& y) const {
+    Eigen::Matrix<double, Rows, 1> w;
+    for (int i = 0; i < Rows; ++i) {
+      double value = y[i];
+      for (int k = 0; k < i; ++k) value -= lower[i][k] * w[k];
+      w[i] = value * inverse_diagonal[i];
+    }
+    for (int i = Rows - 1; i >= 0; --i) {
+      double value = w[i];
+      for (int k = i + 1; k < Rows; ++k) value -= lower[k][i] * w[k];
+      w[i] = value * inverse_diagonal[i];
+    }
+    return w;
+  }
+};
+
+template <int Rows>
+void factorDampedGram(const RowsJacobian<Rows>& jacobian, double lambda, GramFactor<Rows>& factor) {
   Eigen::Matrix<double, Rows, Rows> gram = jacobian.lazyProduct(jacobian.transpose());
   gram.diagonal().array() += lambda * lambda;
-  llt.compute(gram);
+  factor.compute(gram);
 }
 
 template <int Rows>
-void applyDampedPseudoInverse(const RowsJacobian<Rows>& jacobian, const Eigen::LLT<Eigen::Matrix<double, Rows, Rows>>& llt,
+void applyDampedPseudoInverse(const RowsJacobian<Rows>& jacobian, const GramFactor<Rows>& factor,
                               const Eigen::Matrix<double, Rows, 1>& y, JointVector& x) {
-  const Eigen::Matrix<double, Rows, 1> w = llt.solve(y);
+  const Eigen::Matrix<double, Rows, 1> w = factor.solve(y);
   x.resize(jacobian.cols());
   x.noalias() = jacobian.transpose().lazyProduct(w);
 }
 
 template <int Rows>
 void dampedLeastSquares(const RowsJacobian<Rows>& jacobian, const Eigen::Matrix<double, Rows, 1>& y, double lambda,
-                        Eigen::LLT<Eigen::Matrix<double, Rows, Rows>>& llt, JointVector& x) {
-  factorDampedGram<Rows>(jacobian, lambda, llt);
-  applyDampedPseudoInverse<Rows>(jacobian, llt, y, x);
+                        GramFactor<Rows>& factor, JointVector& x) {
+  factorDampedGram<Rows>(jacobian, lambda, factor);
+  applyDampedPseudoInverse<Rows>(jacobian, factor, y, x);
 }
 
 }  // namespace sg::runtime

@@ -3,7 +3,7 @@
 // needs, sized once for a ControllerModel, and the little the controller remembers from one
 // tick to the next (each arm's recorded path and progress, the yielding state). update()
 // only writes into these.
-#include <Eigen/Cholesky>
+#include "runtime/formulas.h"
 #include <Eigen/QR>
 #include <array>
 
@@ -38,8 +38,8 @@ struct ArmWorkspace {
   ArmMotion motion;                    // velocity field of the command being checked by the guard
   Eigen::Matrix3Xd sphere_velocities;  // each sphere center's velocity under that command
   Eigen::VectorXd sphere_curvatures;   // each sphere's reach·travel², the guard's curvature factor
-  Eigen::LLT<Eigen::Matrix3d> llt3;
-  Eigen::LLT<Eigen::Matrix<double, 6, 6>> llt6;  // of J_e J_eᵀ + λ²I, once per tick
+  GramFactor<3> llt3;                  // of J_c J_cᵀ + λ²I, per control point
+  GramFactor<6> llt6;                  // of J_e J_eᵀ + λ²I, once per tick
   // QR of J_eᵀ: its last n − 6 Householder directions span the null space of J_e (nullspace).
   Eigen::HouseholderQR<Eigen::Matrix<double, Eigen::Dynamic, 6, Eigen::ColMajor, kMaxDof, 6>> null_qr;
 };

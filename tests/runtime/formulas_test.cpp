@@ -72,7 +72,7 @@ TEST(RuntimeFormulas, DampedLeastSquaresMatchesClosedForm) {
       0.5, 0.2, -0.1, 0.3, 0.0,          //
       -0.2, 0.1, 0.4, 0.1, 0.6;
   const Eigen::Vector3d y(0.3, -0.2, 0.1);
-  Eigen::LLT<Eigen::Matrix3d> llt;
+  GramFactor<3> llt;
   JointVector x;
   dampedLeastSquares<3>(jacobian, y, 0.05, llt, x);
   const Eigen::MatrixXd j = jacobian;
@@ -85,9 +85,30 @@ TEST(RuntimeFormulas, DampedLeastSquaresMatchesClosedForm) {
   column << 0, 1, 0;
   dampedLeastSquares<3>(column, Eigen::Vector3d(5, 0.2, 7), 0.1, llt, x);
   EXPECT_NEAR(x[0], 0.2 / 1.01, 1e-15);
+  // Six rows, seven columns (the tip Jacobian's shape), against the same dense formula.
+  Eigen::Matrix<double, 6, Eigen::Dynamic, Eigen::ColMajor, 6, kMaxDof> tip(6, 7);
+  for (int r = 0; r < 6; ++r)
+    for (int c = 0; c < 7; ++c) tip(r, c) = std::sin(1.0 + 3.0 * r + 0.7 * c * c);
+  Twist twist;
+  twist << 0.3, -0.1, 0.2, 0.5, 0.0, -0.4;
+  GramFactor<6> tip_factor;
+  dampedLeastSquares<6>(tip, twist, 0.02, tip_factor, x);
+  const Eigen::MatrixXd t = tip;
+  const Eigen::VectorXd tip_expected =
+      t.transpose() * (t * t.transpose() + 0.0004 * Eigen::Matrix<double, 6, 6>::Identity()).inverse() * twist;
+  EXPECT_NEAR((x - tip_expected).norm(), 0.0, 1e-10 * tip_expected.norm());
+  // λ = 0 on a rank-deficient Jacobian (row 2 repeats row 1): finite, and the solution still
+  // reproduces the components the rows can reach.
+  Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::ColMajor, 3, kMaxDof> repeated(3, 2);
+  repeated << 1, 0,  //
+      1, 0,          //
+      0, 1;
+  dampedLeastSquares<3>(repeated, Eigen::Vector3d(0.4, 0.4, -0.3), 0.0, llt, x);
+  EXPECT_TRUE(x.allFinite());
+  EXPECT_NEAR(x[1], -0.3, 1e-15);
   // Singular (all zero): x = 0, finite.
   Eigen::Matrix<double, 6, Eigen::Dynamic, Eigen::ColMajor, 6, kMaxDof> zero = Eigen::MatrixXd::Zero(6, 7);
-  Eigen::LLT<Eigen::Matrix<double, 6, 6>> llt6;
+  GramFactor<6> llt6;
   dampedLeastSquares<6>(zero, Twist::Ones(), 0.05, llt6, x);
   EXPECT_TRUE(x.allFinite());
   EXPECT_EQ(x.norm(), 0.0);
