@@ -207,7 +207,10 @@ config::ControlModel buildControlModel(const robot::RobotModel& robot, const rob
   for (const auto& spec : config.arms) {
     config::ArmModel arm;
     arm.name = spec.name;
-    arm.chain = robot.chain(spec.base, spec.tip, spec.tool);
+    const kin::Chain chain = robot.chain(spec.base, spec.tip, spec.tool);
+    std::vector<kin::ChainJoint> joints = chain.joints();
+    for (auto& joint : joints) joint.max_acceleration = config.accelerationOf(joint.name, joint.max_velocity);
+    arm.chain = kin::Chain(chain.baseLink(), chain.mount(), std::move(joints), chain.tipLink(), chain.tipOffset());
     arm.tool_frame = spec.tool;
     model.arms.push_back(std::move(arm));
   }

@@ -61,7 +61,8 @@ report::ReportFiles writeFitReportFor(const FitReportRequest& request) {
 
 report::ReportFiles writeSimReportFor(const sim::SimSetup& setup, const std::vector<sim::Scenario>& scenarios,
                                       const std::vector<sim::ControllerKind>& controllers,
-                                      const sim::SimulationOptions& options, const std::filesystem::path& out) {
+                                      const sim::SimulationOptions& options, const std::filesystem::path& out,
+                                      const sim::ValidationResult* validation) {
   const sim::Simulator simulator(setup.model, setup.truth.get());
   std::vector<sim::Trace> traces(scenarios.size() * controllers.size());
   // Two workers over the runs; each run is independent and deterministic.
@@ -91,6 +92,7 @@ report::ReportFiles writeSimReportFor(const sim::SimSetup& setup, const std::vec
   input.geometry = setup.geometry;
   input.traces = std::move(traces);
   input.title = setup.model.robot_name + " simulation";
+  input.validation = validation;
   const report::ReportFiles files = report::writeSimReport(input, out / "report");
   std::cout << "report: wrote " << files.images.size() << " images and " << files.index.string() << "\n";
   return files;

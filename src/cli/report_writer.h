@@ -34,10 +34,12 @@ struct FitReportRequest {
 report::ReportFiles writeFitReportFor(const FitReportRequest& request);
 
 // Simulates `scenarios` with every controller in `controllers`, keeping the traces (two
-// threads), and writes the simulation section into OUT/report/.
+// threads), and writes the simulation section into OUT/report/ (with a validation batch's
+// smoothness when `validation` is given).
 report::ReportFiles writeSimReportFor(const sim::SimSetup& setup, const std::vector<sim::Scenario>& scenarios,
                                       const std::vector<sim::ControllerKind>& controllers,
-                                      const sim::SimulationOptions& options, const std::filesystem::path& out);
+                                      const sim::SimulationOptions& options, const std::filesystem::path& out,
+                                      const sim::ValidationResult* validation = nullptr);
 
 // The default report folder of a command that read `spheres`: the folder it is in.
 std::filesystem::path defaultReportOut(const std::filesystem::path& spheres);

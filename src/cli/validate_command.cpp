@@ -72,6 +72,7 @@ void runValidate(const ValidateOptions& options) {
             << (v.sequential_check ? "; and a sequential check of each scenario" : "") << std::endl;
   const sim::ValidationResult result = sim::runValidation(setup.model, setup.truth.get(), scenarios, v);
   std::cout << sim::comparisonTable(result);
+  std::cout << sim::smoothnessTable(result);
   std::cout << "wall time: " << result.wall_seconds << " s\n";
   if (!options.json.empty()) {
     writeFileAtomically(options.json, sim::validationJson(result));
@@ -80,7 +81,7 @@ void runValidate(const ValidateOptions& options) {
   if (!options.no_report) {
     // The pictures of the standard scenarios for every controller, beside any fit section.
     const std::filesystem::path out = options.out.empty() ? defaultReportOut(options.setup.spheres) : std::filesystem::path(options.out);
-    writeSimReportFor(setup, set.standardSet(), v.controllers, v.simulation, out);
+    writeSimReportFor(setup, set.standardSet(), v.controllers, v.simulation, out, &result);
   }
   const sim::ControllerSummary* guarded = result.find(sim::ControllerKind::Guarded);
   if (guarded != nullptr && guarded->collisions > 0) {

@@ -48,7 +48,7 @@ ArmModel readArm(const Source& source, const std::string& name, const YAML::Node
                  std::vector<RpyAsRead>& rpys, std::vector<AxisAsRead>& axes) {
   const MapView map(source, node, path,
                     {"base_link", "tip_link", "tool_frame", "mount", "tip_offset", "dof", "joints", "lower", "upper",
-                     "max_velocity", "attached_links", "spheres"});
+                     "max_velocity", "max_acceleration", "attached_links", "spheres"});
   ArmModel arm;
   arm.name = name;
   const std::string base_link = nonEmptyName(source, map.required("base_link"), map.child("base_link"));
@@ -113,6 +113,15 @@ ArmModel readArm(const Source& source, const std::string& name, const YAML::Node
     if (joint.upper < joint.lower)
       fail(source, upper[i].Mark(), upper_path, "must be >= lower[" + std::to_string(i) + "] (" + lower[i].Scalar() + ")");
     joint.max_velocity = strict::positive(source, max_velocity[i], indexPath(map.child("max_velocity"), i));
+  }
+  // Optional: files written before acceleration limits existed get the documented default.
+  if (map.optional("max_acceleration")) {
+    const YAML::Node max_acceleration = limitList("max_acceleration");
+    for (size_t i = 0; i < joints.size(); ++i)
+      joints[i].max_acceleration =
+          strict::positive(source, max_acceleration[i], indexPath(map.child("max_acceleration"), i));
+  } else {
+    for (auto& joint : joints) joint.max_acceleration = kin::defaultAcceleration(joint.max_velocity);
   }
   std::vector<Eigen::Vector3d> axes_read;
   for (const auto& joint : joints) axes_read.push_back(joint.axis);

@@ -46,7 +46,7 @@ void writeArm(std::string& out, const ArmModel& arm, const std::vector<RpyAsRead
   out += "    tip_offset: " + poseText(rpys, chain.tipOffset()) + "\n";
   out += "    dof: " + std::to_string(chain.dof()) + "\n";
   out += "    joints:" + std::string(chain.joints().empty() ? " []" : "") + "\n";
-  std::vector<double> lower, upper, max_velocity;
+  std::vector<double> lower, upper, max_velocity, max_acceleration;
   for (const auto& joint : chain.joints()) {
     out += "      - name: " + yamlString(joint.name) + "\n";
     out += "        type: " + std::string(kin::jointTypeName(joint.type)) + "\n";
@@ -56,10 +56,13 @@ void writeArm(std::string& out, const ArmModel& arm, const std::vector<RpyAsRead
     lower.push_back(joint.lower);
     upper.push_back(joint.upper);
     max_velocity.push_back(joint.max_velocity);
+    max_acceleration.push_back(joint.max_acceleration > 0 ? joint.max_acceleration
+                                                          : kin::defaultAcceleration(joint.max_velocity));
   }
   out += "    lower: " + numberList(lower) + "\n";
   out += "    upper: " + numberList(upper) + "\n";
   out += "    max_velocity: " + numberList(max_velocity) + "\n";
+  out += "    max_acceleration: " + numberList(max_acceleration) + "\n";
   out += "    attached_links:" + std::string(arm.attached_links.empty() ? " []" : "") + "\n";
   for (const auto& link : arm.attached_links)
     out += "      - {link: " + yamlString(link.link) + ", frame: " + std::to_string(link.frame) +

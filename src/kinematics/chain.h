@@ -14,6 +14,11 @@ enum class JointType { Revolute, Continuous, Prismatic };
 
 const char* jointTypeName(JointType type);
 
+// The documented default acceleration limit of a joint whose robot config gives none: the
+// joint reaches its velocity limit from rest in kDefaultAccelerationTime.
+inline constexpr double kDefaultAccelerationTime = 0.25;  // [s]
+inline double defaultAcceleration(double max_velocity) { return max_velocity / kDefaultAccelerationTime; }
+
 struct ChainJoint {
   std::string name;
   JointType type = JointType::Revolute;
@@ -24,6 +29,9 @@ struct ChainJoint {
   double lower = 0.0;                                // position limits (±inf when continuous)
   double upper = 0.0;
   double max_velocity = 0.0;                         // rad/s or m/s
+  // rad/s² or m/s²; 0 = none given (the runtime then does not limit the acceleration). URDF
+  // <limit> has none: robot configs give them, else defaultAcceleration(max_velocity).
+  double max_acceleration = 0.0;
   std::string link;                                  // the link this joint moves (its child)
 };
 

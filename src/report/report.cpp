@@ -249,6 +249,35 @@ ReportFiles writeFitReport(const FitReportInput& input, const std::filesystem::p
   return files;
 }
 
+// The batch's smoothness: a table per controller and the reversal histogram.
+std::string smoothnessSection(const sim::ValidationResult& validation, const std::filesystem::path& report_dir,
+                              const std::filesystem::path& sim_dir, ReportFiles& files) {
+  std::string html = "<h3>Smoothness of the commands (" + std::to_string(validation.scenarios.size()) + " scenarios)</h3>\n";
+  HtmlTable table;
+  table.caption = "Per run: reversals are the sign changes of an arm's progress toward its target (the most of either "
+                  "arm); rms jerk is the worse arm's tool jerk; acceleration is the largest commanded joint "
+                  "acceleration as a fraction of its limit, and the ticks above a limit.";
+  table.header = {"controller", "reversals median", "reversals p95", "reversals max", "rms jerk median", "rms jerk p95",
+                  "acceleration / limit", "ticks above a limit"};
+  std::vector<std::string> controllers;
+  for (const auto& s : validation.summaries) {
+    controllers.push_back(s.controller);
+    table.rows.push_back({htmlEscape(s.controller), formatFixed(s.reversals_median, 0), formatFixed(s.reversals_p95, 0),
+                          s.reversals_max > 10 ? badCell(std::to_string(s.reversals_max)) : std::to_string(s.reversals_max),
+                          formatFixed(s.jerk_median, 1) + " m/s³", formatFixed(s.jerk_p95, 1) + " m/s³",
+                          std::isnan(s.max_acceleration_ratio) ? std::string("n/a") : formatFixed(s.max_acceleration_ratio, 2),
+                          s.acceleration_violations > 0 ? badCell(std::to_string(s.acceleration_violations))
+                                                        : std::to_string(s.acceleration_violations)});
+  }
+  html += table.html();
+  const auto histogram_png = sim_dir / "reversals.png";
+  writePng(histogram_png, renderReversalHistogram(validation.runs, controllers));
+  files.images.push_back(histogram_png);
+  html += htmlFigure(relativeLink(histogram_png, report_dir),
+                     "How many runs of the batch reversed direction how often, per controller.");
+  return html;
+}
+
 ReportFiles writeSimReport(const SimReportInput& input, const std::filesystem::path& report_dir) {
   if (input.model == nullptr) throw Error(ErrorKind::Internal, "writeSimReport: no control model");
   const std::filesystem::path sim_dir = report_dir / "sim";
@@ -274,6 +303,7 @@ ReportFiles writeSimReport(const SimReportInput& input, const std::filesystem::p
             htmlEscape(formatMillimeters(guard_clearance)) +
             " (dashed in the distance row), for the tick and one late tick.";
   html += "</p>\n";
+  if (input.validation != nullptr) html += smoothnessSection(*input.validation, report_dir, sim_dir, files);
   for (const auto& scenario : scenarios) {
     std::vector<const sim::Trace*> runs;
     for (const auto& t : input.traces)

@@ -21,6 +21,7 @@
 #include "fit/sphere_set.h"
 #include "robot/robot_model.h"
 #include "sim/trace.h"
+#include "sim/validation.h"
 
 namespace sg::report {
 
@@ -60,6 +61,8 @@ struct SimReportInput {
   std::vector<sim::Trace> traces;               // any scenarios × controllers; grouped by scenario
   std::string title;                            // page title when no fit section exists
   int snapshots = 5;
+  // A validation batch (optional): its smoothness table and reversal histogram.
+  const sim::ValidationResult* validation = nullptr;
 };
 
 // Writes REPORT_DIR/sim/*.png and the simulation section, then REPORT_DIR/index.html

@@ -406,4 +406,33 @@ Image renderSnapshotStrip(const sim::Trace& trace, const config::ControlModel& m
   return image;
 }
 
+Image renderReversalHistogram(const std::vector<sim::RunMetrics>& runs, const std::vector<std::string>& controllers,
+                              int width) {
+  // Bins that separate a smooth run (0-2) from one that hesitates (3-10) and one that
+  // chatters (over 10, the limit a real arm should not exceed).
+  struct Bin {
+    const char* label;
+    int lo, hi;
+  };
+  static constexpr Bin kBins[] = {{"0", 0, 0},           {"1-2", 1, 2},         {"3-5", 3, 5},
+                                  {"6-10", 6, 10},       {"11-20", 11, 20},     {"21-50", 21, 50},
+                                  {"51-100", 51, 100},   {"over 100", 101, 1 << 30}};
+  BarChart chart;
+  chart.title = "Direction reversals per run (the most of either arm)";
+  chart.value_label = "runs";
+  chart.value_decimals = 0;
+  for (const Bin& bin : kBins) chart.categories.push_back(std::string(bin.label) + " reversals");
+  for (const std::string& controller : controllers) {
+    BarSeries series{controller, std::vector<double>(std::size(kBins), 0.0), style::controllerColor(controller)};
+    for (const sim::RunMetrics& run : runs) {
+      if (run.controller != controller) continue;
+      const int reversals = sim::runReversals(run);
+      for (size_t b = 0; b < std::size(kBins); ++b)
+        if (reversals >= kBins[b].lo && reversals <= kBins[b].hi) series.values[b] += 1.0;
+    }
+    chart.series.push_back(std::move(series));
+  }
+  return renderBarChart(chart, width);
+}
+
 }  // namespace sg::report

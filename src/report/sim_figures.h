@@ -11,6 +11,7 @@
 #include "report/plot.h"
 #include "report/renderer.h"
 #include "report/robot_scene.h"
+#include "sim/metrics.h"
 #include "sim/trace.h"
 
 namespace sg::report {
@@ -38,5 +39,10 @@ Image renderPathGrid(const std::vector<const sim::Trace*>& runs, const std::stri
 // highlighted and joined by a line, the end-effector trails so far. Rows: top and front.
 Image renderSnapshotStrip(const sim::Trace& trace, const config::ControlModel& model, const RobotBodies* bodies,
                           int count = 5, int panel_px = 280);
+
+// Histogram of direction reversals per run (sim::runReversals: the most of either arm), one
+// bar per controller in each bin, for a batch of runs (`controllers` in display order).
+Image renderReversalHistogram(const std::vector<sim::RunMetrics>& runs, const std::vector<std::string>& controllers,
+                              int width = 1100);
 
 }  // namespace sg::report

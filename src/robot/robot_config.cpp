@@ -126,8 +126,8 @@ RobotConfig parseRobotConfig(const std::string& yaml, const std::filesystem::pat
   }
   r.requireMap(root, "(top level)");
   r.allowOnly(root, "",
-              {"robot", "urdf", "geometry", "arms", "body_links", "repulsion_threshold", "margin", "link_margins", "fit",
-               "controller", "simulation", "tuning"});
+              {"robot", "urdf", "geometry", "arms", "body_links", "repulsion_threshold", "margin", "link_margins",
+               "acceleration_limits", "fit", "controller", "simulation", "tuning"});
 
   RobotConfig config;
   config.file = file;
@@ -169,6 +169,17 @@ RobotConfig parseRobotConfig(const std::string& yaml, const std::filesystem::pat
     for (const auto& entry : margins) {
       const std::string link = entry.first.as<std::string>();
       config.link_margins[link] = r.nonNegative(entry.second, "link_margins." + link);
+    }
+  }
+
+  if (const YAML::Node limits = root["acceleration_limits"]) {
+    if (limits.IsMap()) {
+      for (const auto& entry : limits) {
+        const std::string joint = entry.first.as<std::string>();
+        config.joint_accelerations[joint] = r.positive(entry.second, "acceleration_limits." + joint);
+      }
+    } else {
+      config.acceleration_limit = r.positive(limits, "acceleration_limits");
     }
   }
 
@@ -251,6 +262,12 @@ void checkRobotConfigAgainst(const RobotConfig& config, const RobotModel& model)
   for (size_t i = 0; i < config.body_links.size(); ++i) requireLink(config.body_links[i], "body_links[" + std::to_string(i) + "]");
   for (const auto& [link, margin] : config.link_margins) requireLink(link, "link_margins." + link);
   for (const auto& [link, n] : config.fit.link_spheres) requireLink(link, "fit.link_spheres." + link);
+  for (const auto& [joint, limit] : config.joint_accelerations) {
+    bool in_arm = false;
+    for (const auto& arm : config.arms)
+      for (const auto& chain_joint : model.chain(arm.base, arm.tip, arm.tool).joints()) in_arm |= chain_joint.name == joint;
+    if (!in_arm) r.fail("acceleration_limits." + joint, "no movable joint '" + joint + "' in any arm");
+  }
   for (size_t i = 0; i < config.fit.links.size(); ++i) requireLink(config.fit.links[i], "fit.links[" + std::to_string(i) + "]");
 }
 

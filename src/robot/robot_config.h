@@ -16,6 +16,8 @@
 //   repulsion_threshold: 0.05    # rho [m]: surface distance where repulsion starts
 //   margin: 0.025                # default sphere margin [m]; rho/2 when absent
 //   link_margins: {left_hand: 0.03}
+//   acceleration_limits: 8       # [rad/s², m/s²] every arm joint, or a map joint → limit;
+//                                #   default max_velocity / 0.25 s (kin::defaultAcceleration)
 //   fit:
 //     method: optimized          # optimized | cylinder (the paper's cylinder model)
 //     spheres_per_arm: 10        # at most one of spheres_per_arm / spheres_per_link /
@@ -88,6 +90,11 @@ struct RobotConfig {
   double repulsion_threshold = 0.05;
   std::optional<double> margin;
   std::map<std::string, double> link_margins;
+  // Joint acceleration limits [rad/s² or m/s²] (`acceleration_limits`: one number for every
+  // arm joint, or a map joint → number). URDF has none; a joint without one gets
+  // kin::defaultAcceleration of its velocity limit.
+  std::optional<double> acceleration_limit;
+  std::map<std::string, double> joint_accelerations;
   FitSettings fit;
   config::ControllerParameters controller;   // controller.rho = repulsion_threshold
   std::string simulation_yaml;                // "" when absent
@@ -97,6 +104,11 @@ struct RobotConfig {
   double marginOf(const std::string& link) const {
     auto it = link_margins.find(link);
     return it == link_margins.end() ? defaultMargin() : it->second;
+  }
+  double accelerationOf(const std::string& joint, double max_velocity) const {
+    auto it = joint_accelerations.find(joint);
+    if (it != joint_accelerations.end()) return it->second;
+    return acceleration_limit.value_or(kin::defaultAcceleration(max_velocity));
   }
   const ArmSpec* findArm(const std::string& name) const;
 };

@@ -135,12 +135,45 @@ double applyRepulsionFloor(const ControllerModel& model, Workspace& workspace, i
   return shortfall;
 }
 
+// q̇ = J_e⁺ẋ for one arm, at its position limits. A joint within one tick's full-speed travel
+// of a limit that the solution would drive past what the box allows is held at the box's
+// bound, and the other joints solve for the rest of ẋ (J_e without that column). Clamping
+// it after the solve instead would leave the tool off its path: an arm reaching for a target
+// at the edge of its range then dithers against the limit and stops short of the target.
+void solveTwist(const ControllerModel& model, Workspace& workspace, int arm_index, const JointVector& q,
+                const Twist& twist, JointVector& out) {
+  ArmWorkspace& arm = workspace.arms[static_cast<size_t>(arm_index)];
+  const ModelArm& model_arm = model.arm(arm_index);
+  applyDampedPseudoInverse<6>(arm.tip_jacobian, arm.llt6, twist, out);
+  bool held_any = false;
+  std::array<bool, kMaxDof> held{};
+  Twist rest = twist;
+  for (Eigen::Index k = 0; k < out.size(); ++k) {
+    const double near = model_arm.max_velocity[k] * model.dt();
+    const bool past_upper = out[k] > arm.box_upper[k] && model_arm.upper[k] - q[k] < near;
+    const bool past_lower = out[k] < arm.box_lower[k] && q[k] - model_arm.lower[k] < near;
+    if (!past_upper && !past_lower) continue;
+    if (!held_any) arm.limited_jacobian = arm.tip_jacobian;
+    held_any = true;
+    held[static_cast<size_t>(k)] = true;
+    arm.held[k] = past_upper ? arm.box_upper[k] : arm.box_lower[k];
+    rest -= arm.tip_jacobian.col(k) * arm.held[k];
+    arm.limited_jacobian.col(k).setZero();
+  }
+  if (!held_any) return;
+  factorDampedGram<6>(arm.limited_jacobian, model.parameters().damping, arm.limited_factor);
+  applyDampedPseudoInverse<6>(arm.limited_jacobian, arm.limited_factor, rest, out);
+  for (Eigen::Index k = 0; k < out.size(); ++k)
+    if (held[static_cast<size_t>(k)]) out[k] = arm.held[k];
+}
+
 // The plan alone, q̇_plan = J_e⁺ẋ_o, of both arms and its velocity field (for the guarded
 // repulsion and for judging progress).
 void computePlanMotions(const ControllerModel& model, Workspace& workspace, const Input& input) {
   for (int a = 0; a < kArmCount; ++a) {
     ArmWorkspace& arm = workspace.arms[static_cast<size_t>(a)];
-    applyDampedPseudoInverse<6>(arm.tip_jacobian, arm.llt6, input.arms[static_cast<size_t>(a)].twist, arm.qdot_plan);
+    solveTwist(model, workspace, a, input.arms[static_cast<size_t>(a)].q, input.arms[static_cast<size_t>(a)].twist,
+               arm.qdot_plan);
     computeArmMotion(model.arm(a), arm.pose, arm.qdot_plan, arm.motion);
   }
 }
@@ -210,7 +243,7 @@ void armCommand(const ControllerModel& model, Workspace& workspace, const Input&
     arm_diagnostics.blend = w;
     arm_diagnostics.at_rest = !(planned_speed > 0.0);
     const Twist blended = (1.0 - w) * plan + w * projectedTwist(plan, s);
-    applyDampedPseudoInverse<6>(arm_workspace.tip_jacobian, arm_workspace.llt6, blended, arm_workspace.qdot_command);
+    solveTwist(model, workspace, arm_index, arm_input.q, blended, arm_workspace.qdot_command);
     if (w < 1.0) arm_workspace.qdot_command += (1.0 - w) * arm_workspace.qdot_repulsion;
     if (parameters.nullspace && null_target.speed > 0.0) {
       const ControlPoint point = controlPointOf(model, workspace, null_target.pair, arm_index);
@@ -270,6 +303,57 @@ void computeMotions(const ControllerModel& model, Workspace& workspace, const Bo
   }
 }
 
+// Acceleration limits (guard.h): the braking command of both arms from their previous
+// commands (a common stop time, every joint reaching zero together), and the guard's
+// horizon grown by half the longest stop time any command in this tick's box can need. A
+// command can add at most dt to the previous stop time (|q̇ − q̇_prev| ≤ a·dt) and needs at
+// most max v/a. Without acceleration limits both stay as they were: zero and H.
+void prepareBraking(const ControllerModel& model, Workspace& workspace) {
+  double previous_stop = 0.0, longest_stop = 0.0;
+  for (int a = 0; a < kArmCount; ++a) {
+    const ModelArm& arm = model.arm(a);
+    previous_stop = std::max(previous_stop, proportionalStopTime(workspace.memory[static_cast<size_t>(a)].previous_command,
+                                                                 arm.max_acceleration));
+    for (Eigen::Index k = 0; k < arm.max_acceleration.size(); ++k)
+      if (std::isfinite(arm.max_acceleration[k]))
+        longest_stop = std::max(longest_stop, arm.max_velocity[k] / arm.max_acceleration[k]);
+  }
+  workspace.stop_time = std::min(previous_stop + model.dt(), longest_stop);
+  workspace.guard.horizon = model.horizon() + 0.5 * workspace.stop_time;
+  const int left_dof = model.dof(kLeft);
+  for (int a = 0; a < kArmCount; ++a) {
+    ArmWorkspace& arm = workspace.arms[static_cast<size_t>(a)];
+    brakingCommand(workspace.memory[static_cast<size_t>(a)].previous_command, previous_stop, model.dt(), arm.solve_result);
+    clampToBox(arm.solve_result, arm.box_lower, arm.box_upper);
+    workspace.braking_command.segment(a == kLeft ? 0 : left_dof, model.dof(a)) = arm.solve_result;
+  }
+  workspace.guard.anchor = workspace.braking_command;
+}
+
+// With acceleration limits the last resort scales toward the braking command: the largest
+// s ∈ [0, 1] for which braking + s·(command − braking) breaks no promise of any pair (each
+// pair's slack is concave in s, so the good s form an interval; bisection).
+double anchoredScale(const ControllerModel& model, Workspace& workspace, const BothArmsVector& command,
+                     Diagnostics& diagnostics) {
+  const BothArmsVector& anchor = workspace.braking_command;
+  BothArmsVector& trial = workspace.joint_command;
+  auto keeps = [&](double s) {
+    trial = anchor + s * (command - anchor);
+    computeMotions(model, workspace, trial);
+    const ScanResult check = scanGuardPairs(model, workspace, ScanPurpose::Check);
+    diagnostics.guard_pairs_checked += check.pairs_checked;
+    return check.violations == 0;
+  };
+  if (keeps(1.0)) return 1.0;
+  if (!keeps(0.0)) return 0.0;
+  double good = 0.0, bad = 1.0;
+  for (int step = 0; step < 12; ++step) {  // s to 1/4096 of the step
+    const double middle = 0.5 * (good + bad);
+    (keeps(middle) ? good : bad) = middle;
+  }
+  return good;
+}
+
 // Step 7: every pair checked under the nominal command; when some would lose more than the
 // promise allows, the QP on the most urgent ones, then every pair checked again under its
 // solution (pairs it breaks join the QP while there is room), and a final scaling for the rest.
@@ -304,11 +388,19 @@ void applyGuardStep(const ControllerModel& model, Workspace& workspace, Diagnost
       scale = check.scale;
       if (check.added == 0 || round + 1 == kGuardRounds) break;
     }
-    if (scale < 1.0) command *= scale;
+    if (scale < 1.0) {
+      if (workspace.braking_command.squaredNorm() > 0.0) {
+        const BothArmsVector solved = command;
+        scale = anchoredScale(model, workspace, solved, diagnostics);
+        command = workspace.braking_command + scale * (solved - workspace.braking_command);
+      } else {
+        command *= scale;
+      }
+    }
     diagnostics.guard_acted = true;
     diagnostics.guard_scale = scale < 1.0 ? scale : 1.0;
     if (!command.allFinite()) {
-      command.setZero();
+      command = workspace.braking_command;
       diagnostics.guard_scale = 0.0;
     }
     workspace.arms[kLeft].qdot_command = command.head(left_dof);
@@ -346,6 +438,7 @@ Status update(const ControllerModel& model, Workspace& workspace, const Input& i
   diagnostics = Diagnostics{};
   if (!inputIsValid(model, input)) {
     setSafeCommand(model, output);
+    for (int a = 0; a < kArmCount; ++a) workspace.memory[static_cast<size_t>(a)].previous_command.setZero();
     diagnostics.beta_min = std::numeric_limits<double>::quiet_NaN();  // not evaluated
     output.status = Status::InvalidInput;
     return output.status;
@@ -362,9 +455,11 @@ Status update(const ControllerModel& model, Workspace& workspace, const Input& i
       arm_workspace.centers.col(static_cast<Eigen::Index>(i)) =
           arm_workspace.pose.frames[static_cast<size_t>(arm.spheres[i].frame)] * arm.spheres[i].center;
     arm_workspace.qdot_repulsion.setZero(arm.chain.dof());
-    velocityBox(input.arms[static_cast<size_t>(a)].q, arm.lower, arm.upper, arm.max_velocity, model.dt(),
-                arm_workspace.box_lower, arm_workspace.box_upper);
+    velocityBox(input.arms[static_cast<size_t>(a)].q, workspace.memory[static_cast<size_t>(a)].previous_command,
+                arm.lower, arm.upper, arm.max_velocity, arm.max_acceleration, model.dt(), arm_workspace.box_lower,
+                arm_workspace.box_upper);
   }
+  prepareBraking(model, workspace);
   updateGroupCenters(model, workspace);
   computePlanMotions(model, workspace, input);
 
@@ -421,7 +516,10 @@ Status update(const ControllerModel& model, Workspace& workspace, const Input& i
   // 7. The guard.
   if (parameters.mode == config::ControllerMode::Guarded) applyGuardStep(model, workspace, diagnostics);
 
-  for (int a = 0; a < kArmCount; ++a) output.qdot[static_cast<size_t>(a)] = workspace.arms[static_cast<size_t>(a)].qdot_command;
+  for (int a = 0; a < kArmCount; ++a) {
+    output.qdot[static_cast<size_t>(a)] = workspace.arms[static_cast<size_t>(a)].qdot_command;
+    workspace.memory[static_cast<size_t>(a)].previous_command = output.qdot[static_cast<size_t>(a)];
+  }
   recordPaths(model, workspace, input, yielder);
 
   if (predicted_collision)

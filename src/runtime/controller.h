@@ -15,7 +15,17 @@
 // positions the robot has reached, and its command is held until the next call, which may
 // come up to RuntimeOptions::late_ticks ticks late. The guard's promise (guard.h) holds for
 // that whole hold time. The workspace remembers each arm's path and progress between ticks
-// (for yielding); call reset() when the motion restarts from elsewhere.
+// (for yielding) and the last command (for the acceleration limits); call reset() when the
+// motion restarts from elsewhere (reset(q̇_L, q̇_R) when the arms are moving then).
+//
+// Acceleration limits (max_acceleration per joint, in the control-point YAML): every command
+// is within a_k·dt of the previous one on every joint. The arm cannot stop at once, so the
+// guard's promise covers the braking path as well: after the command is held (up to the late
+// tick), both arms decelerate with every joint in proportion, reaching zero together and none
+// above its limit, and along that whole path no pair loses more than the promised share of
+// its gap above the clearance. When nothing better keeps the promise the command is that
+// braking (status Stopped), which the previous tick's promise already covers. Invalid input
+// still gets a zero command, whatever the limits.
 //
 // One tick:
 //  1. forward kinematics, J_e, world sphere centers of both arms;
@@ -35,8 +45,9 @@
 //     point along the pair normal at least as fast as q̇_rep alone does (the at-rest
 //     fallback), adding the least joint motion that makes up a shortfall. The yielding arm
 //     gets its retreat + q̇_rep instead. β_min ≤ 0 (predicted collision): q̇ = q̇_rep only;
-//  6. velocity limits (uniform scaling per arm), then position limits (no joint may pass
-//     a limit within dt = 1/rate_hz);
+//  6. velocity limits (uniform scaling per arm), then the box of this tick: acceleration
+//     limits around the previous command, and position limits (no joint may pass a limit
+//     within dt = 1/rate_hz, nor be too fast to stop before it at its acceleration limit);
 //  7. guarded mode: the guard (guard.h) on the pairs the command would break or that come
 //     into the guard zone, every other pair checked, the command scaled if it must.
 #include "runtime/controller_io.h"
@@ -64,6 +75,11 @@ class Controller {
   }
   // Forgets the recorded paths and the yielding state (Workspace::reset).
   void reset() { workspace_.reset(); }
+  // The same, with the arms moving at these joint velocities (Workspace::reset): false, and
+  // the arms taken to be at rest, when a size or value is wrong.
+  bool reset(const JointVector& left_velocity, const JointVector& right_velocity) {
+    return workspace_.reset(left_velocity, right_velocity);
+  }
 
   const ControllerModel& model() const { return model_; }
   const Workspace& workspace() const { return workspace_; }

@@ -76,6 +76,7 @@ ControllerModel::ControllerModel(const config::ControlModel& model, RuntimeOptio
     arm.lower.resize(dof);
     arm.upper.resize(dof);
     arm.max_velocity.resize(dof);
+    arm.max_acceleration.resize(dof);
     for (int k = 0; k < dof; ++k) {
       const kin::ChainJoint& joint = arm.chain.joints()[static_cast<size_t>(k)];
       arm.lower[k] = joint.type == kin::JointType::Continuous ? -std::numeric_limits<double>::infinity() : joint.lower;
@@ -83,6 +84,10 @@ ControllerModel::ControllerModel(const config::ControlModel& model, RuntimeOptio
       arm.max_velocity[k] = joint.max_velocity;
       if (!(joint.max_velocity > 0.0) || !std::isfinite(joint.max_velocity))
         fail(element + ".joints." + joint.name, "velocity limit must be > 0 and finite");
+      if (!(joint.max_acceleration >= 0.0))
+        fail(element + ".joints." + joint.name, "acceleration limit must be >= 0 (0: none)");
+      arm.max_acceleration[k] =
+          joint.max_acceleration > 0.0 ? joint.max_acceleration : std::numeric_limits<double>::infinity();
       if (!(arm.lower[k] <= arm.upper[k])) fail(element + ".joints." + joint.name, "lower limit above upper limit");
     }
     for (size_t s = 0; s < source_arm->spheres.size(); ++s) {

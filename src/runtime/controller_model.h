@@ -81,6 +81,7 @@ struct ModelArm {
   kin::Chain chain;
   std::vector<ModelSphere> spheres;
   JointVector lower, upper, max_velocity;            // from the chain's joints
+  JointVector max_acceleration;                      // from the chain's joints; +inf where none is given
 };
 
 // Spheres that move together (one frame of one arm, or one body link): the broad phase

@@ -55,6 +55,23 @@ double guardAdmissibleScale(double gain, double gap, double horizon, double rate
   return std::clamp(root * (1.0 - 1e-9), 0.0, 1.0);
 }
 
+double anchoredAdmissibleScale(const GuardProblem& problem, const BothArmsVector& x) {
+  const int n = problem.size;
+  BothArmsVector trial = x;
+  auto keeps = [&](double s) {
+    trial.head(n) = problem.anchor.head(n) + s * (x.head(n) - problem.anchor.head(n));
+    return guardSatisfied(problem, trial);
+  };
+  if (keeps(1.0)) return 1.0;
+  if (!keeps(0.0)) return 0.0;
+  double good = 0.0, bad = 1.0;
+  for (int step = 0; step < 30; ++step) {  // 1e-9 of the step from the anchor
+    const double middle = 0.5 * (good + bad);
+    (keeps(middle) ? good : bad) = middle;
+  }
+  return good;
+}
+
 bool guardSatisfied(const GuardProblem& problem, const BothArmsVector& qdot) {
   for (int c = 0; c < problem.count; ++c)
     if (!(constraintSlack(problem, c, qdot) >= 0.0)) return false;
@@ -98,22 +115,28 @@ GuardResult applyGuard(const GuardProblem& problem, BothArmsVector& command) {
       }
       if (guardSatisfied(problem, x)) break;
     }
-    // Exact safety net: the largest s ∈ [0, 1] that keeps every pair's promise.
+    // Exact safety net: the largest s ∈ [0, 1] that keeps every pair's promise, scaling
+    // toward zero (closed form) or toward the braking command (bisection).
     double scale = 1.0;
-    for (int c = 0; c < problem.count; ++c) {
-      const GuardConstraint& constraint = problem.constraints[static_cast<size_t>(c)];
-      scale = std::min(scale, guardAdmissibleScale(problem.gain, constraint.gap, problem.horizon,
-                                                   rowDot(problem, c, x), guardCurvature(constraint, x, problem.horizon)));
+    const bool anchored = problem.anchor.head(n).squaredNorm() > 0.0;
+    if (anchored) {
+      scale = anchoredAdmissibleScale(problem, x);
+    } else {
+      for (int c = 0; c < problem.count; ++c) {
+        const GuardConstraint& constraint = problem.constraints[static_cast<size_t>(c)];
+        scale = std::min(scale, guardAdmissibleScale(problem.gain, constraint.gap, problem.horizon, rowDot(problem, c, x),
+                                                     guardCurvature(constraint, x, problem.horizon)));
+      }
     }
     if (scale < 1.0) {
-      x.head(n) *= scale;
+      x.head(n) = problem.anchor.head(n) + scale * (x.head(n) - problem.anchor.head(n));
       result.scale = scale;
     }
     result.acted = true;
   }
   command.head(n) = x.head(n);
   if (!command.head(n).allFinite()) {
-    command.head(n).setZero();
+    command.head(n) = problem.anchor.head(n);
     result.acted = true;
     result.scale = 0.0;
   }

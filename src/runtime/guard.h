@@ -32,6 +32,14 @@
 // 0; s·(H·aᵀq̇ − s·E) ≥ 0 for s ≤ H·aᵀq̇/E): q̇ = 0 always does, and 0 lies in the box, so
 // the promise never depends on the iteration having converged.
 //
+// Acceleration limits. The arm cannot stop at once, so H is the braking horizon
+// H_b = (1 + late_ticks)·dt + T/2, T a bound of the stop time of any command in the box when
+// every joint decelerates in proportion (the displacement is then τ·q̇ with τ up to H_b:
+// the same ray, so the same bound, and f concave makes a larger H_b only more cautious).
+// Zero is then not always in the box: the safety net scales toward `anchor`, the braking
+// command, instead. The braking command stays on the ray the previous tick certified, so
+// when nothing else keeps the promise the arms brake along a path already known to be clear.
+//
 // Which pairs are guarded, and the pairs that are not, is the controller's business (see
 // guard_scan.h): it checks the promise on every evaluated pair, guards the ones the
 // command would break or that come into the guard zone, and scales the final command for
@@ -57,7 +65,11 @@ struct GuardProblem {
   std::array<GuardConstraint, kMaxGuardPairs> constraints{};
   // Row c: ḋ_c = rows.row(c) · q̇.
   Eigen::Matrix<double, kMaxGuardPairs, Eigen::Dynamic, Eigen::RowMajor, kMaxGuardPairs, 2 * kMaxDof> rows;
-  BothArmsVector lower, upper;    // joint velocity box (contains 0)
+  BothArmsVector lower, upper;    // joint command box (contains `anchor`)
+  // The command the safety net falls back to: zero, or with acceleration limits the braking
+  // command (every joint decelerating to reach zero together), which the previous tick's
+  // promise covers.
+  BothArmsVector anchor;
 };
 
 struct GuardResult {
@@ -74,6 +86,12 @@ double guardSlack(double gain, double gap, double horizon, double rate, double c
 
 // Largest s ∈ [0, 1] with guardSlack(gain, gap, H, s·rate, s²·curvature) ≥ 0 (rate = aᵀq̇).
 double guardAdmissibleScale(double gain, double gap, double horizon, double rate, double curvature);
+
+// Largest s ∈ [0, 1] for which q̇(s) = anchor + s·(x − anchor) keeps every constraint's
+// promise. The slack of each is concave in s (linear rate, convex curvature), so the set of
+// good s is an interval; it starts at 0 when the anchor keeps the promise, and the bisection
+// returns 0 when it does not.
+double anchoredAdmissibleScale(const GuardProblem& problem, const BothArmsVector& x);
 
 // True when q̇ keeps every constraint's promise.
 bool guardSatisfied(const GuardProblem& problem, const BothArmsVector& qdot);

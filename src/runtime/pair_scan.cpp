@@ -52,7 +52,7 @@ bool pairMarkedSafe(const Workspace& workspace, const SpherePair& pair) {
 // workspace.arms[·].motion: a sphere of the group at p moves at V + Ω × p, and
 // ‖p − C‖ ≤ spread, so its speed is at most ‖V + Ω × C‖ + ‖Ω‖·spread.
 void updateGroupMotionBounds(const ControllerModel& model, Workspace& workspace) {
-  const double horizon = model.horizon();
+  const double horizon = workspace.guard.horizon;  // the tick's (braking) horizon
   for (size_t g = 0; g < model.groups().size(); ++g) {
     const SphereGroup& group = model.groups()[g];
     const auto index = static_cast<Eigen::Index>(g);
@@ -256,7 +256,7 @@ ScanResult scanGuardPairs(const ControllerModel& model, Workspace& workspace, Sc
   updateSphereMotions(model, workspace);
   const auto& parameters = model.parameters();
   const double gain = model.options().guard_gain;
-  const double horizon = model.horizon();
+  const double horizon = workspace.guard.horizon;  // the tick's (braking) horizon
   const double clearance = parameters.guard_clearance;
   const bool select = purpose == ScanPurpose::Select;
   const double half_horizon2 = 0.5 * horizon * horizon;
@@ -308,6 +308,8 @@ ScanResult scanGuardPairs(const ControllerModel& model, Workspace& workspace, Sc
           offerGuardPair(workspace, pair.pair, slack);
         else if (worst * pair.weight < parameters.beta_guard)
           offerGuardPair(workspace, pair.pair, worst);
+      } else if (violated && purpose == ScanPurpose::Check) {
+        return result;
       } else if (violated) {
         if (!isGuarded(workspace, pair.pair) && workspace.guard_pair_count < kMaxGuardPairs) {
           workspace.guard_pairs[static_cast<size_t>(workspace.guard_pair_count)] = pair.pair;

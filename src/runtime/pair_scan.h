@@ -80,7 +80,9 @@ struct PairOutlook {
   double worstGap(double horizon) const { return gap + horizon * rate - curvature; }
 };
 
-enum class ScanPurpose { Select, Verify };
+// Select and Verify as below; Check only answers whether the command breaks any promise (it
+// stops at the first, and adds nothing).
+enum class ScanPurpose { Select, Verify, Check };
 
 struct ScanResult {
   int violations = 0;       // pairs whose promise the command breaks

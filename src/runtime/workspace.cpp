@@ -8,6 +8,8 @@ Workspace::Workspace(const ControllerModel& model) {
     const int dof = model.dof(a);
     arm.pose.resize(dof);
     arm.tip_jacobian.setZero(6, dof);
+    arm.limited_jacobian.setZero(6, dof);
+    arm.held.setZero(dof);
     arm.point_jacobian.setZero(3, dof);
     arm.centers.setZero(3, static_cast<Eigen::Index>(model.arm(a).spheres.size()));
     arm.sphere_velocities.setZero(3, static_cast<Eigen::Index>(model.arm(a).spheres.size()));
@@ -21,6 +23,7 @@ Workspace::Workspace(const ControllerModel& model) {
     ArmMemory& arm_memory = memory[static_cast<size_t>(a)];
     arm_memory.path.setZero(dof, model.options().history_capacity);
     arm_memory.previous_q.setZero(dof);
+    arm_memory.previous_command.setZero(dof);
   }
   for (int a = 0; a < kArmCount; ++a)
     sphere_safe[static_cast<size_t>(a)].setConstant(static_cast<Eigen::Index>(model.arm(a).spheres.size()), false);
@@ -33,9 +36,11 @@ Workspace::Workspace(const ControllerModel& model) {
   guard.rows.setZero(kMaxGuardPairs, guard.size);
   guard.lower.setZero(guard.size);
   guard.upper.setZero(guard.size);
+  guard.anchor.setZero(guard.size);
   guard.horizon = model.horizon();
   guard.gain = model.options().guard_gain;
   joint_command.setZero(guard.size);
+  braking_command.setZero(guard.size);
   reset();
 }
 
@@ -48,8 +53,20 @@ void Workspace::reset() {
     arm_memory.planned_speed = 0;
     arm_memory.idle = true;
     arm_memory.blocked = false;
+    arm_memory.previous_command.setZero();
   }
   yield = YieldMemory{};
+}
+
+bool Workspace::reset(const JointVector& left_velocity, const JointVector& right_velocity) {
+  reset();
+  if (left_velocity.size() != memory[kLeft].previous_command.size() ||
+      right_velocity.size() != memory[kRight].previous_command.size() || !left_velocity.allFinite() ||
+      !right_velocity.allFinite())
+    return false;
+  memory[kLeft].previous_command = left_velocity;
+  memory[kRight].previous_command = right_velocity;
+  return true;
 }
 
 }  // namespace sg::runtime

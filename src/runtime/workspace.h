@@ -38,6 +38,11 @@ struct ArmWorkspace {
   ArmMotion motion;                    // velocity field of the command being checked by the guard
   Eigen::Matrix3Xd sphere_velocities;  // each sphere center's velocity under that command
   Eigen::VectorXd sphere_curvatures;   // each sphere's reach·travel², the guard's curvature factor
+  // J_e with the columns of joints held at a position limit zeroed, its factor, and the
+  // joints' held velocities (solveTwist in controller.cpp).
+  TipJacobian limited_jacobian;
+  GramFactor<6> limited_factor;
+  JointVector held;
   GramFactor<3> llt3;                  // of J_c J_cᵀ + λ²I, per control point
   GramFactor<6> llt6;                  // of J_e J_eᵀ + λ²I, once per tick
   // QR of J_eᵀ: its last n − 6 Householder directions span the null space of J_e (nullspace).
@@ -60,6 +65,9 @@ struct ArmMemory {
   double planned_speed = 0;            // [m/s] ‖v_o‖ of this tick
   bool idle = true;                    // planned speed below RuntimeOptions::idle_speed
   bool blocked = false;                // wants to move, makes no progress
+  // The joint command this arm was last given (zero after reset): the acceleration limits
+  // are counted from it.
+  JointVector previous_command;
 };
 
 enum class YieldPhase {
@@ -81,8 +89,13 @@ class Workspace {
  public:
   explicit Workspace(const ControllerModel& model);
   // Forgets every arm's recorded path and the yielding state (a new task, or the robot was
-  // moved by something else). The first update after construction starts from this state.
+  // moved by something else), and takes both arms to be at rest. The first update after
+  // construction starts from this state.
   void reset();
+  // The same, with the arms moving at these joint velocities (the acceleration limits of the
+  // next tick count from them). False, and the arms taken to be at rest, when a vector does
+  // not have its arm's dof entries or is not finite.
+  bool reset(const JointVector& left_velocity, const JointVector& right_velocity);
 
   std::array<ArmWorkspace, kArmCount> arms;
   std::array<ArmMemory, kArmCount> memory;
@@ -95,6 +108,10 @@ class Workspace {
   std::array<Eigen::Matrix<bool, Eigen::Dynamic, 1>, kArmCount + 1> sphere_safe;
   GuardProblem guard;                  // the guard's constraints of this tick
   BothArmsVector joint_command;        // [q̇_L; q̇_R] through the guard
+  // Acceleration limits: the command both arms brake with when nothing better keeps the
+  // guard's promise (every joint reaching zero together), and this tick's stop time bound.
+  BothArmsVector braking_command;
+  double stop_time = 0;                // [s] bound of the stop time of any command in the box
   // The guard's pairs of this tick, most urgent first, and their urgency key.
   std::array<SpherePair, kMaxGuardPairs> guard_pairs{};
   std::array<double, kMaxGuardPairs> guard_keys{};

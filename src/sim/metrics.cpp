@@ -66,6 +66,28 @@ RunMetrics computeMetrics(const Trace& trace, const MetricsParameters& parameter
       stalled = now_stalled;
     }
     arm.rms_jerk = jerk_count > 0 ? std::sqrt(jerk_sum / jerk_count) : 0.0;
+
+    // Commanded accelerations: every sample but the last one, which is the recorded end state.
+    const Eigen::VectorXd& limits = trace.max_acceleration[static_cast<size_t>(a)];
+    const bool limited = limits.size() > 0;
+    if (limited) arm.max_acceleration_ratio = 0;
+    Eigen::VectorXd previous;
+    for (size_t t = 0; t + 1 < samples.size(); ++t) {
+      const Eigen::VectorXd& qdot = samples[t].qdot[static_cast<size_t>(a)];
+      if (previous.size() != qdot.size()) previous = Eigen::VectorXd::Zero(qdot.size());
+      bool over = false;
+      for (Eigen::Index k = 0; k < qdot.size(); ++k) {
+        const double acceleration = std::abs(qdot[k] - previous[k]) / dt;
+        arm.max_acceleration = std::max(arm.max_acceleration, acceleration);
+        if (limited && k < limits.size() && limits[k] > 0) {
+          const double ratio = acceleration / limits[k];
+          arm.max_acceleration_ratio = std::max(arm.max_acceleration_ratio, ratio);
+          over = over || ratio > 1.0 + 1e-9;
+        }
+      }
+      arm.acceleration_violations += over;
+      previous = qdot;
+    }
   }
   m.success = m.arms[0].reached && m.arms[1].reached && m.collision_ticks == 0;
   if (m.arms[0].reached && m.arms[1].reached && !std::isnan(m.arms[0].time_to_target) &&
@@ -73,6 +95,10 @@ RunMetrics computeMetrics(const Trace& trace, const MetricsParameters& parameter
     m.time_to_target = std::max(m.arms[0].time_to_target, m.arms[1].time_to_target);
   return m;
 }
+
+int runReversals(const RunMetrics& m) { return std::max(m.arms[0].oscillations, m.arms[1].oscillations); }
+
+double runJerk(const RunMetrics& m) { return std::max(m.arms[0].rms_jerk, m.arms[1].rms_jerk); }
 
 std::string formatRunMetrics(const RunMetrics& m) {
   std::ostringstream out;
@@ -87,7 +113,11 @@ std::string formatRunMetrics(const RunMetrics& m) {
     const ArmMetrics& arm = m.arms[a];
     out << "  arm " << a << ": " << (arm.reached ? "reached" : "NOT reached") << ", final error " << arm.final_error
         << " m, time to target " << arm.time_to_target << " s, path " << arm.path_length << " m, oscillations "
-        << arm.oscillations << ", stalls " << arm.stalls << ", rms jerk " << arm.rms_jerk << " m/s^3\n";
+        << arm.oscillations << ", stalls " << arm.stalls << ", rms jerk " << arm.rms_jerk << " m/s^3, max joint acceleration "
+        << arm.max_acceleration;
+    if (!std::isnan(arm.max_acceleration_ratio))
+      out << " (" << arm.max_acceleration_ratio << " of its limit, " << arm.acceleration_violations << " ticks above)";
+    out << "\n";
   }
   out << "  success: " << (m.success ? "yes" : "no") << "\n";
   return out.str();

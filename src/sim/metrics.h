@@ -27,6 +27,12 @@ struct ArmMetrics {
   int oscillations = 0;
   int stalls = 0;                 // stall episodes: away from the target, no progress for stall_window
   double rms_jerk = 0;            // [m/s³] of the end effector (third finite difference)
+  // The commanded joint accelerations (q̇_t − q̇_{t−1})/dt, from rest at the first tick, over
+  // the commanded ticks: the largest [rad/s², m/s²], the largest as a fraction of its joint's
+  // limit (NaN without limits), and the ticks with a joint above its limit.
+  double max_acceleration = 0;
+  double max_acceleration_ratio = std::numeric_limits<double>::quiet_NaN();
+  int acceleration_violations = 0;
 };
 
 struct RunMetrics {
@@ -46,6 +52,11 @@ struct RunMetrics {
 };
 
 RunMetrics computeMetrics(const Trace& trace, const MetricsParameters& parameters = {});
+
+// A run's direction reversals: the most of either arm (ArmMetrics::oscillations).
+int runReversals(const RunMetrics& metrics);
+// A run's rms jerk: the worse arm's.
+double runJerk(const RunMetrics& metrics);
 
 // Multi-line human-readable summary of one run.
 std::string formatRunMetrics(const RunMetrics& metrics);

@@ -34,6 +34,8 @@ struct Trace {
   std::array<std::string, 2> arm_names;
   std::array<Eigen::Vector3d, 2> targets;          // target positions, root frame
   double dt = 0.02;                                // [s] control period
+  // Each arm's joint acceleration limits [rad/s², m/s²] (empty: unknown), for the metrics.
+  std::array<Eigen::VectorXd, 2> max_acceleration;
   std::vector<TraceSample> samples;                // one per tick, in time order
 };
 

@@ -31,6 +31,13 @@ nlohmann::json summaryJson(const ControllerSummary& s) {
           {"min_beta", finite(s.min_beta)},
           {"mean_path_length", finite(s.mean_path_length)},
           {"mean_rms_jerk", finite(s.mean_rms_jerk)},
+          {"reversals_median", s.reversals_median},
+          {"reversals_p95", s.reversals_p95},
+          {"reversals_max", s.reversals_max},
+          {"rms_jerk_median", finite(s.jerk_median)},
+          {"rms_jerk_p95", finite(s.jerk_p95)},
+          {"max_acceleration_ratio", finite(s.max_acceleration_ratio)},
+          {"acceleration_violations", s.acceleration_violations},
           {"sequential_runs", s.sequential_runs},
           {"sequential_success_rate", finite(s.sequential_success_rate)}};
 }
@@ -43,6 +50,13 @@ const ControllerSummary* ValidationResult::find(ControllerKind kind) const {
   return nullptr;
 }
 
+double percentile(std::vector<double> values, double fraction) {
+  if (values.empty()) return 0.0;
+  std::sort(values.begin(), values.end());
+  const auto rank = static_cast<size_t>(std::ceil(fraction * static_cast<double>(values.size())));
+  return values[std::clamp<size_t>(rank, 1, values.size()) - 1];
+}
+
 ControllerSummary summarize(const std::string& controller, const std::vector<const RunMetrics*>& runs) {
   ControllerSummary s;
   s.controller = controller;
@@ -51,7 +65,11 @@ ControllerSummary summarize(const std::string& controller, const std::vector<con
   s.min_beta = std::numeric_limits<double>::infinity();
   int successes = 0, reached = 0, timed = 0;
   double time_sum = 0, path_sum = 0, jerk_sum = 0;
+  std::vector<double> reversals, jerks;
   for (const RunMetrics* r : runs) {
+    reversals.push_back(runReversals(*r));
+    jerks.push_back(runJerk(*r));
+    s.reversals_max = std::max(s.reversals_max, runReversals(*r));
     if (r->collision_ticks > 0) ++s.collisions;
     s.collision_ticks += r->collision_ticks;
     if (r->success) ++successes;
@@ -67,8 +85,17 @@ ControllerSummary summarize(const std::string& controller, const std::vector<con
       s.stalls += arm.stalls;
       path_sum += arm.path_length;
       jerk_sum += arm.rms_jerk;
+      if (!std::isnan(arm.max_acceleration_ratio))
+        s.max_acceleration_ratio = std::isnan(s.max_acceleration_ratio)
+                                       ? arm.max_acceleration_ratio
+                                       : std::max(s.max_acceleration_ratio, arm.max_acceleration_ratio);
+      s.acceleration_violations += arm.acceleration_violations;
     }
   }
+  s.reversals_median = percentile(reversals, 0.5);
+  s.reversals_p95 = percentile(reversals, 0.95);
+  s.jerk_median = percentile(jerks, 0.5);
+  s.jerk_p95 = percentile(jerks, 0.95);
   const double n = std::max<size_t>(1, runs.size());
   s.success_rate = successes / n;
   s.reached_rate = reached / n;
@@ -188,6 +215,24 @@ std::string comparisonTable(const ValidationResult& result) {
   return out.str();
 }
 
+std::string smoothnessTable(const ValidationResult& result) {
+  std::ostringstream out;
+  char line[256];
+  out << "smoothness per run (reversals: sign changes of an arm's progress toward its target, the most of\n"
+         "either arm; rms jerk of the worse arm's tool; acceleration: the largest commanded joint acceleration\n"
+         "as a fraction of its limit, and the ticks above a limit):\n";
+  std::snprintf(line, sizeof line, "%-10s %14s %14s %8s %14s %14s %11s %11s\n", "controller", "reversals p50",
+                "reversals p95", "max", "jerk p50", "jerk p95", "accel/limit", "ticks over");
+  out << line;
+  for (const auto& s : result.summaries) {
+    std::snprintf(line, sizeof line, "%-10s %14.0f %14.0f %8d %10.1f m/s3 %10.1f m/s3 %11.2f %11d\n", s.controller.c_str(),
+                  s.reversals_median, s.reversals_p95, s.reversals_max, s.jerk_median, s.jerk_p95,
+                  s.max_acceleration_ratio, s.acceleration_violations);
+    out << line;
+  }
+  return out.str();
+}
+
 std::string validationJson(const ValidationResult& result, bool include_runs) {
   nlohmann::json root;
   root["controllers"] = nlohmann::json::object();
@@ -210,7 +255,10 @@ std::string validationJson(const ValidationResult& result, bool include_runs) {
                         {"path_length", finite(a.path_length)},
                         {"oscillations", a.oscillations},
                         {"stalls", a.stalls},
-                        {"rms_jerk", finite(a.rms_jerk)}});
+                        {"rms_jerk", finite(a.rms_jerk)},
+                        {"max_acceleration", finite(a.max_acceleration)},
+                        {"max_acceleration_ratio", finite(a.max_acceleration_ratio)},
+                        {"acceleration_violations", a.acceleration_violations}});
       runs.push_back({{"scenario", r.scenario},
                       {"controller", r.controller},
                       {"duration", r.duration},

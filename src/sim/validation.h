@@ -43,6 +43,15 @@ struct ControllerSummary {
   double min_beta = 0;
   double mean_path_length = 0;     // [m] per arm
   double mean_rms_jerk = 0;        // [m/s³] per arm
+  // Smoothness, over runs (nearest-rank percentiles): direction reversals (runReversals, the
+  // most of either arm) and rms jerk (runJerk, the worse arm).
+  double reversals_median = 0, reversals_p95 = 0;
+  int reversals_max = 0;
+  double jerk_median = 0, jerk_p95 = 0;  // [m/s³]
+  // The largest commanded joint acceleration as a fraction of its limit (NaN without limits),
+  // and the ticks of all runs with a joint above its limit.
+  double max_acceleration_ratio = std::numeric_limits<double>::quiet_NaN();
+  int acceleration_violations = 0;
   // With the sequential check: the runs on scenarios that have a sequential order, and the
   // fraction of them that succeeded (NaN without the check or without such scenarios).
   int sequential_runs = 0;
@@ -63,9 +72,15 @@ ValidationResult runValidation(const config::ControlModel& model, const MeshGrou
 
 ControllerSummary summarize(const std::string& controller, const std::vector<const RunMetrics*>& runs);
 
+// Nearest-rank percentile (fraction in (0, 1]) of `values`; 0 for none.
+double percentile(std::vector<double> values, double fraction);
+
 // The comparison table, controllers as rows (with the sequential check: a column of the
 // success rate on the sequentially solvable scenarios, and a line saying how many there are).
 std::string comparisonTable(const ValidationResult& result);
+// Per controller: reversals (median, p95, max), rms jerk (median, p95) and the largest joint
+// acceleration against its limit.
+std::string smoothnessTable(const ValidationResult& result);
 // {"controllers": {"none": {...}, ...}, "scenarios": N, "runs": [...]} (NaN/inf as null).
 std::string validationJson(const ValidationResult& result, bool include_runs = true);
 

@@ -1,6 +1,8 @@
 // write → read → write gives the same bytes, and what is read back is the model written.
 #include <gtest/gtest.h>
 
+#include <sstream>
+
 #include "common/atomic_file.h"
 #include "common/error.h"
 #include "config/control_yaml.h"
@@ -148,6 +150,47 @@ TEST(ControlYamlRoundTrip, WriteThenReadTheFile) {
   expectSameModel(model, read_back);
   sg::config::writeControlYaml(dir.path() / "again.yaml", read_back);
   EXPECT_EQ(sg::readFile(path), sg::readFile(dir.path() / "again.yaml"));
+}
+
+TEST(ControlYamlRoundTrip, AccelerationLimitsRoundTripAndDefaultWhenAbsent) {
+  sg::test::TempDir dir;
+  ControlModel model = sg::test::syntheticModel(0);
+  std::vector<sg::kin::ChainJoint> joints = model.arms[0].chain.joints();
+  joints[1].max_acceleration = 7.25;
+  const sg::kin::Chain& chain = model.arms[0].chain;
+  model.arms[0].chain = sg::kin::Chain(chain.baseLink(), chain.mount(), joints, chain.tipLink(), chain.tipOffset());
+  const auto path = dir.path() / "limits.yaml";
+  sg::config::writeControlYaml(path, model);
+  const ControlModel read_back = sg::config::readControlYaml(path);
+  EXPECT_EQ(read_back.arms[0].chain.joints()[1].max_acceleration, 7.25);
+  // A joint without one is written with the default, max_velocity / 0.25 s.
+  const double velocity = model.arms[0].chain.joints()[0].max_velocity;
+  EXPECT_DOUBLE_EQ(read_back.arms[0].chain.joints()[0].max_acceleration, velocity / 0.25);
+  // A file from before acceleration limits (no max_acceleration key) reads the default.
+  std::string text = sg::readFile(path);
+  std::string older;
+  std::istringstream lines(text);
+  for (std::string line; std::getline(lines, line);)
+    if (line.find("max_acceleration:") == std::string::npos) older += line + "\n";
+  sg::writeFileAtomically(dir.path() / "older.yaml", older);
+  const ControlModel old_model = sg::config::readControlYaml(dir.path() / "older.yaml");
+  EXPECT_DOUBLE_EQ(old_model.arms[0].chain.joints()[1].max_acceleration,
+                   old_model.arms[0].chain.joints()[1].max_velocity / 0.25);
+  // A bad value names its element.
+  std::string bad = text;
+  const size_t at = bad.find("max_acceleration: [");
+  ASSERT_NE(at, std::string::npos);
+  bad.insert(at + std::string("max_acceleration: [").size(), "-1, ");
+  const size_t close = bad.find(']', at);
+  const size_t last_comma = bad.rfind(',', close);
+  bad.erase(last_comma, close - last_comma);  // keep dof entries
+  sg::writeFileAtomically(dir.path() / "bad.yaml", bad);
+  try {
+    (void)sg::config::readControlYaml(dir.path() / "bad.yaml");
+    FAIL() << "a negative acceleration limit was accepted";
+  } catch (const sg::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("max_acceleration[0]"), std::string::npos) << e.what();
+  }
 }
 
 TEST(ControlYamlRoundTrip, WriterRefusesAnInvalidModel) {

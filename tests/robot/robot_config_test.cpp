@@ -137,6 +137,20 @@ TEST(RobotConfig, StrictAboutKeysTypesAndValues) {
   expectConfigError("arms: [a, b]", "arms", "mapping");
   expectConfigError("arms: {left: {base: a, tip: b}\n", "line 2", "invalid YAML");
   expectConfigError("- just\n- a list\n", "(top level)", "mapping");
+  expectConfigError(arms + "acceleration_limits: 0", "acceleration_limits", "> 0");
+  expectConfigError(arms + "acceleration_limits: {j1: -2}", "acceleration_limits.j1", "> 0");
+}
+
+TEST(RobotConfig, AccelerationLimitsOneForAllOrPerJointElseTheDefault) {
+  const RobotConfig none = parseRobotConfig("arms: {arm: {base: a, tip: b}}\n", "cfg.yaml");
+  // Default: the velocity limit reached from rest in 0.25 s.
+  EXPECT_DOUBLE_EQ(none.accelerationOf("j1", 2.0), 8.0);
+  const RobotConfig all = parseRobotConfig("arms: {arm: {base: a, tip: b}}\nacceleration_limits: 5\n", "cfg.yaml");
+  EXPECT_DOUBLE_EQ(all.accelerationOf("j1", 2.0), 5.0);
+  const RobotConfig some =
+      parseRobotConfig("arms: {arm: {base: a, tip: b}}\nacceleration_limits: {j2: 12.5}\n", "cfg.yaml");
+  EXPECT_DOUBLE_EQ(some.accelerationOf("j2", 2.0), 12.5);
+  EXPECT_DOUBLE_EQ(some.accelerationOf("j1", 1.0), 4.0);
 }
 
 const std::string kTwoArms = "arms: {left: {base: t, tip: l}, right: {base: t, tip: r}}\n";
@@ -282,6 +296,8 @@ TEST(RobotConfig, CheckAgainstModelNamesTheKey) {
   expectKey("arms: {arm: {base: panda_link0, tip: panda_hand}}\nbody_links: [table]", "body_links[0]", ErrorKind::RobotConfig);
   expectKey("arms: {arm: {base: panda_link0, tip: panda_hand}}\nfit: {link_spheres: {l9: 3}}", "fit.link_spheres.l9",
             ErrorKind::RobotConfig);
+  expectKey("arms: {arm: {base: panda_link0, tip: panda_hand}}\nacceleration_limits: {panda_finger_joint1: 3}",
+            "acceleration_limits.panda_finger_joint1", ErrorKind::RobotConfig);
 }
 
 }  // namespace

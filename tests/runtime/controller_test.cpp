@@ -537,5 +537,37 @@ TEST(RuntimeController, VelocityLimitKeepsDirectionOnSevenDof) {
   EXPECT_LT(fast.diagnostics.arms[kLeft].velocity_scale, 1.0);
 }
 
+TEST(RuntimeController, JointAtItsLimitIsHeldAndTheOthersKeepTheToolOnItsPath) {
+  const ControllerModel model(test::makeTwoArmModel(10, config::ControllerMode::Paper));
+  Controller controller(model);
+  Input input = controller.makeInput();
+  Output output = controller.makeOutput();
+  input.arms[kLeft].q << 0.1, -0.5, -0.2, 2.0, 0.3, -0.6, 0.0;  // joint 4 at its upper limit
+  input.arms[kRight].q << -0.1, 0.5, 0.2, -0.9, -0.3, 0.6, 0.0;
+  const ModelArm& arm = model.arm(kLeft);
+  kin::ChainPose pose(arm.chain.dof());
+  arm.chain.forward(input.arms[kLeft].q, pose);
+  Eigen::MatrixXd jacobian(6, arm.chain.dof());
+  arm.chain.tipJacobian(pose, jacobian);
+  // A plan the unconstrained solution answers mostly with joint 4, further up.
+  Eigen::VectorXd wanted = Eigen::VectorXd::Zero(7);
+  wanted << 0.1, 0.0, 0.1, 0.8, 0.0, 0.1, 0.0;
+  Twist plan = jacobian * wanted;
+  plan.tail<3>().setZero();
+  input.arms[kLeft].twist = plan;
+  controller.update(input, output);
+  ASSERT_EQ(output.status, Status::Ok);
+  const JointVector& qdot = output.qdot[kLeft];
+  EXPECT_LE(qdot[3], 1e-15);  // it may not pass the limit
+  // Clamping the damped solution instead: the tool's twist error is what the held joint took.
+  const Eigen::MatrixXd gram = jacobian * jacobian.transpose() + 0.0025 * Eigen::MatrixXd::Identity(6, 6);
+  Eigen::VectorXd clamped = jacobian.transpose() * gram.inverse() * plan;
+  ASSERT_GT(clamped[3], 0.1);  // the full solution does drive joint 4 up
+  clamped[3] = 0.0;
+  const double clamped_error = (jacobian * clamped - plan).norm();
+  const double held_error = (jacobian * qdot - plan).norm();
+  EXPECT_LT(held_error, 0.5 * clamped_error) << "held " << held_error << ", clamped " << clamped_error;
+}
+
 }  // namespace
 }  // namespace sg::runtime

@@ -3,6 +3,7 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <limits>
 
 #include "runtime/formulas.h"
 #include "runtime/joint_limits.h"
@@ -137,7 +138,9 @@ TEST(RuntimeFormulas, PositionLimitsStopAtTheLimitWithinOneTick) {
   lower << -1, -1, -1;
   upper << 1, 1, 1;
   vmax << 2, 2, 2;
-  velocityBox(q, lower, upper, vmax, 0.02, box_lower, box_upper);
+  const JointVector at_rest = JointVector::Zero(3);
+  const JointVector unlimited = JointVector::Constant(3, std::numeric_limits<double>::infinity());
+  velocityBox(q, at_rest, lower, upper, vmax, unlimited, 0.02, box_lower, box_upper);
   EXPECT_NEAR(box_upper[0], 0.5, 1e-12);  // (1 − 0.99)/0.02
   EXPECT_NEAR(box_lower[0], -2.0, 1e-12);
   EXPECT_NEAR(box_upper[1], 2.0, 1e-12);
@@ -151,6 +154,52 @@ TEST(RuntimeFormulas, PositionLimitsStopAtTheLimitWithinOneTick) {
   EXPECT_NEAR(qdot[1], -1.0, 1e-12);
   EXPECT_EQ(qdot[2], 0.0);
   EXPECT_LE(q[0] + qdot[0] * 0.02, 1.0 + 1e-12);
+}
+
+TEST(RuntimeFormulas, AccelerationLimitsBoundTheBoxAroundThePreviousCommand) {
+  // One joint far from its limits: the box is q̇_prev ± a·dt inside ±v_max.
+  JointVector q(3), previous(3), lower(3), upper(3), vmax(3), amax(3), box_lower, box_upper;
+  q << 0.0, 0.9, 0.0;
+  previous << 1.0, 0.5, -1.95;
+  lower << -3, -1, -3;
+  upper << 3, 1, 3;
+  vmax << 2, 2, 2;
+  amax << 10, 10, 10;
+  velocityBox(q, previous, lower, upper, vmax, amax, 0.02, box_lower, box_upper);
+  EXPECT_NEAR(box_lower[0], 0.8, 1e-12);  // 1 − 10·0.02
+  EXPECT_NEAR(box_upper[0], 1.2, 1e-12);
+  EXPECT_NEAR(box_lower[2], -2.0, 1e-12);  // the velocity limit cuts −1.95 − 0.2
+  EXPECT_NEAR(box_upper[2], -1.75, 1e-12);
+  // Joint 1, 0.1 rad below its limit: v·0.02 + v²/20 ≤ 0.1 gives v = 10(√(0.0004 + 0.02) − 0.02)
+  // = 1.2283 rad/s, hand-computed; the acceleration box [0.3, 0.7] lies inside it.
+  EXPECT_NEAR(stoppableSpeed(0.1, 10.0, 0.02), 10.0 * (std::sqrt(0.0204) - 0.02), 1e-12);
+  EXPECT_NEAR(stoppableSpeed(0.1, 10.0, 0.02), 1.2283, 1e-4);
+  EXPECT_NEAR(box_lower[1], 0.3, 1e-12);
+  EXPECT_NEAR(box_upper[1], 0.7, 1e-12);
+  // Unlimited acceleration: room/dt.
+  EXPECT_NEAR(stoppableSpeed(0.1, std::numeric_limits<double>::infinity(), 0.02), 5.0, 1e-12);
+  // 0.01 rad from the limit and moving toward it at 1 rad/s: it cannot stop there any more;
+  // the acceleration box wins (its nearest point, 1 − 0.2).
+  q[1] = 0.99;
+  previous[1] = 1.0;
+  velocityBox(q, previous, lower, upper, vmax, amax, 0.02, box_lower, box_upper);
+  EXPECT_NEAR(box_lower[1], 0.8, 1e-12);
+  EXPECT_NEAR(box_upper[1], 0.8, 1e-12);
+}
+
+TEST(RuntimeFormulas, ProportionalBrakingReachesZeroTogether) {
+  JointVector previous(2), amax(2), command;
+  previous << 1.0, -0.5;
+  amax << 10.0, 2.0;
+  // Joint 0 needs 0.1 s, joint 1 0.25 s: T = 0.25 s.
+  EXPECT_NEAR(proportionalStopTime(previous, amax), 0.25, 1e-15);
+  brakingCommand(previous, 0.25, 0.02, command);
+  EXPECT_NEAR(command[0], 0.92, 1e-12);   // 1·(1 − 0.02/0.25)
+  EXPECT_NEAR(command[1], -0.46, 1e-12);  // each joint decelerates at |q̇|/T ≤ its limit
+  EXPECT_LE(std::abs(command[0] - previous[0]) / 0.02, amax[0] + 1e-12);
+  EXPECT_LE(std::abs(command[1] - previous[1]) / 0.02, amax[1] + 1e-12);
+  brakingCommand(previous, 0.015, 0.02, command);  // stops within the tick
+  EXPECT_EQ(command.norm(), 0.0);
 }
 
 }  // namespace

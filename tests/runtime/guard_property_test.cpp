@@ -174,5 +174,127 @@ TEST(RuntimeGuardProperty, NoPairGoesFromAboveTheClearanceToContact) {
   EXPECT_LT(counts.scaled_ticks, counts.guard_ticks / 100);
 }
 
+// With acceleration limits the arm cannot stop at once (guard.h): closed-loop episodes from
+// rest, each tick's command following from the last, with random plans that change every
+// few ticks (so the previous commands are random too). After every tick each pair is
+// checked along the whole braking path of the command: held for one tick (and for one late
+// tick), then every joint decelerating in proportion to zero, none above its limit. No pair
+// may go from above the clearance to contact anywhere on it, and every command must respect
+// the limits.
+long brakingTicks() {
+  if (const char* text = std::getenv("SPHEREGUARD_PROPERTY_TICKS")) return std::max(1L, std::atol(text) / 2);
+  return 500'000;
+}
+
+TEST(RuntimeGuardProperty, BrakingPathsStayClearUnderAccelerationLimits) {
+  config::ControlModel source = propertyModel(config::ControllerMode::Guarded);
+  constexpr double kAcceleration = 8.0;  // rad/s²: from the 2 rad/s limit to rest in 0.25 s
+  test::setAccelerationLimits(source, kAcceleration);
+  const ControllerModel model(source);
+  Controller controller(model);
+  Input input = controller.makeInput();
+  Output out = controller.makeOutput();
+  std::mt19937_64 rng(4048);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const double dt = model.dt();
+  const double clearance = model.parameters().guard_clearance;
+  constexpr int kEpisodeTicks = 250;
+  constexpr int kPathSamples = 12;
+  long ticks = 0, crossings = 0, limit_breaks = 0, near_pairs = 0, braked_ticks = 0, guard_ticks = 0;
+  long moving_ticks = 0;  // ticks whose previous command could not stop within one tick
+  double worst_gap = 1e9, largest_step = 0, longest_stop = 0;
+  std::array<JointVector, 2> q, previous;
+  const long total = brakingTicks();
+  while (ticks < total) {
+    controller.reset();
+    for (int a = 0; a < kArmCount; ++a) {
+      q[static_cast<size_t>(a)] = test::randomConfiguration(model.arm(a), rng);
+      previous[static_cast<size_t>(a)].setZero(model.dof(a));
+    }
+    for (int t = 0; t < kEpisodeTicks && ticks < total; ++t, ++ticks) {
+      for (int a = 0; a < kArmCount; ++a) {
+        ArmInput& arm = input.arms[static_cast<size_t>(a)];
+        arm.q = q[static_cast<size_t>(a)];
+        if (t % 15 == 0) {
+          if ((t / 15 + a) % 2 == 0) {
+            for (int c = 0; c < 3; ++c) arm.twist[c] = 2.5 * unit(rng);
+            for (int c = 3; c < 6; ++c) arm.twist[c] = 6.0 * unit(rng);
+          } else {
+            JointVector qdot(model.dof(a));
+            for (int j = 0; j < qdot.size(); ++j) qdot[j] = 1.5 * model.arm(a).max_velocity[j] * unit(rng);
+            kin::ChainPose pose(model.dof(a));
+            model.arm(a).chain.forward(arm.q, pose);
+            Eigen::MatrixXd jacobian(6, model.dof(a));
+            model.arm(a).chain.tipJacobian(pose, jacobian);
+            arm.twist = jacobian * qdot;
+          }
+        }
+      }
+      controller.update(input, out);
+      guard_ticks += out.diagnostics.guard_acted;
+      braked_ticks += out.status == Status::Stopped;
+      double stop_time = 0, previous_stop = 0;
+      for (int a = 0; a < kArmCount; ++a) {
+        const JointVector& qdot = out.qdot[static_cast<size_t>(a)];
+        const JointVector step = qdot - previous[static_cast<size_t>(a)];
+        for (Eigen::Index j = 0; j < qdot.size(); ++j) {
+          largest_step = std::max(largest_step, std::abs(step[j]) / dt);
+          if (std::abs(step[j]) > kAcceleration * dt * (1 + 1e-9) + 1e-12 ||
+              std::abs(qdot[j]) > model.arm(a).max_velocity[j] * (1 + 1e-9))
+            ++limit_breaks;
+          stop_time = std::max(stop_time, std::abs(qdot[j]) / kAcceleration);
+          previous_stop = std::max(previous_stop, std::abs(previous[static_cast<size_t>(a)][j]) / kAcceleration);
+        }
+      }
+      moving_ticks += previous_stop > dt;
+      longest_stop = std::max(longest_stop, stop_time);
+      // The path: q + τ·q̇ for τ up to 2·dt (a late tick) + T/2 (proportional braking).
+      const ArmCenters now = centersAt(model, q);
+      const double reach = 2 * dt + 0.5 * stop_time;
+      std::vector<ArmCenters> path;
+      for (int i = 1; i <= kPathSamples; ++i) {
+        const double tau = reach * i / kPathSamples;
+        path.push_back(centersAt(model, {q[0] + tau * out.qdot[0], q[1] + tau * out.qdot[1]}));
+      }
+      path.push_back(centersAt(model, {q[0] + dt * out.qdot[0], q[1] + dt * out.qdot[1]}));
+      for (const PairBlock& block : model.blocks())
+        for (int p = block.begin; p < block.end; ++p) {
+          const SpherePair& pair = model.pairs()[static_cast<size_t>(p)].pair;
+          const double d = gapOf(model, pair, now);
+          if (!(d > clearance)) continue;
+          near_pairs += d - clearance < 0.05;
+          for (const ArmCenters& at : path) {
+            const double along = gapOf(model, pair, at);
+            if (d - clearance < 0.05) worst_gap = std::min(worst_gap, along);
+            if (!(along > 0.0)) {
+              ++crossings;
+              ADD_FAILURE() << "tick " << ticks << " pair " << pair.arm_a << ":" << pair.sphere_a << " " << pair.arm_b
+                            << ":" << pair.sphere_b << " gap " << d << " -> " << along << " on the braking path";
+              break;
+            }
+          }
+        }
+      // The sim's step: the command held for one tick.
+      for (int a = 0; a < kArmCount; ++a) {
+        previous[static_cast<size_t>(a)] = out.qdot[static_cast<size_t>(a)];
+        q[static_cast<size_t>(a)] += dt * out.qdot[static_cast<size_t>(a)];
+      }
+    }
+  }
+  std::printf(
+      "braking property: %ld ticks in episodes of %d, %ld with a previous command that could not stop within a tick, "
+      "%ld pairs within 5 cm of the clearance; %ld crossed to contact on a braking path, %ld commands above a limit; "
+      "smallest gap on a path %.4f m; largest joint acceleration %.3f rad/s^2 (limit %.1f), longest stop %.3f s; guard "
+      "acted on %ld ticks, fell back to braking on %ld\n",
+      ticks, kEpisodeTicks, moving_ticks, near_pairs, crossings, limit_breaks, worst_gap, largest_step, kAcceleration,
+      longest_stop, guard_ticks, braked_ticks);
+  EXPECT_EQ(crossings, 0);
+  EXPECT_EQ(limit_breaks, 0);
+  // Hard enough: arms that were moving fast near each other, and a guard that had to act.
+  EXPECT_GT(moving_ticks, ticks / 2);
+  EXPECT_GT(near_pairs, ticks / 10);
+  EXPECT_GT(guard_ticks, ticks / 20);
+}
+
 }  // namespace
 }  // namespace sg::runtime

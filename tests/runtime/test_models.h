@@ -73,6 +73,16 @@ inline config::ArmModel makeSyntheticArm(const std::string& name, double mount_y
   return arm;
 }
 
+// Gives every arm joint of `model` this acceleration limit [rad/s², m/s²].
+inline void setAccelerationLimits(config::ControlModel& model, double limit) {
+  for (auto& arm : model.arms) {
+    std::vector<kin::ChainJoint> joints = arm.chain.joints();
+    for (auto& joint : joints) joint.max_acceleration = limit;
+    arm.chain = kin::Chain(arm.chain.baseLink(), arm.chain.mount(), std::move(joints), arm.chain.tipLink(),
+                           arm.chain.tipOffset());
+  }
+}
+
 inline config::ControlModel makeTwoArmModel(int spheres_per_arm = 10,
                                             config::ControllerMode mode = config::ControllerMode::Guarded,
                                             double bend_limit = 2.0) {

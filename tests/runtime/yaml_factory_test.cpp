@@ -18,6 +18,7 @@ TEST(RuntimeYaml, ModelFromYamlMatchesModelInCode) {
   config::ControlModel source = test::makeTwoArmModel(10);
   source.controller.beta_guard = 0.35;
   source.controller.rate_hz = 100;
+  test::setAccelerationLimits(source, 6.5);
   const auto path = dir.path() / "two_arm.yaml";
   config::writeControlYaml(path, source);
   const ControllerModel from_yaml = ControllerModel::fromYaml(path);
@@ -26,6 +27,7 @@ TEST(RuntimeYaml, ModelFromYamlMatchesModelInCode) {
   EXPECT_EQ(from_yaml.dt(), 0.01);
   EXPECT_EQ(from_yaml.pairCount(), in_code.pairCount());
   EXPECT_EQ(from_yaml.arm(kLeft).spheres.size(), 10u);
+  EXPECT_EQ(from_yaml.arm(kRight).max_acceleration[3], 6.5);
 
   Controller a(from_yaml), b(in_code);
   Input input = a.makeInput();

@@ -10,6 +10,7 @@
 #include "sim/mesh_ground_truth.h"
 #include "sim/sequential_check.h"
 #include "sim/metrics.h"
+#include "sim/validation.h"
 #include "sim/scenario.h"
 #include "sim/simulation_config.h"
 #include "sim/simulator.h"
@@ -268,6 +269,50 @@ TEST(Metrics, CountsFromAHandMadeTrace) {
   // Jerk of arm 1 (parked) is zero; arm 0 has velocity reversals.
   EXPECT_EQ(m.arms[1].rms_jerk, 0.0);
   EXPECT_GT(m.arms[0].rms_jerk, 0.0);
+}
+
+// Commanded joint accelerations and the smoothness summary, hand-computed.
+TEST(Metrics, AccelerationAgainstItsLimitAndSmoothnessPercentiles) {
+  Trace trace;
+  trace.dt = 0.02;
+  trace.max_acceleration[0] = Eigen::Vector2d(8.0, 8.0);
+  // Arm 0, joint 0: 0 → 0.1 → 0.3 → 0.3 rad/s, then the recorded end (qdot 0, not commanded):
+  // accelerations 5, 10, 0 rad/s², i.e. 0.625, 1.25, 0 of the limit; one tick above it.
+  const std::vector<double> joint0 = {0.1, 0.3, 0.3, 0.0};
+  for (size_t t = 0; t < joint0.size(); ++t) {
+    TraceSample s;
+    s.t = 0.02 * t;
+    s.qdot[0] = Eigen::Vector2d(joint0[t], 0.0);
+    s.qdot[1] = Eigen::VectorXd::Zero(1);
+    trace.samples.push_back(s);
+  }
+  const RunMetrics m = computeMetrics(trace);
+  EXPECT_NEAR(m.arms[0].max_acceleration, 10.0, 1e-9);
+  EXPECT_NEAR(m.arms[0].max_acceleration_ratio, 1.25, 1e-9);
+  EXPECT_EQ(m.arms[0].acceleration_violations, 1);
+  EXPECT_TRUE(std::isnan(m.arms[1].max_acceleration_ratio));  // no limits given
+
+  // Nearest-rank percentiles: of 1..20, the median is the 10th value, p95 the 19th.
+  std::vector<double> values;
+  for (int v = 20; v >= 1; --v) values.push_back(v);
+  EXPECT_EQ(percentile(values, 0.5), 10.0);
+  EXPECT_EQ(percentile(values, 0.95), 19.0);
+  EXPECT_EQ(percentile({}, 0.5), 0.0);
+  // The summary takes each run's worse arm.
+  std::vector<RunMetrics> runs(3);
+  runs[0].arms[0].oscillations = 3, runs[0].arms[1].oscillations = 12;
+  runs[1].arms[0].oscillations = 1;
+  runs[2].arms[1].oscillations = 4;
+  runs[0].arms[1].rms_jerk = 30, runs[1].arms[0].rms_jerk = 10, runs[2].arms[0].rms_jerk = 20;
+  runs[1].arms[0].max_acceleration_ratio = 0.9;
+  runs[2].arms[1].max_acceleration_ratio = 1.1, runs[2].arms[1].acceleration_violations = 2;
+  const ControllerSummary summary = summarize("guarded", {&runs[0], &runs[1], &runs[2]});
+  EXPECT_EQ(summary.reversals_median, 4.0);  // of 12, 1, 4
+  EXPECT_EQ(summary.reversals_max, 12);
+  EXPECT_EQ(summary.jerk_median, 20.0);
+  EXPECT_EQ(summary.jerk_p95, 30.0);
+  EXPECT_NEAR(summary.max_acceleration_ratio, 1.1, 1e-15);
+  EXPECT_EQ(summary.acceleration_violations, 2);
 }
 
 }  // namespace
