@@ -301,7 +301,8 @@ ReportFiles writeSimReport(const SimReportInput& input, const std::filesystem::p
   if (guard_clearance > 0)
     html += " The guard keeps every guarded sphere gap at least its clearance, " +
             htmlEscape(formatMillimeters(guard_clearance)) +
-            " (dashed in the distance row), for the tick and one late tick.";
+            " (dashed in the distance row), for the tick and one late tick, and under acceleration limits along the "
+            "path on which both arms would brake.";
   html += "</p>\n";
   if (input.validation != nullptr) html += smoothnessSection(*input.validation, report_dir, sim_dir, files);
   for (const auto& scenario : scenarios) {

@@ -119,7 +119,8 @@ double addNullSpaceRepulsion(const ControllerModel& model, Workspace& workspace,
 // Guarded mode: the command's repulsive part (q̇ − J_e⁺ẋ_o) must move the control point
 // along its push direction at least as fast as q̇_rep does at rest; a shortfall is made up
 // by the least joint motion J_cᵀe·shortfall/‖J_cᵀe‖². Returns what was added [m/s].
-double applyRepulsionFloor(const ControllerModel& model, Workspace& workspace, int arm_index, const ControlPoint& point) {
+double applyRepulsionFloor(const ControllerModel& model, Workspace& workspace, int arm_index, const ControlPoint& point,
+                           double share) {
   ArmWorkspace& arm = workspace.arms[static_cast<size_t>(arm_index)];
   const int frame = computePointJacobian(model, workspace, arm_index, point.sphere);
   if (frame == 0) return 0.0;
@@ -129,7 +130,7 @@ double applyRepulsionFloor(const ControllerModel& model, Workspace& workspace, i
   if (!(lever2 > 1e-12)) return 0.0;
   const double at_rest = lever.dot(arm.qdot_repulsion.head(frame));
   const double now = lever.dot((arm.qdot_command - arm.qdot_plan).head(frame));
-  const double shortfall = at_rest - now;
+  const double shortfall = share * (at_rest - now);
   if (!(shortfall > 0.0)) return 0.0;
   arm.qdot_command.head(frame) += (shortfall / lever2) * lever;
   return shortfall;
@@ -204,6 +205,37 @@ double answeringSpeed(const ControllerModel& model, const Workspace& workspace, 
   return std::clamp(model.options().approach_share * closing / ends, 0.0, sigmoid);
 }
 
+// The pairs the repulsion acts on this tick and each one's share of it (sum 1): the closest
+// pair alone, or in guarded mode those near the minimum (RuntimeOptions::pair_blend).
+struct RepulsionPairs {
+  std::array<SpherePair, ClosestPair::kNearPairs> pairs{};
+  std::array<double, ClosestPair::kNearPairs> shares{};
+  int count = 0;
+};
+
+RepulsionPairs repulsionPairs(const ControllerModel& model, const ClosestPair& closest) {
+  RepulsionPairs result;
+  const double width = model.options().pair_blend;
+  const bool blend = model.parameters().mode == config::ControllerMode::Guarded && width > 0.0 && closest.near_count > 1;
+  if (!blend) {
+    result.pairs[0] = closest.pair;
+    result.shares[0] = 1.0;
+    result.count = closest.beta < 1.0 ? 1 : 0;
+    return result;
+  }
+  double total = 0.0;
+  for (int i = 0; i < closest.near_count; ++i) {
+    const double weight = 1.0 - (closest.near_beta[static_cast<size_t>(i)] - closest.near_beta[0]) / width;
+    if (!(weight > 0.0)) break;  // sorted: the rest are further still
+    result.pairs[static_cast<size_t>(i)] = closest.near[static_cast<size_t>(i)];
+    result.shares[static_cast<size_t>(i)] = weight;
+    total += weight;
+    ++result.count;
+  }
+  for (int i = 0; i < result.count; ++i) result.shares[static_cast<size_t>(i)] /= total;
+  return result;
+}
+
 // One arm's nominal command (steps 5-6 of the header) into arm.qdot_command.
 // What the null-space term works on for one arm: the closest left/right pair whose sphere on
 // this arm the null space can move, and its repulsive speed (0: nothing to do).
@@ -213,7 +245,8 @@ struct NullSpaceTarget {
 };
 
 void armCommand(const ControllerModel& model, Workspace& workspace, const Input& input, int arm_index, bool collision,
-                bool yielding, const SpherePair& closest, const NullSpaceTarget& null_target, Diagnostics& diagnostics) {
+                bool yielding, const RepulsionPairs& repulsion, const NullSpaceTarget& null_target,
+                Diagnostics& diagnostics) {
   const config::ControllerParameters& parameters = model.parameters();
   const RuntimeOptions& options = model.options();
   const ModelArm& arm = model.arm(arm_index);
@@ -251,8 +284,12 @@ void armCommand(const ControllerModel& model, Workspace& workspace, const Input&
         arm_diagnostics.nullspace_speed = addNullSpaceRepulsion(model, workspace, arm_index, point, null_target.speed);
     }
     if (repulsed && parameters.mode == config::ControllerMode::Guarded) {
-      const ControlPoint point = controlPointOf(model, workspace, closest, arm_index);
-      if (point.sphere >= 0) arm_diagnostics.floor_added = applyRepulsionFloor(model, workspace, arm_index, point);
+      for (int i = 0; i < repulsion.count; ++i) {
+        const ControlPoint point = controlPointOf(model, workspace, repulsion.pairs[static_cast<size_t>(i)], arm_index);
+        if (point.sphere >= 0)
+          arm_diagnostics.floor_added +=
+              applyRepulsionFloor(model, workspace, arm_index, point, repulsion.shares[static_cast<size_t>(i)]);
+      }
     }
   }
   if (!arm_workspace.qdot_command.allFinite()) arm_workspace.qdot_command.setZero();
@@ -488,14 +525,21 @@ Status update(const ControllerModel& model, Workspace& workspace, const Input& i
   };
   const double speed = pairSpeed(closest.pair, closest.beta);
   diagnostics.repulsive_speed = speed;
-  if (speed > 0.0 || (parameters.all_active_pairs && closest.beta < 1.0)) {
-    if (parameters.all_active_pairs)
+  const RepulsionPairs repulsion = repulsionPairs(model, closest);
+  if (parameters.all_active_pairs) {
+    if (closest.beta < 1.0)
       forEachActivePair(model, workspace, [&](const SpherePair& pair, double beta) {
         const double pair_speed = pairSpeed(pair, beta);
         if (pair_speed > 0.0) addPairRepulsion(model, workspace, pair, pair_speed);
       });
-    else
-      addPairRepulsion(model, workspace, closest.pair, speed);
+  } else if (repulsion.count == 1) {
+    if (speed > 0.0) addPairRepulsion(model, workspace, closest.pair, speed);
+  } else {
+    for (int i = 0; i < repulsion.count; ++i) {
+      const double pair_speed = repulsion.shares[static_cast<size_t>(i)] *
+                                pairSpeed(repulsion.pairs[static_cast<size_t>(i)], closest.near_beta[static_cast<size_t>(i)]);
+      if (pair_speed > 0.0) addPairRepulsion(model, workspace, repulsion.pairs[static_cast<size_t>(i)], pair_speed);
+    }
   }
 
   // 5-6. Each arm's command: projection (or retreat), null space, floor, limits.
@@ -510,7 +554,7 @@ Status update(const ControllerModel& model, Workspace& workspace, const Input& i
             repulsiveSpeed(closest.elbow_beta[static_cast<size_t>(a)], parameters.v_max, parameters.alpha);
       }
   for (int a = 0; a < kArmCount; ++a)
-    armCommand(model, workspace, input, a, predicted_collision, a == yielder, closest.pair,
+    armCommand(model, workspace, input, a, predicted_collision, a == yielder, repulsion,
                null_targets[static_cast<size_t>(a)], diagnostics);
 
   // 7. The guard.

@@ -41,6 +41,11 @@ struct RuntimeOptions {
   // the clearance; yielding resolves what slowing cannot. 0 turns the cap off (the sigmoid
   // alone, as in paper mode).
   double approach_share = 0.5;
+  // Guarded mode: the repulsion (and the floor) is shared over the pairs whose β is within
+  // pair_blend of the minimum, with weights 1 − (β − β_min)/pair_blend normalised to sum 1,
+  // so that the command changes continuously when the closest pair changes. 0: the closest
+  // pair alone (paper mode always).
+  double pair_blend = 0.1;
   // Yielding (DESIGN 2.6b): an arm whose planned linear speed is below idle_speed [m/s]
   // counts as idle (at its goal); an arm that wants to move makes no progress while its
   // tool's speed along the plan (averaged over progress_window [s]) stays below

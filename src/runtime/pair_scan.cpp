@@ -114,6 +114,27 @@ Eigen::Vector3d pairCenterB(const ControllerModel& model, const Workspace& works
   return workspace.arms[static_cast<size_t>(pair.arm_b)].centers.col(pair.sphere_b);
 }
 
+namespace {
+
+// Keeps the kNearPairs smallest β offered, sorted ascending (insertion into a tiny array).
+void offerNearPair(ClosestPair& closest, const SpherePair& pair, double beta) {
+  int at = closest.near_count;
+  if (at == ClosestPair::kNearPairs) {
+    if (!(beta < closest.near_beta[ClosestPair::kNearPairs - 1])) return;
+    --at;
+  } else {
+    ++closest.near_count;
+  }
+  for (; at > 0 && beta < closest.near_beta[static_cast<size_t>(at - 1)]; --at) {
+    closest.near[static_cast<size_t>(at)] = closest.near[static_cast<size_t>(at - 1)];
+    closest.near_beta[static_cast<size_t>(at)] = closest.near_beta[static_cast<size_t>(at - 1)];
+  }
+  closest.near[static_cast<size_t>(at)] = pair;
+  closest.near_beta[static_cast<size_t>(at)] = beta;
+}
+
+}  // namespace
+
 ClosestPair findClosestPair(const ControllerModel& model, Workspace& workspace) {
   ClosestPair closest;
   // The skipped blocks with the smallest bounds (overall and among left/right blocks): their
@@ -137,6 +158,7 @@ ClosestPair findClosestPair(const ControllerModel& model, Workspace& workspace) 
       const EvaluatedPair& pair = model.pairs()[static_cast<size_t>(p)];
       if (sphere_level && pairMarkedSafe(workspace, pair.pair)) continue;
       const double beta = pairBeta(model, workspace, pair);
+      if (beta < 1.0) offerNearPair(closest, pair.pair, beta);
       if (beta < closest.beta) {
         closest.beta = beta;
         closest.pair = pair.pair;

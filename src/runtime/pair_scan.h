@@ -35,6 +35,13 @@ struct ClosestPair {
   std::array<double, kArmCount> elbow_beta{std::numeric_limits<double>::infinity(),
                                            std::numeric_limits<double>::infinity()};
   std::array<SpherePair, kArmCount> elbow_pair{};
+  // The kNearPairs pairs of smallest β below 1, smallest first (near[0] is `pair` when
+  // beta < 1): guarded mode blends the repulsion over those near the minimum, so that the
+  // command does not jump when the closest pair changes.
+  static constexpr int kNearPairs = 3;
+  std::array<SpherePair, kNearPairs> near{};
+  std::array<double, kNearPairs> near_beta{};
+  int near_count = 0;
 };
 
 ClosestPair findClosestPair(const ControllerModel& model, Workspace& workspace);

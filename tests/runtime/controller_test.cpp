@@ -544,11 +544,7 @@ TEST(RuntimeController, JointAtItsLimitIsHeldAndTheOthersKeepTheToolOnItsPath) {
   Output output = controller.makeOutput();
   input.arms[kLeft].q << 0.1, -0.5, -0.2, 2.0, 0.3, -0.6, 0.0;  // joint 4 at its upper limit
   input.arms[kRight].q << -0.1, 0.5, 0.2, -0.9, -0.3, 0.6, 0.0;
-  const ModelArm& arm = model.arm(kLeft);
-  kin::ChainPose pose(arm.chain.dof());
-  arm.chain.forward(input.arms[kLeft].q, pose);
-  Eigen::MatrixXd jacobian(6, arm.chain.dof());
-  arm.chain.tipJacobian(pose, jacobian);
+  const Eigen::MatrixXd jacobian = test::tipJacobianAt(model.arm(kLeft), input.arms[kLeft].q);
   // A plan the unconstrained solution answers mostly with joint 4, further up.
   Eigen::VectorXd wanted = Eigen::VectorXd::Zero(7);
   wanted << 0.1, 0.0, 0.1, 0.8, 0.0, 0.1, 0.0;

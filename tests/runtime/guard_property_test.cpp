@@ -53,6 +53,21 @@ double gapOf(const ControllerModel& model, const SpherePair& pair, const ArmCent
   return (a - b).norm() - r_a - model.arm(pair.arm_b).spheres[static_cast<size_t>(pair.sphere_b)].radius;
 }
 
+// A random plan for arm `a` at q: Cartesian at the speeds of a fast arm (2.5 m/s, 6 rad/s
+// per axis), or the twist of joint speeds up to 1.5× the velocity limits.
+Twist randomPlan(const ControllerModel& model, int a, const JointVector& q, bool cartesian, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  Twist twist;
+  if (cartesian) {
+    for (int c = 0; c < 3; ++c) twist[c] = 2.5 * unit(rng);
+    for (int c = 3; c < 6; ++c) twist[c] = 6.0 * unit(rng);
+    return twist;
+  }
+  JointVector qdot(model.dof(a));
+  for (int j = 0; j < qdot.size(); ++j) qdot[j] = 1.5 * model.arm(a).max_velocity[j] * unit(rng);
+  return test::tipJacobianAt(model.arm(a), q) * qdot;
+}
+
 config::ControlModel propertyModel(config::ControllerMode mode) {
   config::ControlModel source = test::makeTwoArmModel(10, mode, 2.7);
   source.controller.intra_arm_pairs = true;
@@ -83,7 +98,6 @@ TEST(RuntimeGuardProperty, NoPairGoesFromAboveTheClearanceToContact) {
   Input input = guarded.makeInput();
   Output out = guarded.makeOutput(), paper_out = paper.makeOutput();
   std::mt19937_64 rng(2026);
-  std::uniform_real_distribution<double> unit(-1.0, 1.0);
   const double dt = model.dt();
   const double k = model.options().guard_gain;
   const double clearance = model.parameters().guard_clearance;
@@ -93,20 +107,7 @@ TEST(RuntimeGuardProperty, NoPairGoesFromAboveTheClearanceToContact) {
     for (int a = 0; a < kArmCount; ++a) {
       ArmInput& arm = input.arms[static_cast<size_t>(a)];
       arm.q = test::randomConfiguration(model.arm(a), rng);
-      if (tick % 2 == 0) {
-        // A Cartesian plan at the speeds of a fast arm (2.5 m/s, 6 rad/s per axis).
-        for (int c = 0; c < 3; ++c) arm.twist[c] = 2.5 * unit(rng);
-        for (int c = 3; c < 6; ++c) arm.twist[c] = 6.0 * unit(rng);
-      } else {
-        // A plan asking for joint speeds up to 1.5× the velocity limits.
-        JointVector qdot(model.dof(a));
-        for (int j = 0; j < qdot.size(); ++j) qdot[j] = 1.5 * model.arm(a).max_velocity[j] * unit(rng);
-        kin::ChainPose pose(model.dof(a));
-        model.arm(a).chain.forward(arm.q, pose);
-        Eigen::MatrixXd jacobian(6, model.dof(a));
-        model.arm(a).chain.tipJacobian(pose, jacobian);
-        arm.twist = jacobian * qdot;
-      }
+      arm.twist = randomPlan(model, a, arm.q, tick % 2 == 0, rng);
     }
     guarded.update(input, out);
     paper.update(input, paper_out);
@@ -195,7 +196,6 @@ TEST(RuntimeGuardProperty, BrakingPathsStayClearUnderAccelerationLimits) {
   Input input = controller.makeInput();
   Output out = controller.makeOutput();
   std::mt19937_64 rng(4048);
-  std::uniform_real_distribution<double> unit(-1.0, 1.0);
   const double dt = model.dt();
   const double clearance = model.parameters().guard_clearance;
   constexpr int kEpisodeTicks = 250;
@@ -215,20 +215,7 @@ TEST(RuntimeGuardProperty, BrakingPathsStayClearUnderAccelerationLimits) {
       for (int a = 0; a < kArmCount; ++a) {
         ArmInput& arm = input.arms[static_cast<size_t>(a)];
         arm.q = q[static_cast<size_t>(a)];
-        if (t % 15 == 0) {
-          if ((t / 15 + a) % 2 == 0) {
-            for (int c = 0; c < 3; ++c) arm.twist[c] = 2.5 * unit(rng);
-            for (int c = 3; c < 6; ++c) arm.twist[c] = 6.0 * unit(rng);
-          } else {
-            JointVector qdot(model.dof(a));
-            for (int j = 0; j < qdot.size(); ++j) qdot[j] = 1.5 * model.arm(a).max_velocity[j] * unit(rng);
-            kin::ChainPose pose(model.dof(a));
-            model.arm(a).chain.forward(arm.q, pose);
-            Eigen::MatrixXd jacobian(6, model.dof(a));
-            model.arm(a).chain.tipJacobian(pose, jacobian);
-            arm.twist = jacobian * qdot;
-          }
-        }
+        if (t % 15 == 0) arm.twist = randomPlan(model, a, arm.q, (t / 15 + a) % 2 == 0, rng);
       }
       controller.update(input, out);
       guard_ticks += out.diagnostics.guard_acted;

@@ -28,13 +28,9 @@ Tick runTick(const config::ControlModel& source, const Input& input) {
   const std::array<JointVector, 2> q{input.arms[0].q, input.arms[1].q};
   const std::array<JointVector, 2> moved{q[0] + h * tick.output.qdot[0], q[1] + h * tick.output.qdot[1]};
   tick.separation = (test::pairGap(model, pair, moved) - test::pairGap(model, pair, q)) / h;
-  for (int a = 0; a < 2; ++a) {
-    kin::ChainPose pose(model.dof(a));
-    model.arm(a).chain.forward(q[static_cast<size_t>(a)], pose);
-    Eigen::MatrixXd jacobian(6, model.dof(a));
-    model.arm(a).chain.tipJacobian(pose, jacobian);
-    (a == 0 ? tick.tip_left : tick.tip_right) = jacobian * tick.output.qdot[static_cast<size_t>(a)];
-  }
+  for (int a = 0; a < 2; ++a)
+    (a == 0 ? tick.tip_left : tick.tip_right) =
+        test::tipJacobianAt(model.arm(a), q[static_cast<size_t>(a)]) * tick.output.qdot[static_cast<size_t>(a)];
   return tick;
 }
 

@@ -187,6 +187,15 @@ inline runtime::JointVector randomConfiguration(const runtime::ModelArm& arm, st
 }
 
 // World center of sphere `index` of `arm` at q (forward kinematics from scratch).
+// J_e of `arm` at q, from the chain (not the controller's workspace).
+inline Eigen::MatrixXd tipJacobianAt(const runtime::ModelArm& arm, const runtime::JointVector& q) {
+  kin::ChainPose pose(arm.chain.dof());
+  arm.chain.forward(q, pose);
+  Eigen::MatrixXd jacobian(6, arm.chain.dof());
+  arm.chain.tipJacobian(pose, jacobian);
+  return jacobian;
+}
+
 inline Eigen::Vector3d sphereCenter(const runtime::ModelArm& arm, const runtime::JointVector& q, int index) {
   kin::ChainPose pose(arm.chain.dof());
   arm.chain.forward(q, pose);
