@@ -264,8 +264,10 @@ void checkRobotConfigAgainst(const RobotConfig& config, const RobotModel& model)
   for (const auto& [link, n] : config.fit.link_spheres) requireLink(link, "fit.link_spheres." + link);
   for (const auto& [joint, limit] : config.joint_accelerations) {
     bool in_arm = false;
-    for (const auto& arm : config.arms)
-      for (const auto& chain_joint : model.chain(arm.base, arm.tip, arm.tool).joints()) in_arm |= chain_joint.name == joint;
+    for (const auto& arm : config.arms) {
+      const kin::Chain chain = model.chain(arm.base, arm.tip, arm.tool);  // the loop must not outlive it
+      for (const auto& chain_joint : chain.joints()) in_arm |= chain_joint.name == joint;
+    }
     if (!in_arm) r.fail("acceleration_limits." + joint, "no movable joint '" + joint + "' in any arm");
   }
   for (size_t i = 0; i < config.fit.links.size(); ++i) requireLink(config.fit.links[i], "fit.links[" + std::to_string(i) + "]");

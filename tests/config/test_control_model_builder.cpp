@@ -115,7 +115,9 @@ TEST(ControlModelBuilder, DefaultPairsTouchAtHomeByAnIndependentForwardKinematic
   // Every arm pair that touches at home is ignored for some reason.
   for (const auto& [a, _] : world)
     for (const auto& [b, __] : world)
-      if (a < b && touch(a, b)) EXPECT_TRUE(hasPair(built.model, a, b)) << a << " / " << b;
+      if (a < b && touch(a, b)) {
+        EXPECT_TRUE(hasPair(built.model, a, b)) << a << " / " << b;
+      }
   EXPECT_GT(default_pairs + static_cast<int>(built.model.ignored_pairs.size()), 0);
 }
 
