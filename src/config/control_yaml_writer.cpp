@@ -56,8 +56,7 @@ void writeArm(std::string& out, const ArmModel& arm, const std::vector<RpyAsRead
     lower.push_back(joint.lower);
     upper.push_back(joint.upper);
     max_velocity.push_back(joint.max_velocity);
-    max_acceleration.push_back(joint.max_acceleration > 0 ? joint.max_acceleration
-                                                          : kin::defaultAcceleration(joint.max_velocity));
+    max_acceleration.push_back(kin::accelerationLimit(joint));
   }
   out += "    lower: " + numberList(lower) + "\n";
   out += "    upper: " + numberList(upper) + "\n";

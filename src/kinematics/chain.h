@@ -35,6 +35,11 @@ struct ChainJoint {
   std::string link;                                  // the link this joint moves (its child)
 };
 
+// The joint's acceleration limit: its own, else the documented default.
+inline double accelerationLimit(const ChainJoint& joint) {
+  return joint.max_acceleration > 0 ? joint.max_acceleration : defaultAcceleration(joint.max_velocity);
+}
+
 // Pose of every frame of a chain at one configuration, in the root frame.
 struct ChainPose {
   ChainPose() = default;

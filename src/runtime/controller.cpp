@@ -381,14 +381,7 @@ double anchoredScale(const ControllerModel& model, Workspace& workspace, const B
     diagnostics.guard_pairs_checked += check.pairs_checked;
     return check.violations == 0;
   };
-  if (keeps(1.0)) return 1.0;
-  if (!keeps(0.0)) return 0.0;
-  double good = 0.0, bad = 1.0;
-  for (int step = 0; step < 12; ++step) {  // s to 1/4096 of the step
-    const double middle = 0.5 * (good + bad);
-    (keeps(middle) ? good : bad) = middle;
-  }
-  return good;
+  return largestKeepingScale(keeps, 12);  // s to 1/4096 of the step: each try is a full scan
 }
 
 // Step 7: every pair checked under the nominal command; when some would lose more than the

@@ -62,14 +62,7 @@ double anchoredAdmissibleScale(const GuardProblem& problem, const BothArmsVector
     trial.head(n) = problem.anchor.head(n) + s * (x.head(n) - problem.anchor.head(n));
     return guardSatisfied(problem, trial);
   };
-  if (keeps(1.0)) return 1.0;
-  if (!keeps(0.0)) return 0.0;
-  double good = 0.0, bad = 1.0;
-  for (int step = 0; step < 30; ++step) {  // 1e-9 of the step from the anchor
-    const double middle = 0.5 * (good + bad);
-    (keeps(middle) ? good : bad) = middle;
-  }
-  return good;
+  return largestKeepingScale(keeps, 30);  // to 1e-9 of the step from the anchor
 }
 
 bool guardSatisfied(const GuardProblem& problem, const BothArmsVector& qdot) {

@@ -87,6 +87,20 @@ double guardSlack(double gain, double gap, double horizon, double rate, double c
 // Largest s ∈ [0, 1] with guardSlack(gain, gap, H, s·rate, s²·curvature) ≥ 0 (rate = aᵀq̇).
 double guardAdmissibleScale(double gain, double gap, double horizon, double rate, double curvature);
 
+// Largest s ∈ [0, 1] with keeps(s), for a predicate whose true set is an interval starting at
+// 0 (1 when keeps(1); 0 when not even keeps(0)), by `steps` bisections.
+template <class Keeps>
+double largestKeepingScale(Keeps&& keeps, int steps) {
+  if (keeps(1.0)) return 1.0;
+  if (!keeps(0.0)) return 0.0;
+  double good = 0.0, bad = 1.0;
+  for (int step = 0; step < steps; ++step) {
+    const double middle = 0.5 * (good + bad);
+    (keeps(middle) ? good : bad) = middle;
+  }
+  return good;
+}
+
 // Largest s ∈ [0, 1] for which q̇(s) = anchor + s·(x − anchor) keeps every constraint's
 // promise. The slack of each is concave in s (linear rate, convex curvature), so the set of
 // good s is an interval; it starts at 0 when the anchor keeps the promise, and the bisection

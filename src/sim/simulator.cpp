@@ -73,11 +73,7 @@ RunResult Simulator::run(const Scenario& scenario, SimController& controller, co
     const kin::Chain& chain = model_->arms[static_cast<size_t>(a)].chain;
     trace.arm_names[a] = model_->arms[static_cast<size_t>(a)].name;
     trace.max_acceleration[a].resize(chain.dof());
-    for (int k = 0; k < chain.dof(); ++k) {
-      const kin::ChainJoint& joint = chain.joints()[static_cast<size_t>(k)];
-      trace.max_acceleration[a][k] =
-          joint.max_acceleration > 0 ? joint.max_acceleration : kin::defaultAcceleration(joint.max_velocity);
-    }
+    for (int k = 0; k < chain.dof(); ++k) trace.max_acceleration[a][k] = kin::accelerationLimit(chain.joints()[static_cast<size_t>(k)]);
     trace.targets[a] = scenario.goals[a].waypoints.back();
     planners[a] = NominalPlanner(scenario.goals[a], options.planner);
     arms[a].q = clampToLimits(chain, scenario.home[a]);
