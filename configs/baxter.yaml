@@ -16,6 +16,11 @@ arms:
   left:  {base: torso, tip: left_hand, tool: left_gripper}
   right: {base: torso, tip: right_hand, tool: right_gripper}
 
+# Left unfitted: the torso/pedestal body (`base`) and the head. With body pairs on, a torso
+# sphere inside an arm sphere's influence at home makes the controller repel before anything
+# moves (see below); `sphereguard fit` without this config covers them.
+exclude_links: [base, head]
+
 # No body spheres. The torso's collision mesh is one rigid body with the pedestal (fixed
 # joints), and a small sphere budget wraps both in a sphere of about 1 m radius that every
 # arm sphere sits inside at home: with body pairs on, the controller then repels from the

@@ -13,6 +13,11 @@ arms:
   left:  {base: torso, tip: left_link7, tool: left_tool}
   right: {base: torso, tip: right_link7, tool: right_tool}
 
+# The base and torso (one rigid body) are left unfitted: the joint limits keep the arms off
+# them (see the home comment below), and body spheres there would sit inside the shoulders'
+# influence at every pose. Every other link with geometry is fitted.
+exclude_links: [base]
+
 # No body spheres: the demo arms' joint limits keep them off the torso and head (checked by
 # tests/cli over the corners of the limit box), so only left-vs-right pairs matter here.
 

@@ -10,6 +10,7 @@ add_executable(sphereguard
   import_command.cpp
   control_model_builder.cpp
   control_model_source.cpp
+  setup_options.cpp
   sim_command.cpp
   validate_command.cpp
   report_command.cpp

@@ -11,6 +11,7 @@
 #include "common/error.h"
 #include "config/control_yaml.h"
 #include "config/source_hash.h"
+#include "robot/arm_naming.h"
 
 namespace sg::cli {
 namespace {
@@ -192,6 +193,14 @@ std::vector<config::IgnoredPair> generateIgnoredPairs(const robot::RobotModel& r
   for (size_t i = 0; i < n; ++i)
     for (size_t j = i + 1; j < n; ++j)
       if (!decided[i][j] && near[i][j] == 0 && onOneBranch(robot, balls[i].link, balls[j].link)) add(i, j, "never");
+  // Within each other's influence in every pose yet touching in none (an arm's second link
+  // beside the torso it hangs from): compared, the pair would repel forever and hold the arm
+  // wherever it stands, and no pose would be a rest pose. Same one-branch trust as "never".
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = i + 1; j < n; ++j)
+      if (!decided[i][j] && near[i][j] == options.pair_samples && touches[i][j] == 0 &&
+          onOneBranch(robot, balls[i].link, balls[j].link))
+        add(i, j, "always_near");
   return pairs;
 }
 
@@ -366,19 +375,11 @@ robot::RobotConfig proposeRobotConfig(const robot::RobotModel& robot) {
   robot::RobotConfig config;
   config.file = robot.urdfPath();
   config.robot = robot.name();
-  const auto proposals = robot.proposeArms();
-  if (proposals.empty())
+  const auto arms = robot::proposeNamedArms(robot);
+  if (arms.empty())
     throw Error(ErrorKind::Arm, robot.urdfPath().string(), "arms",
                 "no chain of >= 6 movable joints found: give a robot config (--config) naming the arms");
-  for (size_t i = 0; i < proposals.size(); ++i)
-    config.arms.push_back({proposals.size() == 1 ? "arm" : "arm" + std::to_string(i + 1), proposals[i].base_link,
-                           proposals[i].tip_link, ""});
-  if (proposals.size() == 2) {
-    const bool first_is_left =
-        robot.zeroPose(proposals[0].tip_link).translation().y() >= robot.zeroPose(proposals[1].tip_link).translation().y();
-    config.arms[0].name = first_is_left ? "left" : "right";
-    config.arms[1].name = first_is_left ? "right" : "left";
-  }
+  for (const auto& arm : arms) config.arms.push_back(arm.spec);
   return config;
 }
 

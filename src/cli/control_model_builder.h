@@ -8,8 +8,10 @@
 // matrix, on the spheres: "adjacent" (parent/child links, links joined by fixed joints
 // counting as one body), "default" (touching at the home pose: every joint at 0, or the
 // middle of its range when 0 is outside it), "always" (touching in every one of N random
-// poses) and "never" (their influence spheres, r + margin, meeting in none of them: the
-// stricter test, since a pair ignored for "never" is one the controller cannot protect).
+// poses), "never" (their influence spheres, r + margin, meeting in none of them: the
+// stricter test, since a pair ignored for "never" is one the controller cannot protect) and
+// "always_near" (influence spheres meeting in every pose, geometric spheres in none: a pair
+// that would repel forever).
 // Intra-arm pairs are listed too (the controller's intra_arm_pairs option uses them).
 #include <string>
 #include <vector>
@@ -43,8 +45,7 @@ config::ControlModel buildControlModel(const robot::RobotModel& robot, const rob
 fit::SphereSet sphereSetFromLinkSpheres(const std::vector<config::LinkSphereList>& links, const std::string& source,
                                         const std::string& method);
 
-// A robot config for a robot without one: the arms RobotModel::proposeArms finds
-// ("arm" for one; "left" / "right" by the tips' y at the zero pose for two; "arm1".. else).
+// A robot config for a robot without one: the arms robot::proposeNamedArms finds and names.
 robot::RobotConfig proposeRobotConfig(const robot::RobotModel& robot);
 
 }  // namespace sg::cli

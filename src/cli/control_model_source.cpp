@@ -8,6 +8,8 @@
 
 #include "common/atomic_file.h"
 #include "common/error.h"
+#include "common/sha256.h"
+#include "config/control_yaml.h"
 #include "fit/sphere_set_io.h"
 #include "sim/home_check.h"
 
@@ -45,6 +47,127 @@ fit::SphereSet readFitSpheres(const std::filesystem::path& spheres) {
   return set;
 }
 
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path resolveRecorded(const std::string& recorded, const fs::path& folder) {
+  if (recorded.empty()) return {};
+  const fs::path path(recorded);
+  if (path.is_absolute()) return path;
+  const fs::path beside = (folder / path).lexically_normal();
+  if (!fs::exists(beside) && fs::exists(path)) return path;  // an older file: relative to the working folder
+  return beside;
+}
+
+// A robot config for a fit's spheres.yaml built without --config: the arms and body links
+// fit recorded (so that the names are the fit's), else proposed from the URDF.
+robot::RobotConfig configForUnconfiguredFit(const robot::RobotModel& robot, const fit::SphereSet& set) {
+  robot::RobotConfig config = proposeRobotConfig(robot);
+  if (!set.robot || set.robot->arms.empty()) return config;
+  config.arms.clear();
+  for (const auto& arm : set.robot->arms) config.arms.push_back({arm.name, arm.base, arm.tip, arm.tool});
+  config.body_links = set.robot->body_links;
+  robot::checkRobotConfigAgainst(config, robot);
+  return config;
+}
+
+void warnIfChanged(const fs::path& file, const std::string& recorded_sha256, const std::string& what) {
+  if (recorded_sha256.empty() || !fs::is_regular_file(file)) return;
+  if (sha256HexOfFile(file) != recorded_sha256)
+    printWarnings({file.string() + ": the " + what + " changed since the fit (its SHA-256 differs from the one the "
+                   "spheres file records): fit again if its geometry or joints changed"});
+}
+
+}  // namespace
+
+RecordedRobot recordedRobot(const fs::path& spheres) {
+  RecordedRobot recorded;
+  const fs::path folder = spheres.parent_path();
+  if (isControlYaml(spheres)) {
+    const config::ControlModel model = config::readControlYaml(spheres);
+    recorded.urdf = resolveRecorded(model.urdf, folder);
+    recorded.config = resolveRecorded(model.robot_config, folder);
+    for (const auto& [package, dir] : model.package_dirs)
+      recorded.package_dirs.push_back(package + "=" + resolveRecorded(dir, folder).string());
+    return recorded;
+  }
+  const fit::SphereSet set = fit::readOurSpheres(spheres);
+  if (!set.robot) return recorded;
+  recorded.urdf = resolveRecorded(set.robot->urdf, folder);
+  recorded.config = resolveRecorded(set.robot->config, folder);
+  recorded.urdf_sha256 = set.robot->urdf_sha256;
+  recorded.config_sha256 = set.robot->config_sha256;
+  for (const auto& [package, dir] : set.robot->package_dirs)
+    recorded.package_dirs.push_back(package + "=" + resolveRecorded(dir, folder).string());
+  for (const auto& arm : set.robot->arms) recorded.arms.push_back({arm.name, arm.base, arm.tip, arm.tool});
+  recorded.body_links = set.robot->body_links;
+  return recorded;
+}
+
+void completeFromRecord(const fs::path& spheres, RobotSource& source) {
+  if (spheres.empty() || !fs::is_regular_file(spheres)) return;
+  if (!source.urdf.empty() && !source.config.empty()) return;
+  const RecordedRobot recorded = recordedRobot(spheres);
+  if (source.urdf.empty() && !recorded.urdf.empty()) {
+    // Not there: said, and left to the commands that need a URDF to fail on ("--urdf: needed").
+    if (!fs::is_regular_file(recorded.urdf)) {
+      source.missing_urdf = spheres.string() + " records " + recorded.urdf.string() + ", which is not there";
+    } else {
+      source.urdf = recorded.urdf.string();
+      warnIfChanged(recorded.urdf, recorded.urdf_sha256, "URDF");
+    }
+  }
+  if (source.config.empty() && !recorded.config.empty()) {
+    if (!fs::is_regular_file(recorded.config))
+      throw Error(ErrorKind::Usage, spheres.string(), "robot config",
+                  "records " + recorded.config.string() + ", which is not there (moved? give --config)");
+    source.config = recorded.config.string();
+    warnIfChanged(recorded.config, recorded.config_sha256, "robot config");
+  }
+  for (const auto& entry : recorded.package_dirs) {
+    const std::string package = entry.substr(0, entry.find('='));
+    bool given = false;
+    for (const auto& mine : source.package_dirs) given = given || mine.substr(0, mine.find('=')) == package;
+    if (!given) source.package_dirs.push_back(entry);
+  }
+}
+
+void completeFromRecord(sim::SimSetupOptions& setup) {
+  RobotSource source{setup.urdf.string(), setup.config.string(), {}, {}};
+  for (const auto& [package, dir] : setup.package_dirs) source.package_dirs.push_back(package + "=" + dir.string());
+  completeFromRecord(setup.spheres, source);
+  if (source.urdf.empty())
+    throw Error(ErrorKind::Usage, "--urdf", "",
+                "needed: " + (setup.spheres.empty()          ? std::string("no --spheres given")
+                              : source.missing_urdf.empty() ? setup.spheres.string() + " records no URDF"
+                                                            : source.missing_urdf + " (moved? give --urdf)"));
+  setup.urdf = source.urdf;
+  setup.config = source.config;
+  setup.package_dirs = parsePackageDirs(source.package_dirs);
+}
+
+sim::SimSetup loadRecordedSimSetup(sim::SimSetupOptions options) {
+  completeFromRecord(options);
+  return sim::loadSimSetup(options);
+}
+
+std::string pathRecordedIn(const fs::path& path, const fs::path& out_folder) {
+  if (path.empty()) return "";
+  const fs::path absolute = fs::absolute(path).lexically_normal();
+  const fs::path relative = absolute.lexically_relative(fs::absolute(out_folder).lexically_normal());
+  return (relative.empty() ? absolute : relative).generic_string();
+}
+
+void recordSources(config::ControlModel& model, const fs::path& urdf, const fs::path& config,
+                   const std::map<std::string, fs::path>& package_dirs, const fs::path& out_file) {
+  const fs::path folder = out_file.parent_path();
+  if (!urdf.empty()) model.urdf = pathRecordedIn(urdf, folder);
+  model.robot_config = pathRecordedIn(config, folder);
+  model.package_dirs.clear();
+  for (const auto& [package, dir] : package_dirs) model.package_dirs.emplace_back(package, pathRecordedIn(dir, folder));
+}
+
 void acceptFitSphereSets(sim::SimSetupOptions& setup) {
   setup.is_control_yaml = isControlYaml;
   setup.build_model = [](const robot::RobotModel& robot, const robot::RobotConfig* config,
@@ -54,10 +177,14 @@ void acceptFitSphereSets(sim::SimSetupOptions& setup) {
     BuildOptions build;
     build.warnings = &warnings;
     config::ControlModel model =
-        buildControlModel(robot, config ? *config : proposeRobotConfig(robot), set, build);
+        buildControlModel(robot, config ? *config : configForUnconfiguredFit(robot, set), set, build);
     printWarnings(warnings);
     return model;
   };
+}
+
+robot::RobotConfig robotConfigFor(const LoadedRobot& robot, const fit::SphereSet& set) {
+  return robot.configured ? robot.config : configForUnconfiguredFit(robot.model, set);
 }
 
 LoadedRobot loadRobotSource(const RobotSource& source) {
@@ -65,16 +192,19 @@ LoadedRobot loadRobotSource(const RobotSource& source) {
   if (!source.config.empty()) config = robot::loadRobotConfig(source.config);
   std::filesystem::path urdf = source.urdf;
   if (urdf.empty() && config && config->urdf) urdf = *config->urdf;
-  if (urdf.empty()) throw Error(ErrorKind::Usage, "--urdf", "", "needed (the robot config names no urdf)");
+  if (urdf.empty())
+    throw Error(ErrorKind::Usage, "--urdf", "",
+                source.missing_urdf.empty() ? "needed (neither the spheres file nor the robot config names one)"
+                                            : "needed: " + source.missing_urdf + " (moved? give --urdf)");
   robot::LoadOptions load;
   load.package_dirs = parsePackageDirs(source.package_dirs);
   robot::RobotModel model = robot::RobotModel::load(urdf, load);
   if (config) {
     robot::checkRobotConfigAgainst(*config, model);
-    return {std::move(model), std::move(*config)};
+    return {std::move(model), std::move(*config), true};
   }
   robot::RobotConfig proposed = proposeRobotConfig(model);
-  return {std::move(model), std::move(proposed)};
+  return {std::move(model), std::move(proposed), false};
 }
 
 void printModelSummary(std::ostream& out, const config::ControlModel& model) {
@@ -99,6 +229,7 @@ void printWarnings(const std::vector<std::string>& warnings) {
 }
 
 void warnIfRepulsingAtHome(const config::ControlModel& model, const sim::ScenarioSet& scenarios) {
+  std::cout << "home pose: " << scenarios.homeNote() << "\n";
   if (const auto repulsion = sim::repulsionAtHome(model, scenarios)) printWarnings({sim::homeRepulsionWarning(*repulsion)});
 }
 

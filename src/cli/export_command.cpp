@@ -44,13 +44,17 @@ config::ControlModel loadModel(const ExportOptions& options, std::vector<std::st
   build.pair_samples = options.pair_samples;
   build.pair_seed = options.seed;
   build.warnings = &warnings;
-  return buildControlModel(robot.model, robot.config, set, build);
+  return buildControlModel(robot.model, robotConfigFor(robot, set), set, build);
 }
 
-void runExport(const ExportOptions& options) {
+void runExport(ExportOptions options) {
+  completeFromRecord(options.spheres, options.robot);
   std::vector<std::string> warnings;
-  const config::ControlModel model = loadModel(options, warnings);
+  config::ControlModel model = loadModel(options, warnings);
   if (options.format == "ours") {
+    if (!options.robot.urdf.empty())
+      recordSources(model, options.robot.urdf, options.robot.config, parsePackageDirs(options.robot.package_dirs),
+                    options.out);
     config::writeControlYaml(options.out, model);
   } else if (options.format == "curobo") {
     config::writeCuroboSpheres(options.out, model);
@@ -83,7 +87,7 @@ void registerExportCommand(CLI::App& app) {
       "  urdf    the source URDF with each fitted link's <collision> replaced by <sphere>s\n"
       "--spheres is a control-point YAML (its source hash is checked against the URDF and\n"
       "meshes: a mismatch warns, or fails with --strict-hash, exit 9) or the spheres.yaml that\n"
-      "`fit` wrote (then --urdf, and --config for the arms, build the control model).\n\n"
+      "`fit` wrote. Either records its URDF (and config): --urdf and --config override them.\n\n"
       "Examples:\n"
       "  sphereguard export --spheres out/panda/spheres.yaml --format curobo --out out/panda/curobo.yml\n"
       "  sphereguard export --spheres out/panda/spheres.yaml --format urdf --out out/panda/spherized.urdf");
@@ -93,9 +97,8 @@ void registerExportCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--out", options->out, "Output file (written atomically)")->required();
   cmd->add_option("--urdf", options->robot.urdf,
-                  "The robot's URDF (default: the one recorded in the YAML); for --format urdf, for the hash check, "
-                  "and to build from fit's spheres.yaml");
-  cmd->add_option("--config", options->robot.config, "Robot config naming the arms (when building from fit's spheres.yaml)")
+                  "The robot's URDF (default: the one --spheres records)");
+  cmd->add_option("--config", options->robot.config, "Robot config naming the arms (default: the one --spheres records, else the arms fit used)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--package-dir", options->robot.package_dirs, "PKG=DIR for package:// mesh paths (repeatable)");
   cmd->add_flag("--strict-hash", options->strict_hash, "Fail (exit 9) when the URDF or meshes changed since the fit");

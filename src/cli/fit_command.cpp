@@ -22,6 +22,8 @@
 #include "common/error.h"
 #include "fit/robot_fitter.h"
 #include "fit/sphere_set_io.h"
+#include "common/sha256.h"
+#include "robot/arm_naming.h"
 #include "robot/robot_config.h"
 #include "robot/robot_model.h"
 
@@ -110,33 +112,48 @@ fit::RobotFitOptions robotFitOptions(const FitCommandOptions& cmd, const robot::
         if (!in_arms.count(l)) options.body_links.push_back(l);
     }
   } else {
-    const auto proposals = model.proposeArms();
-    if (proposals.empty())
+    const auto arms = robot::proposeNamedArms(model);
+    if (arms.empty())
       throw Error(ErrorKind::Arm, cmd.urdf, "arms", "no chain of >= 6 movable joints found: give --config naming the arms");
-    for (size_t i = 0; i < proposals.size(); ++i) {
-      std::string name = proposals.size() == 1 ? "arm" : "arm" + std::to_string(i + 1);
-      if (proposals.size() == 2) {
-        const double y0 = model.zeroPose(proposals[0].tip_link).translation().y();
-        const double y1 = model.zeroPose(proposals[1].tip_link).translation().y();
-        name = (i == 0) == (y0 >= y1) ? "left" : "right";
-      }
-      options.arms.push_back({name, fit::armBodies(model, proposals[i].base_link, proposals[i].tip_link)});
+    for (const auto& arm : arms) {
+      options.arms.push_back({arm.spec.name, fit::armBodies(model, arm.spec.base, arm.spec.tip)});
       in_arms.insert(options.arms.back().links.begin(), options.arms.back().links.end());
-      said.push_back("arm " + name + ": " + proposals[i].base_link + " → " + proposals[i].tip_link + " (proposed, no --config)");
+      said.push_back("arm " + arm.spec.name + ": " + arm.spec.base + " → " + arm.spec.tip +
+                     (arm.spec.tool.empty() ? "" : ", tool " + arm.spec.tool) + " (proposed, no --config; " + arm.evidence + ")");
     }
-    // Everything else that has geometry is fitted as a body link.
-    std::set<std::string> bodies;
+  }
+  // Everything else that has geometry is fitted as a body link, unless the config excludes it:
+  // a link without spheres is invisible to the controller. A body whose geometry failed to
+  // load counts (requireFittableGeometry then says what failed).
+  if (!config || config->fit.links.empty()) {
+    std::set<std::string> bodies(options.body_links.begin(), options.body_links.end());
+    std::set<std::string> excluded;
+    if (config) excluded.insert(config->exclude_links.begin(), config->exclude_links.end());
+    std::vector<std::string> added, skipped;
     for (const auto& link : model.links()) {
       const std::string body = model.movingAncestor(link.name).first;
-      if (in_arms.count(body) || bodies.count(body) || model.rigidBodyMesh(body, options.geometry).empty()) continue;
+      if (in_arms.count(body) || bodies.count(body)) continue;
+      bool has_geometry = false;
+      for (const auto& name : model.rigidBodyLinks(body))
+        has_geometry = has_geometry || !model.link(name).geometry(options.geometry).elements.empty();
+      if (!has_geometry) continue;
       bodies.insert(body);
+      if (excluded.count(body)) {
+        skipped.push_back(body);
+        continue;
+      }
       options.body_links.push_back(body);
+      added.push_back(body);
     }
-    if (!options.body_links.empty()) {
-      std::string names;
-      for (const auto& b : options.body_links) names += (names.empty() ? "" : ", ") + b;
-      said.push_back("body links (not in an arm, with geometry): " + names);
-    }
+    auto joined = [](const std::vector<std::string>& names) {
+      std::string out;
+      for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
+      return out;
+    };
+    if (!added.empty())
+      said.push_back(std::string("body links (in no arm, with geometry") + (config ? ", not in body_links" : "") +
+                     "): " + joined(added));
+    if (!skipped.empty()) said.push_back("not fitted (exclude_links in " + config->file.string() + "): " + joined(skipped));
   }
   if (!cmd.links.empty()) {
     const std::set<std::string> wanted(cmd.links.begin(), cmd.links.end());
@@ -194,8 +211,9 @@ fit::RobotFitOptions robotFitOptions(const FitCommandOptions& cmd, const robot::
 
 // Before any fitting, what would leave part of a fitted link uncovered without a word: an
 // element of its body that did not load (a missing or broken mesh file, a primitive of bad
-// size), and a link the user named (--links, fit.links, body_links) that has no geometry.
-// --allow-missing-meshes turns unloadable mesh files into warnings (Baxter's visual torso).
+// size, a NaN or inf origin, an element urdfdom dropped), and a link the user named
+// (--links, fit.links, body_links) that has no geometry. --allow-missing-meshes turns the
+// broken elements into warnings (Baxter's visual torso).
 void requireFittableGeometry(const FitCommandOptions& cmd, const robot::RobotModel& model,
                              const std::optional<robot::RobotConfig>& config, const fit::RobotFitOptions& options,
                              std::vector<std::string>& warnings) {
@@ -211,12 +229,12 @@ void requireFittableGeometry(const FitCommandOptions& cmd, const robot::RobotMod
     for (const auto& name : model.rigidBodyLinks(body))
       for (const auto& element : model.link(name).geometry(options.geometry).elements) {
         if (element.error.empty()) continue;
-        const bool mesh = element.shape == robot::GeometryElement::Shape::Mesh;
-        if (mesh && cmd.allow_missing_meshes)
-          warnings.push_back(element.error + " (fitted without it: --allow-missing-meshes)");
+        const bool mesh = element.shape == robot::GeometryElement::Shape::Mesh && element.uri.size() > 0;
+        if (cmd.allow_missing_meshes)
+          warnings.push_back(element.error + " (LINK FITTED WITHOUT IT: --allow-missing-meshes)");
         else
           throw Error(mesh ? ErrorKind::Mesh : ErrorKind::Geometry,
-                      element.error + (mesh ? " (--allow-missing-meshes fits the link without it)" : ""));
+                      element.error + " (--allow-missing-meshes fits the link without it)");
       }
 
   std::vector<std::pair<std::string, std::string>> named;  // link, where it was named
@@ -239,6 +257,29 @@ void requireFittableGeometry(const FitCommandOptions& cmd, const robot::RobotMod
   }
 }
 
+// What later commands need to find this robot again from the spheres.yaml alone.
+fit::RobotRecord robotRecord(const FitCommandOptions& cmd, const robot::RobotModel& model,
+                             const std::optional<robot::RobotConfig>& config, const fit::RobotFitOptions& options) {
+  fit::RobotRecord record;
+  record.urdf = pathRecordedIn(cmd.urdf, cmd.out);
+  record.urdf_sha256 = sha256HexOfFile(cmd.urdf);
+  if (config) {
+    record.config = pathRecordedIn(cmd.config, cmd.out);
+    record.config_sha256 = sha256HexOfFile(cmd.config);
+  }
+  record.geometry = robot::geometryKindName(options.geometry);
+  for (const auto& [package, dir] : parsePackageDirs(cmd.package_dirs))
+    record.package_dirs.emplace_back(package, pathRecordedIn(dir, cmd.out));
+  if (config) {
+    for (const auto& arm : config->arms) record.arms.push_back({arm.name, arm.base, arm.tip, arm.tool});
+  } else {
+    for (const auto& arm : robot::proposeNamedArms(model))
+      record.arms.push_back({arm.spec.name, arm.spec.base, arm.spec.tip, arm.spec.tool});
+  }
+  record.body_links = options.body_links;
+  return record;
+}
+
 void runFit(const FitCommandOptions& cmd) {
   std::optional<robot::RobotConfig> config;
   if (!cmd.config.empty()) config = robot::loadRobotConfig(cmd.config);
@@ -256,13 +297,14 @@ void runFit(const FitCommandOptions& cmd) {
   std::cout << "fitting " << robot::geometryKindName(options.geometry) << " geometry, method "
             << fit::fitMethodName(options.method) << ", seed " << options.seed << ", " << options.threads
             << " thread(s)\n";
-  const fit::SphereSet set = fit::fitRobot(model, options, [](const fit::LinkSpheres& link) {
+  fit::SphereSet set = fit::fitRobot(model, options, [](const fit::LinkSpheres& link) {
     std::cout << "  " << padded(link.link, 28) << " n=" << rightAligned(std::to_string(link.metrics.n), 2)
               << "  excess " << fixed(link.metrics.excess_ratio, 3) << "  coverage "
               << fixed(100 * link.metrics.surface_coverage, 2) << "%  " << fixed(link.metrics.fit_seconds, 2) << " s"
               << (link.note.empty() ? "" : "  (" + link.note + ")") << "\n"
               << std::flush;
   });
+  set.robot = robotRecord(cmd, model, config, options);
   std::cout << "\n" << metricsTable(set);
   if (!set.note.empty()) std::cout << "note: " << set.note << "\n";
   writeFitOutputs(cmd.out, set);
@@ -312,7 +354,7 @@ void registerFitCommand(CLI::App& app) {
   cmd->add_option("--threads", options->threads, "Worker threads (default: all cores); the result does not depend on it");
   cmd->add_flag("--mirror", options->mirror, "Fit one arm and mirror it onto the other when they are mirror images");
   cmd->add_flag("--allow-missing-meshes", options->allow_missing_meshes,
-                "Fit a link whose mesh file is missing or unreadable without it (warns); by default that fails, exit 4");
+                "Fit a link whose mesh is missing or unreadable, or whose element is malformed, without it (warns); by default that fails, exit 4 or 5");
   cmd->add_option("--package-dir", options->package_dirs, "Where a ROS package lives: PKG=DIR (repeatable)");
   cmd->add_option("--links", options->links, "Fit only these links (comma-separated)")->delimiter(',');
   cmd->add_flag("--no-report", options->no_report, "Do not draw the report (DIR/report/index.html)");

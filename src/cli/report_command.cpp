@@ -37,12 +37,17 @@ struct ReportOptions {
   int threads = 0;
 };
 
-void runReport(const ReportOptions& options) {
+void runReport(ReportOptions options) {
+  RobotSource source{options.urdf, options.config, options.package_dirs, {}};
+  completeFromRecord(options.spheres, source);
+  options.urdf = source.urdf;
+  options.config = source.config;
+  options.package_dirs = source.package_dirs;
   std::optional<robot::RobotConfig> config;
   if (!options.config.empty()) config = robot::loadRobotConfig(options.config);
   std::filesystem::path urdf = options.urdf;
   if (urdf.empty() && config && config->urdf) urdf = *config->urdf;
-  if (urdf.empty()) throw Error(ErrorKind::Usage, "--urdf", "", "required (or a config with `urdf:`)");
+  if (urdf.empty()) throw Error(ErrorKind::Usage, "--urdf", "", "required: the spheres file records none (or give a config with `urdf:`)");
 
   robot::LoadOptions load;
   load.package_dirs = parsePackageDirs(options.package_dirs);
@@ -93,7 +98,7 @@ void registerReportCommand(CLI::App& app) {
   cmd->add_option("--spheres", options->spheres, "Our spheres.yaml (written by `fit`)")
       ->required()
       ->check(CLI::ExistingFile);
-  cmd->add_option("--urdf", options->urdf, "The robot's URDF (default: the config's `urdf:`)")->check(CLI::ExistingFile);
+  cmd->add_option("--urdf", options->urdf, "The robot's URDF (default: the one --spheres records, else the config's `urdf:`)")->check(CLI::ExistingFile);
   cmd->add_option("--config", options->config, "Robot config (configs/*.yaml): robot name, geometry, home pose")
       ->check(CLI::ExistingFile);
   cmd->add_option("--out", options->out, "Output folder; the report goes to OUT/report/")->required();

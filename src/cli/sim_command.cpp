@@ -8,6 +8,7 @@
 
 #include "cli/commands.h"
 #include "cli/control_model_source.h"
+#include "cli/setup_options.h"
 #include "common/atomic_file.h"
 #include "common/error.h"
 #include "sim/scenario.h"
@@ -27,7 +28,7 @@ struct SimOptions {
 
 void runSim(const SimOptions& options) {
   const sim::ControllerKind kind = sim::parseControllerKind(options.controller);
-  const sim::SimSetup setup = sim::loadSimSetup(options.setup);
+  const sim::SimSetup setup = loadRecordedSimSetup(options.setup);
   const sim::ScenarioSet scenarios(setup.model, setup.simulation);
   warnIfRepulsingAtHome(setup.model, scenarios);
   const sim::Scenario scenario = scenarios.parse(options.scenario);
@@ -66,14 +67,7 @@ void registerSimCommand(CLI::App& app) {
       "Example:\n"
       "  sphereguard sim --spheres output/demo/spheres.yaml --urdf meshes/demo_dual_arm/demo_dual_arm.urdf \\\n"
       "    --config configs/demo.yaml --scenario crossing:2 --controller guarded --csv crossing2.csv");
-  acceptFitSphereSets(options->setup);
-  cmd->add_option("--spheres", options->setup.spheres, "Control-point YAML (sphereguard export) or fit's spheres.yaml")
-      ->check(CLI::ExistingFile);
-  cmd->add_option("--urdf", options->setup.urdf, "The robot's URDF (its meshes are the ground truth)")
-      ->required()
-      ->check(CLI::ExistingFile);
-  cmd->add_option("--config", options->setup.config, "Robot config (configs/*.yaml): home poses, targets")
-      ->check(CLI::ExistingFile);
+  addSetupOptions(cmd, options->setup, "home poses, targets", false);
   cmd->add_option("--scenario", options->scenario, "same_target | crossing[:1-3] | random[:SEED] | random:SEED#INDEX")->capture_default_str();
   cmd->add_option("--controller", options->controller, "none | paper | guarded | apf")->capture_default_str();
   cmd->add_option("--csv", options->csv, "Write the per-tick trace as CSV to this file");

@@ -11,6 +11,7 @@
 
 #include "cli/commands.h"
 #include "cli/control_model_source.h"
+#include "cli/setup_options.h"
 #include "cli/report_writer.h"
 #include "common/error.h"
 #include "config/control_yaml.h"
@@ -73,7 +74,7 @@ void printComparison(const std::string& batch, const sim::BatchScore& defaults, 
 
 void runTune(const TuneOptions& options) {
   if (options.threads < 1) throw Error(ErrorKind::Usage, "--threads", std::to_string(options.threads), "must be >= 1");
-  const sim::SimSetup setup = sim::loadSimSetup(options.setup);
+  const sim::SimSetup setup = loadRecordedSimSetup(options.setup);
   sim::TuningOptions tuning;
   tuning.config = tuningConfig(options, setup);
   // A guard that keeps the sphere gaps at least the required clearance keeps the true
@@ -122,7 +123,9 @@ void runTune(const TuneOptions& options) {
               << (e.score.feasible ? "" : "  [infeasible]") << (e.best_so_far ? "  [best]" : "") << std::endl;
   };
   const sim::TuningResult result = sim::tune(setup.model, setup.truth.get(), training, tuning);
-  const config::ControlModel tuned = sim::applyParameters(setup.model, result.groups, result.best);
+  config::ControlModel tuned = sim::applyParameters(setup.model, result.groups, result.best);
+  recordSources(tuned, setup.robot.urdfPath(), setup.robot_config ? setup.robot_config->file : std::filesystem::path(),
+                setup.package_dirs, options.out);
 
   std::cout << "\ntune: " << result.algorithm << " stopped after " << result.evaluations.size() << " evaluations ("
             << result.stop_reason << "), " << result.wall_seconds << " s\n";
@@ -180,15 +183,7 @@ void registerTuneCommand(CLI::App& app) {
       "Example:\n"
       "  sphereguard tune --spheres output/demo/control_points.yaml --urdf meshes/demo_dual_arm/demo_dual_arm.urdf \\\n"
       "    --config configs/demo.yaml --out output/demo/tuned.yaml --batch 30 --seed 1");
-  acceptFitSphereSets(options->setup);
-  cmd->add_option("--spheres", options->setup.spheres, "Control-point YAML (sphereguard export) or fit's spheres.yaml")
-      ->required()
-      ->check(CLI::ExistingFile);
-  cmd->add_option("--urdf", options->setup.urdf, "The robot's URDF (its meshes are the ground truth)")
-      ->required()
-      ->check(CLI::ExistingFile);
-  cmd->add_option("--config", options->setup.config, "Robot config: simulation and tuning sections")
-      ->check(CLI::ExistingFile);
+  addSetupOptions(cmd, options->setup, "simulation and tuning sections", true);
   cmd->add_option("--out", options->out, "The tuned control-point YAML (written atomically)")->required();
   cmd->add_option("--batch", options->batch, "Random training scenarios (default: the config's, 30)");
   cmd->add_option("--seed", options->seed, "Seed of the training batch")->capture_default_str();

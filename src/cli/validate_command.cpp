@@ -10,6 +10,7 @@
 
 #include "cli/commands.h"
 #include "cli/control_model_source.h"
+#include "cli/setup_options.h"
 #include "cli/report_writer.h"
 #include "common/atomic_file.h"
 #include "common/error.h"
@@ -33,15 +34,8 @@ struct ValidateOptions {
   bool no_sequential_check = false;
 };
 
-void addSetupOptions(CLI::App* cmd, sim::SimSetupOptions& setup) {
-  acceptFitSphereSets(setup);
-  cmd->add_option("--spheres", setup.spheres, "Control-point YAML (sphereguard export) or fit's spheres.yaml")
-      ->check(CLI::ExistingFile);
-  cmd->add_option("--urdf", setup.urdf, "The robot's URDF (its meshes are the ground truth)")
-      ->required()
-      ->check(CLI::ExistingFile);
-  cmd->add_option("--config", setup.config, "Robot config (configs/*.yaml): home poses, targets")
-      ->check(CLI::ExistingFile);
+// --coarse-spheres: validate and audit only (a testing aid).
+void addCoarseOption(CLI::App* cmd, sim::SimSetupOptions& setup) {
   cmd->add_option("--geometry", setup.geometry, "Ground-truth geometry: collision | visual (default: the model's)");
   cmd->add_option("--coarse-spheres", setup.coarse_spheres,
                   "Instead of --spheres, use N mesh-slice spheres per link (needs --config; for testing)");
@@ -50,7 +44,7 @@ void addSetupOptions(CLI::App* cmd, sim::SimSetupOptions& setup) {
 void runValidate(const ValidateOptions& options) {
   if (options.batch < 0) throw Error(ErrorKind::Usage, "--batch", std::to_string(options.batch), "must be >= 0");
   if (options.threads < 1) throw Error(ErrorKind::Usage, "--threads", std::to_string(options.threads), "must be >= 1");
-  const sim::SimSetup setup = sim::loadSimSetup(options.setup);
+  const sim::SimSetup setup = loadRecordedSimSetup(options.setup);
   const sim::ScenarioSet set(setup.model, setup.simulation);
   warnIfRepulsingAtHome(setup.model, set);
   std::vector<sim::Scenario> scenarios = set.standardSet();
@@ -103,7 +97,7 @@ struct AuditCommandOptions {
 };
 
 void runAudit(const AuditCommandOptions& options) {
-  const sim::SimSetup setup = sim::loadSimSetup(options.setup);
+  const sim::SimSetup setup = loadRecordedSimSetup(options.setup);
   const sim::AuditResult result = sim::auditConservativeness(setup.model, *setup.truth, options.audit);
   std::cout << sim::formatAudit(result);
   if (result.violations > 0) commandExitStatus() = static_cast<int>(ErrorKind::Validation);
@@ -129,7 +123,8 @@ void registerValidateCommand(CLI::App& app) {
       "Example:\n"
       "  sphereguard validate --spheres output/demo/spheres.yaml --urdf meshes/demo_dual_arm/demo_dual_arm.urdf \\\n"
       "    --config configs/demo.yaml --batch 200 --json output/demo/validate.json");
-  addSetupOptions(cmd, options->setup);
+  addSetupOptions(cmd, options->setup, "home poses, targets", false);
+  addCoarseOption(cmd, options->setup);
   cmd->add_option("--batch", options->batch, "Number of random scenarios")->capture_default_str();
   cmd->add_option("--seed", options->seed, "Seed of the random batch")->capture_default_str();
   cmd->add_option("--threads", options->threads, "Worker threads")->capture_default_str();
@@ -150,7 +145,8 @@ void registerValidateCommand(CLI::App& app) {
       "number of violations (gap > distance + 0.1 mm) and the worst case; exits with code 12 on any.\n\n"
       "Example:\n"
       "  sphereguard audit --spheres output/demo/spheres.yaml --urdf meshes/demo_dual_arm/demo_dual_arm.urdf");
-  addSetupOptions(acmd, audit->setup);
+  addSetupOptions(acmd, audit->setup, "arms (with --coarse-spheres)", false);
+  addCoarseOption(acmd, audit->setup);
   acmd->add_option("--configurations", audit->audit.configurations, "Random configurations")->capture_default_str();
   acmd->add_option("--seed", audit->audit.seed, "Seed")->capture_default_str();
   acmd->add_option("--threads", audit->audit.threads, "Worker threads")->capture_default_str();

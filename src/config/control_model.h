@@ -6,6 +6,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "kinematics/chain.h"
@@ -133,7 +134,9 @@ struct AxisAsRead {
 
 struct ControlModel {
   std::string robot_name;
-  std::string urdf;                  // path of the URDF it came from, as given to fit
+  std::string urdf;                  // the URDF it came from: relative to this file's folder (older files: as given to fit)
+  std::string robot_config;          // the robot config it was built with ("" = none), relative like urdf
+  std::vector<std::pair<std::string, std::string>> package_dirs;  // --package-dir PKG → DIR the meshes needed
   std::string source_hash;           // hash of the URDF and every mesh used ("sha256:...", see source_hash.h)
   std::vector<std::string> source_files;  // the hashed files, relative to the URDF's folder (URDF first)
   std::string geometry = "collision";  // collision | visual

@@ -233,9 +233,9 @@ void readIgnoredPairs(const Source& source, const YAML::Node& node, const std::s
     const YAML::Node reason_node = entry.required("reason");
     pair.reason = strict::string(source, reason_node, entry.child("reason"));
     if (pair.reason != "adjacent" && pair.reason != "default" && pair.reason != "always" && pair.reason != "never" &&
-        pair.reason != "user")
+        pair.reason != "always_near" && pair.reason != "user")
       fail(source, reason_node.Mark(), entry.child("reason"),
-           "unknown reason '" + pair.reason + "' (expected adjacent, default, always, never or user)");
+           "unknown reason '" + pair.reason + "' (expected adjacent, default, always, never, always_near or user)");
     const auto key = std::minmax(pair.link_a, pair.link_b);
     if (!seen.insert({key.first, key.second}).second)
       fail(source, list[i].Mark(), indexPath(path, i), "duplicate pair " + pair.link_a + " / " + pair.link_b);
@@ -270,8 +270,8 @@ void readMetrics(const Source& source, const YAML::Node& node, const std::string
 
 ControlModel readDocument(const Source& source, const YAML::Node& root) {
   const MapView map(source, root, "",
-                    {"format", "version", "robot", "urdf", "source_hash", "source_files", "geometry", "arms", "body",
-                     "ignored_pairs", "controller", "metrics"});
+                    {"format", "version", "robot", "urdf", "robot_config", "package_dirs", "source_hash", "source_files",
+                     "geometry", "arms", "body", "ignored_pairs", "controller", "metrics"});
   // Format and version first: a file of another format should not be reported as 20 schema errors.
   const YAML::Node format_node = map.required("format");
   const std::string format = strict::string(source, format_node, "format");
@@ -287,6 +287,12 @@ ControlModel readDocument(const Source& source, const YAML::Node& root) {
   ControlModel model;
   model.robot_name = nonEmptyName(source, map.required("robot"), "robot");
   model.urdf = strict::string(source, map.required("urdf"), "urdf");
+  if (const auto node = map.optional("robot_config")) model.robot_config = strict::string(source, *node, "robot_config");
+  if (const auto node = map.optional("package_dirs")) {
+    const MapView dirs = strict::anyKeyMap(source, *node, "package_dirs");  // named: entries() must outlive the loop
+    for (const auto& entry : dirs.entries())
+      model.package_dirs.emplace_back(entry.key, nonEmptyName(source, entry.value, dirs.child(entry.key)));
+  }
   const YAML::Node hash_node = map.required("source_hash");
   model.source_hash = strict::string(source, hash_node, "source_hash");
   if (!model.source_hash.empty()) {

@@ -98,6 +98,11 @@ std::string toControlYamlText(const ControlModel& model) {
   out += "version: " + std::to_string(kFormatVersion) + "\n";
   out += "robot: " + yamlString(model.robot_name) + "\n";
   out += "urdf: " + yamlString(model.urdf) + "\n";
+  if (!model.robot_config.empty()) out += "robot_config: " + yamlString(model.robot_config) + "\n";
+  if (!model.package_dirs.empty()) {
+    out += "package_dirs:\n";
+    for (const auto& [package, dir] : model.package_dirs) out += "  " + yamlString(package) + ": " + yamlString(dir) + "\n";
+  }
   out += "source_hash: " + yamlString(model.source_hash) + "\n";
   out += "source_files:" + std::string(model.source_files.empty() ? " []" : "") + "\n";
   for (const auto& file : model.source_files) out += "  - " + yamlString(file) + "\n";

@@ -112,6 +112,78 @@ nlohmann::ordered_json metricsObject(const Metrics& m) {
   return j;
 }
 
+std::string quotedList(const std::vector<std::string>& items) {
+  std::string out = "[";
+  for (size_t i = 0; i < items.size(); ++i) out += (i ? ", " : "") + quoted(items[i]);
+  return out + "]";
+}
+
+std::string robotRecordYaml(const RobotRecord& record) {
+  std::string out = "# The robot this was fitted on (paths relative to this file): later commands need only --spheres.\n";
+  out += "robot:\n";
+  out += "  urdf: " + quoted(record.urdf) + "\n";
+  if (!record.urdf_sha256.empty()) out += "  urdf_sha256: " + quoted(record.urdf_sha256) + "\n";
+  if (!record.config.empty()) out += "  config: " + quoted(record.config) + "\n";
+  if (!record.config_sha256.empty()) out += "  config_sha256: " + quoted(record.config_sha256) + "\n";
+  out += "  geometry: " + quoted(record.geometry) + "\n";
+  if (!record.package_dirs.empty()) {
+    out += "  package_dirs:\n";
+    for (const auto& [package, dir] : record.package_dirs) out += "    " + quoted(package) + ": " + quoted(dir) + "\n";
+  }
+  out += "  arms:" + std::string(record.arms.empty() ? " []" : "") + "\n";
+  for (const auto& arm : record.arms)
+    out += "    - {name: " + quoted(arm.name) + ", base: " + quoted(arm.base) + ", tip: " + quoted(arm.tip) +
+           (arm.tool.empty() ? "" : ", tool: " + quoted(arm.tool)) + "}\n";
+  out += "  body_links: " + quotedList(record.body_links) + "\n";
+  return out;
+}
+
+std::string scalarAt(const YAML::Node& node, const std::string& key, const std::string& file, const std::string& path,
+                     bool required) {
+  const YAML::Node value = node[key];
+  if (!value || value.IsNull()) {
+    if (required) throw Error(ErrorKind::Io, file, path + "." + key, "missing");
+    return "";
+  }
+  if (!value.IsScalar()) throw Error(ErrorKind::Io, file, path + "." + key, "expected a string");
+  return value.Scalar();
+}
+
+RobotRecord readRobotRecord(const YAML::Node& node, const std::string& file) {
+  if (!node.IsMap()) throw Error(ErrorKind::Io, file, "robot", "expected a map (urdf, arms, ...)");
+  RobotRecord record;
+  record.urdf = scalarAt(node, "urdf", file, "robot", true);
+  record.urdf_sha256 = scalarAt(node, "urdf_sha256", file, "robot", false);
+  record.config = scalarAt(node, "config", file, "robot", false);
+  record.config_sha256 = scalarAt(node, "config_sha256", file, "robot", false);
+  const std::string geometry = scalarAt(node, "geometry", file, "robot", false);
+  if (!geometry.empty()) record.geometry = geometry;
+  if (const YAML::Node dirs = node["package_dirs"]; dirs && !dirs.IsNull()) {
+    if (!dirs.IsMap()) throw Error(ErrorKind::Io, file, "robot.package_dirs", "expected a map PKG: DIR");
+    for (const auto& entry : dirs) {
+      if (!entry.second.IsScalar()) throw Error(ErrorKind::Io, file, "robot.package_dirs", "expected a map PKG: DIR");
+      record.package_dirs.emplace_back(entry.first.as<std::string>(), entry.second.Scalar());
+    }
+  }
+  if (const YAML::Node arms = node["arms"]; arms && !arms.IsNull()) {
+    if (!arms.IsSequence()) throw Error(ErrorKind::Io, file, "robot.arms", "expected a list of {name, base, tip}");
+    for (size_t i = 0; i < arms.size(); ++i) {
+      const std::string path = "robot.arms[" + std::to_string(i) + "]";
+      if (!arms[i].IsMap()) throw Error(ErrorKind::Io, file, path, "expected {name, base, tip}");
+      record.arms.push_back({scalarAt(arms[i], "name", file, path, true), scalarAt(arms[i], "base", file, path, true),
+                             scalarAt(arms[i], "tip", file, path, true), scalarAt(arms[i], "tool", file, path, false)});
+    }
+  }
+  if (const YAML::Node bodies = node["body_links"]; bodies && !bodies.IsNull()) {
+    if (!bodies.IsSequence()) throw Error(ErrorKind::Io, file, "robot.body_links", "expected a list of link names");
+    for (const auto& body : bodies) {
+      if (!body.IsScalar()) throw Error(ErrorKind::Io, file, "robot.body_links", "expected a list of link names");
+      record.body_links.push_back(body.Scalar());
+    }
+  }
+  return record;
+}
+
 }  // namespace
 
 SphereSetFormat parseSphereSetFormat(const std::string& name) {
@@ -126,6 +198,7 @@ std::string sphereSetYaml(const SphereSet& set) {
   out += "# Sphere set written by sphereguard fit: centers [m] in each link's frame, geometric radii [m].\n";
   out += "format: sphereguard-spheres\nversion: 1\n";
   out += "source: " + quoted(set.source) + "\n";
+  if (set.robot) out += robotRecordYaml(*set.robot);
   out += "links:\n";
   for (const auto& link : set.links) {
     out += "  " + quoted(link.link) + ":\n";
@@ -149,6 +222,7 @@ SphereSet readOurSpheresText(const std::string& text, const std::string& file) {
     throw Error(ErrorKind::Io, file, "format", "not a sphereguard spheres file (expected format: sphereguard-spheres)");
   SphereSet set;
   set.source = "ours: " + file;
+  if (const YAML::Node robot = root["robot"]; robot && !robot.IsNull()) set.robot = readRobotRecord(robot, file);
   const YAML::Node links = root["links"];
   if (!links || !links.IsMap()) throw Error(ErrorKind::Io, file, "links", "expected a map of link → {spheres}");
   for (const auto& entry : links) {

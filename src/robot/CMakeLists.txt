@@ -14,6 +14,7 @@ add_library(sphereguard_robot
   robot_model.cpp
   robot_config.cpp
   robot_inspection.cpp
+  arm_naming.cpp
   demo_robot.cpp)
 add_library(sphereguard::robot ALIAS sphereguard_robot)
 target_link_libraries(sphereguard_robot PUBLIC sphereguard::kinematics sphereguard::config sphereguard::common

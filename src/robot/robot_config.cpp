@@ -1,5 +1,7 @@
 #include "robot/robot_config.h"
 
+#include <algorithm>
+
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
@@ -126,7 +128,7 @@ RobotConfig parseRobotConfig(const std::string& yaml, const std::filesystem::pat
   }
   r.requireMap(root, "(top level)");
   r.allowOnly(root, "",
-              {"robot", "urdf", "geometry", "arms", "body_links", "repulsion_threshold", "margin", "link_margins",
+              {"robot", "urdf", "geometry", "arms", "body_links", "exclude_links", "repulsion_threshold", "margin", "link_margins",
                "acceleration_limits", "fit", "controller", "simulation", "tuning"});
 
   RobotConfig config;
@@ -162,6 +164,10 @@ RobotConfig parseRobotConfig(const std::string& yaml, const std::filesystem::pat
   }
 
   if (root["body_links"]) config.body_links = r.stringList(root["body_links"], "body_links");
+  if (root["exclude_links"]) config.exclude_links = r.stringList(root["exclude_links"], "exclude_links");
+  for (const auto& link : config.exclude_links)
+    if (std::find(config.body_links.begin(), config.body_links.end(), link) != config.body_links.end())
+      r.fail("exclude_links", "'" + link + "' is also in body_links: fit it or exclude it, not both");
   if (root["repulsion_threshold"]) config.repulsion_threshold = r.positive(root["repulsion_threshold"], "repulsion_threshold");
   if (root["margin"]) config.margin = r.nonNegative(root["margin"], "margin");
   if (const YAML::Node margins = root["link_margins"]) {
@@ -260,6 +266,8 @@ void checkRobotConfigAgainst(const RobotConfig& config, const RobotModel& model)
     }
   }
   for (size_t i = 0; i < config.body_links.size(); ++i) requireLink(config.body_links[i], "body_links[" + std::to_string(i) + "]");
+  for (size_t i = 0; i < config.exclude_links.size(); ++i)
+    requireLink(config.exclude_links[i], "exclude_links[" + std::to_string(i) + "]");
   for (const auto& [link, margin] : config.link_margins) requireLink(link, "link_margins." + link);
   for (const auto& [link, n] : config.fit.link_spheres) requireLink(link, "fit.link_spheres." + link);
   for (const auto& [joint, limit] : config.joint_accelerations) {

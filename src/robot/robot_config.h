@@ -13,6 +13,7 @@
 //     left:  {base: torso, tip: left_hand, tool: left_gripper}
 //     right: {base: torso, tip: right_hand}
 //   body_links: [head]           # static (non-arm) links covered by body spheres
+//   exclude_links: [pedestal]    # links with geometry left unfitted (all others are fitted)
 //   repulsion_threshold: 0.05    # rho [m]: surface distance where repulsion starts
 //   margin: 0.025                # default sphere margin [m]; rho/2 when absent
 //   link_margins: {left_hand: 0.03}
@@ -87,6 +88,9 @@ struct RobotConfig {
   GeometryKind geometry = GeometryKind::Collision;
   std::vector<ArmSpec> arms;                  // in file order
   std::vector<std::string> body_links;
+  // Links with geometry that are not fitted (a pedestal the arms cannot reach, a sensor
+  // head); every other link with geometry outside the arms is fitted as a body link.
+  std::vector<std::string> exclude_links;
   double repulsion_threshold = 0.05;
   std::optional<double> margin;
   std::map<std::string, double> link_margins;

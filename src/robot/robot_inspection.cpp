@@ -5,6 +5,8 @@
 #include <iomanip>
 #include <sstream>
 
+#include "robot/arm_naming.h"
+
 namespace sg::robot {
 
 namespace {
@@ -46,22 +48,15 @@ RobotInspection inspectRobot(const RobotModel& model, GeometryKind geometry, con
   RobotInspection out;
   out.geometry = geometry;
   std::vector<ArmSpec> specs;
+  std::vector<std::string> evidence;
   if (config != nullptr) {
     checkRobotConfigAgainst(*config, model);
     specs = config->arms;
   } else {
     out.arms_proposed = true;
-    const auto proposals = model.proposeArms();
-    for (size_t i = 0; i < proposals.size(); ++i)
-      specs.push_back({"arm" + std::to_string(i + 1), proposals[i].base_link, proposals[i].tip_link, ""});
-    if (specs.size() == 2) {
-      const double y0 = model.zeroPose(specs[0].tip).translation().y();
-      const double y1 = model.zeroPose(specs[1].tip).translation().y();
-      if (std::abs(y0 - y1) > 1e-6) {
-        if (y0 < y1) std::swap(specs[0], specs[1]);
-        specs[0].name = "left";
-        specs[1].name = "right";
-      }
+    for (const auto& arm : proposeNamedArms(model)) {
+      specs.push_back(arm.spec);
+      evidence.push_back(arm.evidence);
     }
   }
   for (const auto& spec : specs) {
@@ -70,6 +65,7 @@ RobotInspection inspectRobot(const RobotModel& model, GeometryKind geometry, con
     const kin::Chain chain = model.chain(spec.base, spec.tip, spec.tool);
     arm.dof = chain.dof();
     for (const auto& j : chain.joints()) arm.joints.push_back(j.name);
+    if (out.arms.size() < evidence.size()) arm.evidence = evidence[out.arms.size()];
     out.arms.push_back(std::move(arm));
   }
 
@@ -125,6 +121,7 @@ std::string formatInspection(const RobotModel& model, const RobotInspection& ins
     s << ", " << arm.dof << " joints:";
     for (const auto& j : arm.joints) s << " " << j;
     s << "\n";
+    if (!arm.evidence.empty()) s << "    named " << arm.spec.name << ": " << arm.evidence << "\n";
   }
 
   s << "\nLink geometry (" << geometryKindName(inspection.geometry) << ", link frame, metres):\n";

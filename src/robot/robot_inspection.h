@@ -26,6 +26,7 @@ struct ArmSummary {
   ArmSpec spec;
   int dof = 0;
   std::vector<std::string> joints;
+  std::string evidence;  // proposed arms: why this name (arm_naming.h)
 };
 
 struct RobotInspection {
@@ -37,8 +38,7 @@ struct RobotInspection {
   int total_triangles = 0;
 };
 
-// Arms from `config` when given (checked against the model), else proposeArms() named
-// left/right by the side their tip is on at the zero pose (y > 0 is left), or arm1, arm2...
+// Arms from `config` when given (checked against the model), else proposeNamedArms().
 RobotInspection inspectRobot(const RobotModel& model, GeometryKind geometry, const RobotConfig* config = nullptr);
 
 std::string formatKinematicTree(const RobotModel& model);

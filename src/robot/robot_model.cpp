@@ -44,6 +44,7 @@ void loadElements(LinkGeometry& geometry, const std::string& link_name, const ch
                   const fs::path& urdf_dir, const LoadOptions& options, std::map<fs::path, MeshReadResult>& cache) {
   for (size_t i = 0; i < geometry.elements.size(); ++i) {
     GeometryElement& element = geometry.elements[i];
+    if (!element.error.empty()) continue;  // the reader found it broken
     const std::string prefix =
         urdf_file + ": link " + inQuotes(link_name) + " " + kind_name + "[" + std::to_string(i) + "]: ";
     Mesh raw;

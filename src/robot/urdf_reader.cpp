@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <functional>
 #include <map>
@@ -31,7 +32,46 @@ struct XmlTree {
   std::map<std::string, std::vector<std::string>> child_joints_of_link;  // document order
   std::map<std::string, std::string> child_of_joint;
   std::string root;
+  // Per link, its <collision> and <visual> elements as the file has them, and what is wrong
+  // with each one's <origin> ("" = nothing): urdfdom drops elements it cannot parse.
+  struct GeometryXml {
+    int line = 0;
+    std::string problem;
+  };
+  std::map<std::string, std::vector<GeometryXml>> collisions, visuals;
 };
+
+// "" when `text` (an <origin> xyz or rpy) is three finite numbers, else what is wrong.
+std::string tripleProblem(const char* attribute, const char* text) {
+  if (text == nullptr) return "";
+  std::istringstream in(text);
+  std::string token;
+  int count = 0;
+  while (in >> token) {
+    char* end = nullptr;
+    const double value = std::strtod(token.c_str(), &end);
+    if (end == token.c_str() || *end != '\0') return std::string(attribute) + " '" + text + "' is not three numbers";
+    if (!std::isfinite(value)) return std::string(attribute) + " '" + text + "' is not finite (NaN or inf)";
+    ++count;
+  }
+  if (count != 3) return std::string(attribute) + " '" + text + "' is not three numbers";
+  return "";
+}
+
+std::vector<XmlTree::GeometryXml> geometryXml(const tinyxml2::XMLElement* link, const char* kind) {
+  std::vector<XmlTree::GeometryXml> out;
+  for (const auto* e = link->FirstChildElement(kind); e != nullptr; e = e->NextSiblingElement(kind)) {
+    XmlTree::GeometryXml g;
+    g.line = e->GetLineNum();
+    if (const auto* origin = e->FirstChildElement("origin")) {
+      g.problem = tripleProblem("origin xyz", origin->Attribute("xyz"));
+      if (g.problem.empty()) g.problem = tripleProblem("origin rpy", origin->Attribute("rpy"));
+    }
+    if (g.problem.empty() && e->FirstChildElement("geometry") == nullptr) g.problem = "has no <geometry>";
+    out.push_back(std::move(g));
+  }
+  return out;
+}
 
 XmlTree checkStructure(const std::string& xml, const std::string& file) {
   tinyxml2::XMLDocument doc;
@@ -52,6 +92,8 @@ XmlTree checkStructure(const std::string& xml, const std::string& file) {
                   "defined twice (first on line " + std::to_string(tree.link_line[name]) + ")");
     tree.link_names.push_back(name);
     tree.link_line[name] = e->GetLineNum();
+    tree.collisions[name] = geometryXml(e, "collision");
+    tree.visuals[name] = geometryXml(e, "visual");
   }
   if (tree.link_names.empty()) throw Error(ErrorKind::Urdf, file, "robot", "has no links");
 
@@ -196,6 +238,10 @@ GeometryElement toElement(const urdf::Geometry* geometry, const urdf::Pose& orig
   return element;
 }
 
+size_t countProblems(const std::vector<XmlTree::GeometryXml>& xml) {
+  return static_cast<size_t>(std::count_if(xml.begin(), xml.end(), [](const auto& g) { return !g.problem.empty(); }));
+}
+
 JointKind toJointKind(int type) {
   switch (type) {
     case urdf::Joint::REVOLUTE: return JointKind::Revolute;
@@ -224,16 +270,33 @@ UrdfDescription parseUrdf(const std::string& xml, const std::string& file) {
     link.name = link_name;
     if (auto it = tree.parent_joint_of_link.find(link_name); it != tree.parent_joint_of_link.end()) link.parent_joint = it->second;
     if (auto it = tree.child_joints_of_link.find(link_name); it != tree.child_joints_of_link.end()) link.child_joints = it->second;
-    for (size_t i = 0; i < urdf_link->collision_array.size(); ++i) {
-      const auto& c = urdf_link->collision_array[i];
-      const std::string element_name = "link " + inQuotes(link_name) + " collision[" + std::to_string(i) + "]";
-      link.collision.elements.push_back(toElement(c->geometry.get(), c->origin, file, element_name));
-    }
-    for (size_t i = 0; i < urdf_link->visual_array.size(); ++i) {
-      const auto& v = urdf_link->visual_array[i];
-      const std::string element_name = "link " + inQuotes(link_name) + " visual[" + std::to_string(i) + "]";
-      link.visual.elements.push_back(toElement(v->geometry.get(), v->origin, file, element_name));
-    }
+    // The file's elements in order: a broken one becomes an element with only its error
+    // (the fit refuses it by name); the others take urdfdom's elements in turn.
+    auto addElements = [&](const auto& parsed, const std::vector<XmlTree::GeometryXml>& xml, const char* kind,
+                           LinkGeometry& geometry) {
+      size_t next = 0;
+      for (size_t i = 0; i < xml.size(); ++i) {
+        const std::string element_name =
+            "link " + inQuotes(link_name) + " " + kind + "[" + std::to_string(i) + "] (line " + std::to_string(xml[i].line) + ")";
+        const bool dropped = !xml[i].problem.empty() || next >= parsed.size();
+        if (dropped) {
+          GeometryElement broken;
+          broken.error = file + ": " + element_name + ": " +
+                         (xml[i].problem.empty() ? "urdfdom could not read it" + (urdfdom_errors.empty() ? "" : " (" + urdfdom_errors + ")")
+                                                 : xml[i].problem);
+          geometry.elements.push_back(std::move(broken));
+          // urdfdom kept an element with a bad origin (parsed as NaN) only if it read it at all.
+          if (!xml[i].problem.empty() && parsed.size() + countProblems(xml) > xml.size() && next < parsed.size()) ++next;
+          continue;
+        }
+        const auto& g = parsed[next++];
+        geometry.elements.push_back(toElement(g->geometry.get(), g->origin, file, element_name));
+        if (!geometry.elements.back().origin.matrix().allFinite())
+          geometry.elements.back().error = file + ": " + element_name + ": origin is not finite (NaN or inf)";
+      }
+    };
+    addElements(urdf_link->collision_array, tree.collisions.at(link_name), "collision", link.collision);
+    addElements(urdf_link->visual_array, tree.visuals.at(link_name), "visual", link.visual);
     out.links.push_back(std::move(link));
     for (const auto& joint_name : tree.child_joints_of_link.count(link_name) ? tree.child_joints_of_link.at(link_name)
                                                                                 : std::vector<std::string>{}) {

@@ -15,6 +15,7 @@ add_library(sphereguard_sim
   sim_controller.cpp
   simulation_config.cpp
   scenario.cpp
+  home_search.cpp
   metrics.cpp
   simulator.cpp
   validation.cpp

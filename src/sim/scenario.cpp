@@ -3,9 +3,12 @@
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <optional>
 #include <random>
 
 #include "common/error.h"
+#include "sim/home_search.h"
 #include "sim/sphere_gap.h"
 
 namespace sg::sim {
@@ -64,25 +67,30 @@ ScenarioSet::ScenarioSet(const config::ControlModel& model, SimulationConfig con
     : model_(&model), config_(std::move(config)) {
   if (model.arms.size() < 2)
     throw Error(ErrorKind::Arm, model.urdf, "arms", "the simulation needs two arms");
+  std::array<std::optional<Eigen::VectorXd>, 2> configured;
   for (int a = 0; a < 2; ++a) {
     const auto& arm = model.arms[static_cast<size_t>(a)];
     const kin::Chain& chain = arm.chain;
-    Eigen::VectorXd q(chain.dof());
     auto it = config_.home.find(arm.name);
-    if (it != config_.home.end()) {
-      if (static_cast<int>(it->second.size()) != chain.dof())
-        throw Error(ErrorKind::RobotConfig, "simulation", "home." + arm.name,
-                    "has " + std::to_string(it->second.size()) + " values, the arm has " +
-                        std::to_string(chain.dof()) + " joints");
-      for (int k = 0; k < chain.dof(); ++k) q[k] = it->second[static_cast<size_t>(k)];
-    } else {
-      // The middle of each joint's range: a bent, non-singular pose for most arms.
-      for (int k = 0; k < chain.dof(); ++k) {
-        const auto& joint = chain.joints()[static_cast<size_t>(k)];
-        q[k] = bounded(joint) ? 0.5 * (joint.lower + joint.upper) : 0.0;
-      }
-    }
-    home_[a] = clampToLimits(chain, q);
+    if (it == config_.home.end()) continue;
+    if (static_cast<int>(it->second.size()) != chain.dof())
+      throw Error(ErrorKind::RobotConfig, "simulation", "home." + arm.name,
+                  "has " + std::to_string(it->second.size()) + " values, the arm has " + std::to_string(chain.dof()) +
+                      " joints");
+    Eigen::VectorXd q(chain.dof());
+    for (int k = 0; k < chain.dof(); ++k) q[k] = it->second[static_cast<size_t>(k)];
+    configured[static_cast<size_t>(a)] = clampToLimits(chain, q);
+  }
+  if (configured[0] && configured[1]) {
+    home_ = {*configured[0], *configured[1]};
+    home_note_ = "configured (simulation.home)";
+  } else {
+    const HomeSearch search = searchHomePose(model, configured);
+    home_ = search.home;
+    home_note_ = search.note;
+  }
+  for (int a = 0; a < 2; ++a) {
+    const kin::Chain& chain = model.arms[static_cast<size_t>(a)].chain;
     kin::ChainPose pose(chain.dof());
     chain.forward(home_[a], pose);
     home_tool_[a] = pose.tip;
@@ -188,6 +196,16 @@ Scenario ScenarioSet::random(uint64_t seed, int index) const {
     chain.forward(home_[a], home_pose[a]);
   }
   const double clearance = config_.random.clearance;
+  const double home_gap = spheres.evaluate(home_pose[0], home_pose[1]).gap;
+  char numbers[160];
+  if (home_gap < clearance) {
+    std::snprintf(numbers, sizeof numbers, "the arms' spheres are %.1f mm apart at home, below the %.1f mm",
+                  1000 * home_gap, 1000 * clearance);
+    throw Error(ErrorKind::Usage, "random scenario", std::to_string(seed) + "#" + std::to_string(index),
+                std::string(numbers) + " every scenario needs (simulation.random.clearance): move the home pose "
+                "(simulation.home) or lower the clearance");
+  }
+  long long too_far = 0, target_close = 0;
   for (int attempt = 0; attempt < kMaxDraws; ++attempt) {
     std::array<Eigen::VectorXd, 2> q;
     for (int a = 0; a < 2; ++a) {
@@ -203,9 +221,14 @@ Scenario ScenarioSet::random(uint64_t seed, int index) const {
     }
     const double path_distance = segmentDistance(home_pose[0].tip.translation(), target_pose[0].tip.translation(),
                                                  home_pose[1].tip.translation(), target_pose[1].tip.translation());
-    if (path_distance > config_.random.conflict_distance) continue;
-    if (spheres.evaluate(target_pose[0], target_pose[1]).gap < clearance) continue;
-    if (spheres.evaluate(home_pose[0], home_pose[1]).gap < clearance) continue;
+    if (path_distance > config_.random.conflict_distance) {
+      ++too_far;
+      continue;
+    }
+    if (spheres.evaluate(target_pose[0], target_pose[1]).gap < clearance) {
+      ++target_close;
+      continue;
+    }
     Scenario s = withTargets("random:" + std::to_string(seed) + "#" + std::to_string(index),
                              target_pose[0].tip.translation(), target_pose[1].tip.translation());
     if (config_.hold_orientation) {
@@ -214,9 +237,12 @@ Scenario ScenarioSet::random(uint64_t seed, int index) const {
     }
     return s;
   }
-  throw Error(ErrorKind::Internal, "random scenario", std::to_string(seed) + "#" + std::to_string(index),
-              "no conflicting, collision-free target pair found in " + std::to_string(kMaxDraws) +
-                  " draws (home poses in collision?)");
+  std::snprintf(numbers, sizeof numbers, "%lld had tool paths farther apart than %.0f mm, %lld had targets whose spheres "
+                "are closer than %.0f mm", too_far, 1000 * config_.random.conflict_distance, target_close, 1000 * clearance);
+  throw Error(ErrorKind::Usage, "random scenario", std::to_string(seed) + "#" + std::to_string(index),
+              "no conflicting, collision-free target pair in " + std::to_string(kMaxDraws) + " draws: " + numbers +
+                  " (raise simulation.random.conflict_distance or spread, lower its clearance, or move simulation.home "
+                  "so the arms' workspaces overlap)");
 }
 
 std::vector<Scenario> ScenarioSet::standardSet() const {

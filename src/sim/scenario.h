@@ -3,7 +3,8 @@
 // one point between them), `crossing` (each target on the other arm's side, variants 1-3:
 // high, low, mid) and `random` (a seeded batch of target pairs whose straight
 // end-effector paths conflict). Targets come from the config's `simulation:` section or,
-// when absent, from the arms' home end-effector positions. Everything is deterministic.
+// when absent, from the arms' home end-effector positions; the home from the config or,
+// when absent, from searchHomePose (home_search.h). Everything is deterministic.
 #include <Eigen/Geometry>
 #include <array>
 #include <cstdint>
@@ -25,18 +26,23 @@ struct Scenario {
 class ScenarioSet {
  public:
   // Throws sg::Error(RobotConfig) when a configured home pose has the wrong joint count.
+  // Without a configured home for an arm it searches one (a few ms to a second).
   ScenarioSet(const config::ControlModel& model, SimulationConfig config);
 
   const SimulationConfig& config() const { return config_; }
   const std::array<Eigen::VectorXd, 2>& home() const { return home_; }
   const std::array<Eigen::Isometry3d, 2>& homeTool() const { return home_tool_; }
+  // Where the home came from: "configured (simulation.home)" or the home search's note
+  // (home_search.h) for arms the config gives none.
+  const std::string& homeNote() const { return home_note_; }
 
   Scenario sameTarget() const;
   Scenario crossing(int variant) const;  // 1: left high / right low, 2: left low / right high, 3: level
   int crossingVariants() const;
   // Run `index` of the seeded random batch: target joints sampled around home, kept when the
   // two straight EE paths come within conflict_distance and both home and target poses
-  // keep the sphere clearance. Throws sg::Error(Internal) when no such pair is found.
+  // keep the sphere clearance. Throws sg::Error(Usage) when no such pair is found, saying how
+  // many draws failed which test and which setting to change.
   Scenario random(uint64_t seed, int index) const;
 
   std::vector<Scenario> standardSet() const;  // same_target, crossing:1..N
@@ -55,6 +61,7 @@ class ScenarioSet {
   SimulationConfig config_;
   std::array<Eigen::VectorXd, 2> home_;
   std::array<Eigen::Isometry3d, 2> home_tool_;
+  std::string home_note_;
 };
 
 // Smallest distance between segments [a0, a1] and [b0, b1].

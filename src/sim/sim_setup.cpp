@@ -11,6 +11,7 @@ SimSetup loadSimSetup(const SimSetupOptions& options) {
   if (!options.config.empty()) setup.robot_config = robot::loadRobotConfig(options.config);
   robot::LoadOptions load;
   load.package_dirs = options.package_dirs;
+  setup.package_dirs = options.package_dirs;
   setup.robot = robot::RobotModel::load(options.urdf, load);
   if (options.coarse_spheres > 0) {
     if (!setup.robot_config)

@@ -31,6 +31,7 @@ struct SimSetupOptions {
 };
 
 struct SimSetup {
+  std::map<std::string, std::filesystem::path> package_dirs;  // the ones the robot was loaded with
   robot::RobotModel robot;
   config::ControlModel model;
   std::optional<robot::RobotConfig> robot_config;

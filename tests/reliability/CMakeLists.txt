@@ -1,7 +1,7 @@
 # Reliability (issue 8): the bad-input table and the interrupted fit through the real
 # `sphereguard` binary, and the replay of the fuzz targets' seed corpora.
 sg_add_test(test_reliability
-  SOURCES bad_input_test.cpp interrupted_fit_test.cpp
+  SOURCES bad_input_test.cpp interrupted_fit_test.cpp unconfigured_robot_test.cpp
   LIBS sphereguard::common)
 target_compile_definitions(test_reliability PRIVATE SPHEREGUARD_CLI="$<TARGET_FILE:sphereguard>")
 add_dependencies(test_reliability sphereguard)

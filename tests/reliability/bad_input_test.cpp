@@ -228,6 +228,20 @@ std::vector<Row> badInputs() {
   rows.push_back(fitRow("GeometryBoxOfZeroSize",
                         robotUrdf("<collision><geometry><box size=\"0 0.1 0.1\"/></geometry></collision>"), kRobotConfig,
                         ErrorKind::Geometry, {"robot.urdf", "link 'left_link1' collision[0]", "box size must be positive"}));
+  // urdfdom drops a <collision> whose origin it cannot parse; sphereguard names it instead of
+  // fitting the link without it (or, with nothing left, not at all).
+  rows.push_back(fitRow("GeometryNanCollisionOrigin",
+                        robotUrdf("<collision><origin xyz=\"nan 0 0.1\"/><geometry><cylinder radius=\"0.04\" "
+                                  "length=\"0.2\"/></geometry></collision>"),
+                        kRobotConfig, ErrorKind::Geometry,
+                        {"robot.urdf", "link 'left_link1' collision[0] (line", "origin xyz 'nan 0 0.1' is not finite"}));
+  rows.push_back(fitRow("GeometryInfCollisionRpy",
+                        robotUrdf("<collision><origin xyz=\"0 0 0.1\" rpy=\"0 inf 0\"/><geometry><cylinder "
+                                  "radius=\"0.04\" length=\"0.2\"/></geometry></collision>"),
+                        kRobotConfig, ErrorKind::Geometry, {"robot.urdf", "link 'left_link1' collision[0]", "rpy", "not finite"}));
+  rows.push_back(fitRow("RobotConfigLinkBothFittedAndExcluded", base_urdf,
+                        kRobotConfig + std::string("body_links: [torso]\nexclude_links: [torso]\n"), ErrorKind::RobotConfig,
+                        {"robot.yaml", "exclude_links", "'torso' is also in body_links"}));
   rows.push_back(fitRow("GeometryLinkWithout", base_urdf, kRobotConfig + std::string("body_links: [camera]\n"),
                         ErrorKind::Geometry, {"robot.urdf", "link 'camera'", "no collision geometry", "robot.yaml"}));
 

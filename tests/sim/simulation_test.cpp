@@ -7,6 +7,7 @@
 #include "common/error.h"
 #include "sim/baseline_controllers.h"
 #include "sim/home_check.h"
+#include "sim/home_search.h"
 #include "sim/mesh_ground_truth.h"
 #include "sim/sequential_check.h"
 #include "sim/metrics.h"
@@ -325,11 +326,13 @@ namespace {
 // spheres (r 5 cm, margin 2.5 cm) level with each other at z 0.15, 0.275, ..., so the closest
 // pair's gap is the separation minus two radii and β = gap / (2 · 2.5 cm).
 TEST(HomeCheck, NamesThePairThatRepelsAtHomeWithItsBetaAndGap) {
+  SimulationConfig upright;  // given, so that no home search moves the arms off q = 0
+  upright.home = {{"left", std::vector<double>(7, 0.0)}, {"right", std::vector<double>(7, 0.0)}};
   const config::ControlModel apart = test::makeTestModel(0.6);  // gap 0.5 m: β 10
-  EXPECT_FALSE(repulsionAtHome(apart, ScenarioSet(apart, SimulationConfig{})).has_value());
+  EXPECT_FALSE(repulsionAtHome(apart, ScenarioSet(apart, upright)).has_value());
 
   const config::ControlModel close = test::makeTestModel(0.14);  // gap 4 cm: β 0.8
-  const auto arms = repulsionAtHome(close, ScenarioSet(close, SimulationConfig{}));
+  const auto arms = repulsionAtHome(close, ScenarioSet(close, upright));
   ASSERT_TRUE(arms.has_value());
   EXPECT_NEAR(arms->beta, 0.8, 1e-9);
   EXPECT_NEAR(arms->gap, 0.04, 1e-9);
@@ -341,7 +344,7 @@ TEST(HomeCheck, NamesThePairThatRepelsAtHomeWithItsBetaAndGap) {
   config::ControlModel with_body = test::makeTestModel(0.6);
   with_body.body_links.push_back({"torso", Eigen::Isometry3d::Identity()});
   with_body.body.push_back({"torso", Eigen::Vector3d(0.14, 0.3, 0.575), 0.05, 0.025});
-  const auto body = repulsionAtHome(with_body, ScenarioSet(with_body, SimulationConfig{}));
+  const auto body = repulsionAtHome(with_body, ScenarioSet(with_body, upright));
   ASSERT_TRUE(body.has_value());
   EXPECT_NEAR(body->beta, 0.8, 1e-9);
   EXPECT_NEAR(body->gap, 0.04, 1e-9);
@@ -355,7 +358,7 @@ TEST(HomeCheck, NamesThePairThatRepelsAtHomeWithItsBetaAndGap) {
 
   // Overlap (the body sphere 8 cm from the center: gap −2 cm, β −0.4) is a predicted collision.
   with_body.body[0].center.x() = 0.08;
-  const auto overlap = repulsionAtHome(with_body, ScenarioSet(with_body, SimulationConfig{}));
+  const auto overlap = repulsionAtHome(with_body, ScenarioSet(with_body, upright));
   ASSERT_TRUE(overlap.has_value());
   EXPECT_NEAR(overlap->beta, -0.4, 1e-9);
   EXPECT_NEAR(overlap->gap, -0.02, 1e-9);
@@ -420,6 +423,47 @@ TEST(SequentialCheck, TheArmThatClearsTheWayGoesFirst) {
   EXPECT_EQ(bench.order(left_home + left_outward, left_home), SequentialOrder::LeftFirst);
   EXPECT_EQ(bench.order(right_home, right_home + right_outward), SequentialOrder::RightFirst);
   EXPECT_STREQ(sequentialOrderName(SequentialOrder::RightFirst), "right_first");
+}
+
+}  // namespace
+}  // namespace sg::sim
+
+namespace sg::sim {
+namespace {
+
+// Without simulation.home the test arms' middle of range is q = 0: both arms straight up, a
+// singular pose. The search must leave it for a pose that is regular, repels nowhere, has
+// both tools ahead (+x) of their shoulders and nearer each other than the shoulders, and it
+// must find the same pose every time.
+TEST(HomeSearch, LeavesASingularMiddleForAClearPoseInFrontTheSameEveryTime) {
+  const config::ControlModel model = test::makeTestModel(0.6);
+  const HomeSearch first = searchHomePose(model, {std::nullopt, std::nullopt});
+  const HomeSearch again = searchHomePose(model, {std::nullopt, std::nullopt});
+  EXPECT_GT(first.draws, 0) << first.note;
+  EXPECT_TRUE(first.in_front) << first.note;
+  EXPECT_GE(first.beta_min, 1.0) << first.note;
+  for (int a = 0; a < 2; ++a) EXPECT_EQ(first.home[a], again.home[a]);
+  std::array<kin::ChainPose, 2> pose;
+  for (int a = 0; a < 2; ++a) {
+    const kin::Chain& chain = model.arms[static_cast<size_t>(a)].chain;
+    pose[a].resize(chain.dof());
+    chain.forward(first.home[a], pose[a]);
+    EXPECT_GT(pose[a].tip.translation().x(), pose[a].origins.col(0).x()) << "arm " << a;
+    for (int k = 0; k < chain.dof(); ++k) {
+      EXPECT_GE(first.home[a][k], chain.joints()[static_cast<size_t>(k)].lower);
+      EXPECT_LE(first.home[a][k], chain.joints()[static_cast<size_t>(k)].upper);
+    }
+  }
+  EXPECT_LE((pose[0].tip.translation() - pose[1].tip.translation()).norm(),
+            (pose[0].origins.col(0) - pose[1].origins.col(0)).norm());
+  // The scenario set uses it, and a configured arm keeps its own home.
+  const ScenarioSet set(model, SimulationConfig{});
+  EXPECT_EQ(set.home()[0], first.home[0]);
+  SimulationConfig left_given;
+  left_given.home = {{"left", std::vector<double>(7, 0.1)}};
+  const HomeSearch right_only = searchHomePose(model, {Eigen::VectorXd::Constant(7, 0.1), std::nullopt});
+  EXPECT_EQ(right_only.home[0], Eigen::VectorXd::Constant(7, 0.1));
+  EXPECT_EQ(ScenarioSet(model, left_given).home()[0], Eigen::VectorXd::Constant(7, 0.1));
 }
 
 }  // namespace

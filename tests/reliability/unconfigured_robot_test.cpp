@@ -1,0 +1,84 @@
+// A robot nobody configured (issue 16), through the real binary the way a newcomer runs it:
+// `fit --urdf X --out D`, then every other command from D/spheres.yaml alone — the spheres
+// file records its URDF (relative to itself, with its hash) and the arms fit used.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "common/atomic_file.h"
+#include "reliability/cli_runner.h"
+#include "support/test_support.h"
+
+namespace sg::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+void expectRuns(const std::vector<std::string>& args, const fs::path& log, const std::string& what) {
+  const CliResult r = runCli(args, log);
+  EXPECT_EQ(r.exit_code, 0) << what << "\nstdout: " << r.stdout_text << "\nstderr: " << r.stderr_text;
+}
+
+TEST(UnconfiguredRobot, FitThenEveryCommandFromTheSpheresFileAlone) {
+  TempDir dir;
+  const fs::path out = dir.path() / "D";
+  expectRuns({"fit", "--urdf", demoUrdf().string(), "--out", out.string(), "--no-report", "--spheres-per-arm", "6"},
+             dir.path() / "fit", "fit");
+  const std::string spheres = (out / "spheres.yaml").string();
+  const std::string text = readFile(spheres);
+  // The record: the URDF relative to the spheres file, its hash, the arms as fit named them.
+  const std::string relative = fs::relative(demoUrdf(), out).generic_string();
+  EXPECT_NE(text.find("  urdf: \"" + relative + "\""), std::string::npos) << text.substr(0, 800);
+  EXPECT_NE(text.find("  urdf_sha256: \""), std::string::npos);
+  EXPECT_NE(text.find("{name: \"left\", base: \"torso\", tip: \"left_link7\", tool: \"left_tool\"}"), std::string::npos)
+      << text.substr(0, 800);
+  EXPECT_NE(text.find("body_links: [\"base\"]"), std::string::npos) << text.substr(0, 800);
+
+  expectRuns({"export", "--spheres", spheres, "--format", "curobo", "--out", (dir.path() / "curobo.yml").string()},
+             dir.path() / "export_curobo", "export --format curobo (issue 4's command line)");
+  const fs::path control = dir.path() / "elsewhere" / "control_points.yaml";
+  fs::create_directories(control.parent_path());
+  expectRuns({"export", "--spheres", spheres, "--out", control.string()}, dir.path() / "export_ours", "export ours");
+  // The control-point YAML records the URDF relative to itself, so it works from anywhere.
+  EXPECT_NE(readFile(control).find("urdf: " + fs::relative(demoUrdf(), control.parent_path()).generic_string()),
+            std::string::npos);
+  const CliResult validate = runCli({"validate", "--spheres", control.string(), "--batch", "2", "--duration", "4",
+                                     "--no-report", "--no-sequential-check", "--threads", "1"},
+                                    dir.path() / "validate");
+  EXPECT_EQ(validate.exit_code, 0) << validate.stdout_text << validate.stderr_text;
+  EXPECT_NE(validate.stdout_text.find("home pose: "), std::string::npos) << validate.stdout_text;
+  expectRuns({"validate", "--spheres", spheres, "--batch", "1", "--duration", "3", "--no-report", "--no-sequential-check",
+              "--threads", "1"},
+             dir.path() / "validate_fit", "validate from fit's spheres.yaml");
+  expectRuns({"sim", "--spheres", spheres, "--scenario", "same_target", "--duration", "3"}, dir.path() / "sim", "sim");
+  expectRuns({"audit", "--spheres", control.string(), "--configurations", "20"}, dir.path() / "audit", "audit");
+  expectRuns({"report", "--spheres", spheres, "--out", (dir.path() / "R").string(), "--threads", "1"},
+             dir.path() / "report", "report");
+  EXPECT_TRUE(fs::exists(dir.path() / "R" / "report" / "index.html"));
+}
+
+TEST(UnconfiguredRobot, AMovedUrdfIsNamedAndAFlagStillOverrides) {
+  TempDir dir;
+  const fs::path robot = dir.path() / "robot";
+  fs::copy(demoUrdf().parent_path(), robot, fs::copy_options::recursive);
+  const fs::path urdf = robot / demoUrdf().filename();
+  const fs::path out = dir.path() / "D";
+  expectRuns({"fit", "--urdf", urdf.string(), "--out", out.string(), "--no-report", "--spheres-per-arm", "4"},
+             dir.path() / "fit", "fit");
+  fs::rename(robot, dir.path() / "moved");
+  const CliResult missing = runCli({"export", "--spheres", (out / "spheres.yaml").string(), "--format", "curobo", "--out",
+                                    (dir.path() / "c.yml").string()},
+                                   dir.path() / "missing");
+  EXPECT_NE(missing.exit_code, 0);
+  EXPECT_NE(missing.stderr_text.find("records " + urdf.lexically_normal().string() + ", which is not there"), std::string::npos)
+      << missing.stderr_text;
+  EXPECT_FALSE(fs::exists(dir.path() / "c.yml"));
+  expectRuns({"export", "--spheres", (out / "spheres.yaml").string(), "--format", "curobo", "--out",
+              (dir.path() / "c.yml").string(), "--urdf", (dir.path() / "moved" / demoUrdf().filename()).string()},
+             dir.path() / "override", "export with --urdf");
+}
+
+}  // namespace
+}  // namespace sg::test
