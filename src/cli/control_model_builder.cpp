@@ -160,9 +160,12 @@ std::vector<config::IgnoredPair> generateIgnoredPairs(const robot::RobotModel& r
   std::vector<double> q;
   for (const auto* joint : tree.movableJoints()) q.push_back(homeValue(*joint));
   tree.poses(q, poses);
+  // Only along one branch (as "never" below): two arms that touch at the zero pose (a dual
+  // UR10e stretched out, its arms overlapping) are a collision to prevent, not a default.
   for (size_t i = 0; i < n; ++i)
     for (size_t j = i + 1; j < n; ++j)
-      if (!decided[i][j] && linksTouch(balls[i], balls[j], poses)) add(i, j, "default");
+      if (!decided[i][j] && onOneBranch(robot, balls[i].link, balls[j].link) && linksTouch(balls[i], balls[j], poses))
+        add(i, j, "default");
 
   if (options.pair_samples <= 0) return pairs;
   std::mt19937_64 rng(options.pair_seed);

@@ -7,7 +7,7 @@
 // Ignored pairs are generated the way MoveIt's Setup Assistant builds its collision
 // matrix, on the spheres: "adjacent" (parent/child links, links joined by fixed joints
 // counting as one body), "default" (touching at the home pose: every joint at 0, or the
-// middle of its range when 0 is outside it), "always" (touching in every one of N random
+// middle of its range when 0 is outside it; links on one branch of the tree only), "always" (touching in every one of N random
 // poses), "never" (their influence spheres, r + margin, meeting in none of them: the
 // stricter test, since a pair ignored for "never" is one the controller cannot protect) and
 // "always_near" (influence spheres meeting in every pose, geometric spheres in none: a pair
