@@ -197,7 +197,7 @@ Scenario ScenarioSet::random(uint64_t seed, int index) const {
   }
   const double clearance = config_.random.clearance;
   const double home_gap = spheres.evaluate(home_pose[0], home_pose[1]).gap;
-  char numbers[160];
+  char numbers[240];
   if (home_gap < clearance) {
     std::snprintf(numbers, sizeof numbers, "the arms' spheres are %.1f mm apart at home, below the %.1f mm",
                   1000 * home_gap, 1000 * clearance);
@@ -205,7 +205,7 @@ Scenario ScenarioSet::random(uint64_t seed, int index) const {
                 std::string(numbers) + " every scenario needs (simulation.random.clearance): move the home pose "
                 "(simulation.home) or lower the clearance");
   }
-  long long too_far = 0, target_close = 0;
+  long long too_far = 0, target_close = 0, target_body = 0;
   for (int attempt = 0; attempt < kMaxDraws; ++attempt) {
     std::array<Eigen::VectorXd, 2> q;
     for (int a = 0; a < 2; ++a) {
@@ -229,6 +229,11 @@ Scenario ScenarioSet::random(uint64_t seed, int index) const {
       ++target_close;
       continue;
     }
+    // A target inside the body's spheres is one no body-aware controller may reach.
+    if (std::min(spheres.bodyGap(0, target_pose[0]), spheres.bodyGap(1, target_pose[1])) < clearance) {
+      ++target_body;
+      continue;
+    }
     Scenario s = withTargets("random:" + std::to_string(seed) + "#" + std::to_string(index),
                              target_pose[0].tip.translation(), target_pose[1].tip.translation());
     if (config_.hold_orientation) {
@@ -237,8 +242,10 @@ Scenario ScenarioSet::random(uint64_t seed, int index) const {
     }
     return s;
   }
-  std::snprintf(numbers, sizeof numbers, "%lld had tool paths farther apart than %.0f mm, %lld had targets whose spheres "
-                "are closer than %.0f mm", too_far, 1000 * config_.random.conflict_distance, target_close, 1000 * clearance);
+  std::snprintf(numbers, sizeof numbers,
+                "%lld had tool paths farther apart than %.0f mm, %lld had targets whose spheres are closer than %.0f mm, "
+                "%lld targets that near the body",
+                too_far, 1000 * config_.random.conflict_distance, target_close, 1000 * clearance, target_body);
   throw Error(ErrorKind::Usage, "random scenario", std::to_string(seed) + "#" + std::to_string(index),
               "no conflicting, collision-free target pair in " + std::to_string(kMaxDraws) + " draws: " + numbers +
                   " (raise simulation.random.conflict_distance or spread, lower its clearance, or move simulation.home "

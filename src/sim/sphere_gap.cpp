@@ -32,4 +32,14 @@ SphereGap SphereGapEvaluator::evaluate(const kin::ChainPose& arm0, const kin::Ch
   return out;
 }
 
+double SphereGapEvaluator::bodyGap(int arm, const kin::ChainPose& pose) const {
+  double gap = std::numeric_limits<double>::infinity();
+  for (const auto& s : model_->arms[static_cast<size_t>(arm)].spheres) {
+    const Eigen::Vector3d p = pose.frames[static_cast<size_t>(s.frame)] * s.center;
+    for (const auto& b : model_->body)
+      if (!ignored_.count({s.link, b.link})) gap = std::min(gap, (p - b.center).norm() - s.radius - b.radius);
+  }
+  return gap;
+}
+
 }  // namespace sg::sim

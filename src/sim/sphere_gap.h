@@ -22,6 +22,9 @@ class SphereGapEvaluator {
  public:
   explicit SphereGapEvaluator(const config::ControlModel& model);
   SphereGap evaluate(const kin::ChainPose& arm0, const kin::ChainPose& arm1) const;
+  // The smallest sphere gap between arm `arm` (at `pose`) and the static body spheres, over
+  // the pairs not ignored (+inf without body spheres).
+  double bodyGap(int arm, const kin::ChainPose& pose) const;
 
  private:
   const config::ControlModel* model_;
