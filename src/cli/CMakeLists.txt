@@ -5,6 +5,7 @@ add_executable(sphereguard
   inspect_command.cpp
   make_demo_robot_command.cpp
   fit_command.cpp
+  init_command.cpp
   compare_command.cpp
   export_command.cpp
   import_command.cpp

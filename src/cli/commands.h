@@ -11,6 +11,7 @@ namespace sg::cli {
 void registerInspectCommand(CLI::App& app);
 void registerMakeDemoRobotCommand(CLI::App& app);
 void registerFitCommand(CLI::App& app);
+void registerInitCommand(CLI::App& app);
 void registerCompareCommand(CLI::App& app);
 void registerExportCommand(CLI::App& app);
 void registerImportCommand(CLI::App& app);

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
 
   sg::cli::registerInspectCommand(app);
   sg::cli::registerMakeDemoRobotCommand(app);
+  sg::cli::registerInitCommand(app);
   sg::cli::registerFitCommand(app);
   sg::cli::registerCompareCommand(app);
   sg::cli::registerExportCommand(app);

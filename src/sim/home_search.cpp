@@ -135,8 +135,10 @@ HomeSearch searchHomePose(const config::ControlModel& model, const std::array<st
       }
       q[a] = clampToLimits(*chains[a], q[a]);
     }
-    std::vector<std::array<Eigen::VectorXd, 2>> candidates{q};
+    // The same joint values first: a symmetric home, where the arms are built as mirror images.
+    std::vector<std::array<Eigen::VectorXd, 2>> candidates;
     if (same_kind) candidates.push_back({q[0], clampToLimits(*chains[1], q[0])});
+    candidates.push_back(q);
     for (const auto& c : candidates) {
       result.draws = draw;
       const auto j = judge(c, radius);

@@ -80,5 +80,32 @@ TEST(UnconfiguredRobot, AMovedUrdfIsNamedAndAFlagStillOverrides) {
              dir.path() / "override", "export with --urdf");
 }
 
+// `init` writes a config that the other commands take as it is: arms, tools, body links and
+// a home pose; a second init refuses to overwrite it without --force.
+TEST(UnconfiguredRobot, InitWritesAConfigThatFitAndInspectAccept) {
+  TempDir dir;
+  const fs::path config = dir.path() / "configs" / "demo.yaml";
+  fs::create_directories(config.parent_path());
+  expectRuns({"init", demoUrdf().string(), "--out", config.string()}, dir.path() / "init", "init");
+  const std::string text = readFile(config);
+  EXPECT_NE(text.find("  left: {base: torso, tip: left_link7, tool: left_tool}"), std::string::npos) << text;
+  EXPECT_NE(text.find("  right: {base: torso, tip: right_link7, tool: right_tool}"), std::string::npos) << text;
+  EXPECT_NE(text.find("body_links: [base]"), std::string::npos) << text;
+  EXPECT_NE(text.find("urdf: " + fs::relative(demoUrdf(), config.parent_path()).generic_string()), std::string::npos);
+  EXPECT_NE(text.find("simulation:\n  home:\n    left: ["), std::string::npos) << text;
+  const CliResult again = runCli({"init", demoUrdf().string(), "--out", config.string()}, dir.path() / "again");
+  EXPECT_EQ(again.exit_code, 2) << again.stderr_text;
+  EXPECT_NE(again.stderr_text.find("--force"), std::string::npos) << again.stderr_text;
+  // The config names its URDF: inspect and fit need nothing else.
+  expectRuns({"inspect", demoUrdf().string(), "--config", config.string()}, dir.path() / "inspect", "inspect --config");
+  expectRuns({"fit", "--urdf", demoUrdf().string(), "--config", config.string(), "--out", (dir.path() / "D").string(),
+              "--no-report", "--spheres-per-arm", "4"},
+             dir.path() / "fit", "fit --config (init's)");
+  expectRuns({"validate", "--spheres", (dir.path() / "D" / "spheres.yaml").string(), "--batch", "1", "--duration", "3",
+              "--no-report", "--no-sequential-check", "--threads", "1"},
+             dir.path() / "validate", "validate, config from the record");
+  EXPECT_NE(readFile(dir.path() / "validate.stdout").find("home pose: configured (simulation.home)"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace sg::test
