@@ -97,7 +97,9 @@ ScenarioSet::ScenarioSet(const config::ControlModel& model, SimulationConfig con
   }
 }
 
-bool ScenarioSet::reachable(int arm, const Eigen::Vector3d& target) const {
+bool ScenarioSet::reachable(int arm, const Eigen::Vector3d& target) const { return driveAlone(arm, target, nullptr); }
+
+bool ScenarioSet::driveAlone(int arm, const Eigen::Vector3d& target, const SphereGapEvaluator* body_check) const {
   const kin::Chain& chain = model_->arms[static_cast<size_t>(arm)].chain;
   PlannerGoal goal;
   goal.waypoints = {target};
@@ -110,6 +112,7 @@ bool ScenarioSet::reachable(int arm, const Eigen::Vector3d& target) const {
   const double damping = model_->controller.damping;
   for (int tick = 0; tick * dt < config_.duration; ++tick) {
     chain.forward(q, pose);
+    if (body_check && body_check->bodyGap(arm, pose) < 0) return false;
     if ((pose.tip.translation() - target).norm() < config_.planner.tolerance) return true;
     chain.tipJacobian(pose, jacobian);
     Twist twist = planner.plan(pose.tip);
@@ -197,7 +200,7 @@ Scenario ScenarioSet::random(uint64_t seed, int index) const {
   }
   const double clearance = config_.random.clearance;
   const double home_gap = spheres.evaluate(home_pose[0], home_pose[1]).gap;
-  char numbers[240];
+  char numbers[320];
   if (home_gap < clearance) {
     std::snprintf(numbers, sizeof numbers, "the arms' spheres are %.1f mm apart at home, below the %.1f mm",
                   1000 * home_gap, 1000 * clearance);
@@ -205,7 +208,7 @@ Scenario ScenarioSet::random(uint64_t seed, int index) const {
                 std::string(numbers) + " every scenario needs (simulation.random.clearance): move the home pose "
                 "(simulation.home) or lower the clearance");
   }
-  long long too_far = 0, target_close = 0, target_body = 0;
+  long long too_far = 0, target_close = 0, target_body = 0, path_body = 0;
   for (int attempt = 0; attempt < kMaxDraws; ++attempt) {
     std::array<Eigen::VectorXd, 2> q;
     for (int a = 0; a < 2; ++a) {
@@ -234,6 +237,13 @@ Scenario ScenarioSet::random(uint64_t seed, int index) const {
       ++target_body;
       continue;
     }
+    // So is a path through them: the nominal path of each arm alone must stay out of the
+    // body's spheres (speed scaling keeps the path; only the other arm is to be waited for).
+    if (!model_->body.empty() && (!driveAlone(0, target_pose[0].tip.translation(), &spheres) ||
+                                  !driveAlone(1, target_pose[1].tip.translation(), &spheres))) {
+      ++path_body;
+      continue;
+    }
     Scenario s = withTargets("random:" + std::to_string(seed) + "#" + std::to_string(index),
                              target_pose[0].tip.translation(), target_pose[1].tip.translation());
     if (config_.hold_orientation) {
@@ -244,8 +254,8 @@ Scenario ScenarioSet::random(uint64_t seed, int index) const {
   }
   std::snprintf(numbers, sizeof numbers,
                 "%lld had tool paths farther apart than %.0f mm, %lld had targets whose spheres are closer than %.0f mm, "
-                "%lld targets that near the body",
-                too_far, 1000 * config_.random.conflict_distance, target_close, 1000 * clearance, target_body);
+                "%lld targets that near the body, %lld paths through it (or not reaching the target)",
+                too_far, 1000 * config_.random.conflict_distance, target_close, 1000 * clearance, target_body, path_body);
   throw Error(ErrorKind::Usage, "random scenario", std::to_string(seed) + "#" + std::to_string(index),
               "no conflicting, collision-free target pair in " + std::to_string(kMaxDraws) + " draws: " + numbers +
                   " (raise simulation.random.conflict_distance or spread, lower its clearance, or move simulation.home "

@@ -14,6 +14,7 @@
 #include "config/control_model.h"
 #include "sim/planner.h"
 #include "sim/simulation_config.h"
+#include "sim/sphere_gap.h"
 
 namespace sg::sim {
 
@@ -41,8 +42,10 @@ class ScenarioSet {
   int crossingVariants() const;
   // Run `index` of the seeded random batch: target joints sampled around home, kept when the
   // two straight EE paths come within conflict_distance and both home and target poses
-  // keep the sphere clearance. Throws sg::Error(Usage) when no such pair is found, saying how
-  // many draws failed which test and which setting to change.
+  // keep the sphere clearance (from each other and from the body; with body spheres, each
+  // arm alone must also reach its target on the nominal path without entering them).
+  // Throws sg::Error(Usage) when no such pair is found, saying how many draws failed which
+  // test and which setting to change.
   Scenario random(uint64_t seed, int index) const;
 
   std::vector<Scenario> standardSet() const;  // same_target, crossing:1..N
@@ -56,6 +59,9 @@ class ScenarioSet {
 
  private:
   Scenario withTargets(std::string name, const Eigen::Vector3d& left, const Eigen::Vector3d& right) const;
+  // Drives arm `arm` alone from home toward `target` with the nominal planner: whether it gets
+  // there, and (with `body_check`) without its spheres entering the body's.
+  bool driveAlone(int arm, const Eigen::Vector3d& target, const SphereGapEvaluator* body_check) const;
 
   const config::ControlModel* model_;
   SimulationConfig config_;
