@@ -16,6 +16,7 @@
 
 #include "common/error.h"
 #include "fit/coverage_samples.h"
+#include "fit/joint_sweep.h"
 #include "fit/mirror.h"
 
 namespace sg::fit {
@@ -412,6 +413,23 @@ SphereSet fitRobot(const robot::RobotModel& model, const RobotFitOptions& option
                            options.evaluation);
     out.metrics.certified_gap_bound = report.certified_gap_bound;
     out.metrics.certification_growth = report.growth;
+    // A body link sliding on a prismatic joint outside the arms (a finger): its spheres cover
+    // the joint's whole travel, since the controller sees the joint at 0.
+    if (arm_of[index] < 0) {
+      const robot::Link& top = model.link(job.link);
+      const robot::Joint* joint = top.parent_joint.empty() ? nullptr : model.findJoint(top.parent_joint);
+      if (joint != nullptr && joint->kind == robot::JointKind::Prismatic && joint->upper > joint->lower) {
+        const JointSweep sweep = sweepAlongPrismaticJoint(out.spheres, joint->axis, joint->lower, joint->upper);
+        out.spheres = sweep.spheres;
+        out.metrics.n = static_cast<int>(out.spheres.size());
+        out.swept_copies = sweep.copies;
+        std::ostringstream text;
+        text.precision(3);
+        text << "covers " << joint->name << "'s travel [" << joint->lower << ", " << joint->upper << "] m: "
+             << sweep.copies << " copies, radii +" << sweep.growth * 1000 << " mm (other metrics at q = 0)";
+        out.note += (out.note.empty() ? "" : "; ") + text.str();
+      }
+    }
     out.metrics.fit_seconds = job.seconds + secondsSince(t0);
     finished[index] = std::move(out);
     done[index] = true;

@@ -305,7 +305,8 @@ BothFits fitBothAndCompare(const std::string& robot, const robot::RobotModel& mo
   BothFits fits;
   fits.optimized = fitRobot(model, options);
   options.method = FitMethod::Cylinder;
-  for (const auto& link : fits.optimized.links) options.link_spheres[link.link] = link.metrics.n;
+  // (A finger's spheres are copies along its travel: the count fitted is one copy's.)
+  for (const auto& link : fits.optimized.links) options.link_spheres[link.link] = link.metrics.n / link.swept_copies;
   fits.cylinder = fitRobot(model, options);
   EXPECT_FALSE(fits.optimized.links.empty()) << robot;
   for (const auto& arm : options.arms)
@@ -315,8 +316,14 @@ BothFits fitBothAndCompare(const std::string& robot, const robot::RobotModel& mo
   std::cout << "  " << robot << ": total excess optimized " << fits.optimized.total.excess_ratio << " (n "
             << fits.optimized.total.n << "), cylinder " << fits.cylinder.total.excess_ratio << " (n "
             << fits.cylinder.total.n << ")\n";
-  // The cylinder model keeps fewer spheres only where that covers with less excess.
-  EXPECT_LE(fits.cylinder.total.n, fits.optimized.total.n) << robot;
+  // The cylinder model keeps fewer spheres only where that covers with less excess (its
+  // smaller spheres may need more copies along a finger's travel: counted per copy).
+  auto perCopy = [](const SphereSet& set) {
+    int n = 0;
+    for (const auto& link : set.links) n += link.metrics.n / link.swept_copies;
+    return n;
+  };
+  EXPECT_LE(perCopy(fits.cylinder), perCopy(fits.optimized)) << robot;
   EXPECT_LE(fits.optimized.total.excess_ratio, 0.7 * fits.cylinder.total.excess_ratio) << robot;
   return fits;
 }
@@ -329,7 +336,7 @@ TEST(RealRobots, PandaEightPerLinkCertifiedAndBeatsTheCylinderModel) {
   for (const auto& link : fits.optimized.links) {
     const LinkSpheres* c = fits.cylinder.find(link.link);
     ASSERT_NE(c, nullptr);
-    EXPECT_LE(link.metrics.n, 8);
+    EXPECT_LE(link.metrics.n / link.swept_copies, 8);
     EXPECT_LE(link.metrics.excess_ratio, 0.7 * c->metrics.excess_ratio) << link.link;
   }
   // foam's engine reaches 0.54 at 8 per link on these meshes; even the lighter test
