@@ -107,5 +107,49 @@ TEST(UnconfiguredRobot, InitWritesAConfigThatFitAndInspectAccept) {
   EXPECT_NE(readFile(dir.path() / "validate.stdout").find("home pose: configured (simulation.home)"), std::string::npos);
 }
 
+// The real robots with no config, the newcomer's way: fit (a small budget, to keep CI short),
+// then export, validate and report from the spheres file alone. The Panda has one arm:
+// validate says so (exit 2) and the rest runs.
+void newcomerPipeline(const fs::path& urdf, bool two_arms, const std::vector<std::string>& links_with_spheres = {}) {
+  TempDir dir;
+  const fs::path out = dir.path() / "D";
+  expectRuns({"fit", "--urdf", urdf.string(), "--out", out.string(), "--no-report", "--spheres-per-arm", "6"},
+             dir.path() / "fit", "fit " + urdf.string());
+  const std::string spheres = (out / "spheres.yaml").string();
+  const std::string text = readFile(spheres);
+  for (const auto& link : links_with_spheres) EXPECT_NE(text.find("  \"" + link + "\":\n"), std::string::npos) << link;
+  expectRuns({"export", "--spheres", spheres, "--format", "curobo", "--out", (out / "curobo.yml").string()},
+             dir.path() / "curobo", "export curobo");
+  expectRuns({"export", "--spheres", spheres, "--out", (out / "control_points.yaml").string()}, dir.path() / "ours",
+             "export ours");
+  const std::vector<std::string> validate{"validate", "--spheres", (out / "control_points.yaml").string(), "--batch", "2",
+                                          "--duration", "5", "--no-report", "--threads", "1"};
+  if (two_arms) {
+    const CliResult r = runCli(validate, dir.path() / "validate");
+    EXPECT_EQ(r.exit_code, 0) << r.stdout_text << r.stderr_text;
+    EXPECT_NE(r.stdout_text.find("home pose: "), std::string::npos) << r.stdout_text;
+  } else {
+    const CliResult r = runCli(validate, dir.path() / "validate");
+    EXPECT_NE(r.stderr_text.find("the simulation needs two arms"), std::string::npos) << r.stderr_text;
+  }
+  expectRuns({"report", "--spheres", spheres, "--out", out.string(), "--threads", "1"}, dir.path() / "report", "report");
+  EXPECT_TRUE(fs::exists(out / "report" / "index.html"));
+}
+
+TEST(UnconfiguredRobot, BaxterNewcomerPipeline) {
+  SG_REQUIRE_ROBOT_FILE(urdf, "baxter/baxter_description/urdf/baxter.urdf");
+  newcomerPipeline(urdf, true);
+}
+
+TEST(UnconfiguredRobot, DualUr10eNewcomerPipeline) {
+  SG_REQUIRE_ROBOT_FILE(urdf, "dual_ur10e/dual_ur10e.urdf");
+  newcomerPipeline(urdf, true);
+}
+
+TEST(UnconfiguredRobot, PandaNewcomerPipelineCoversBaseAndFingers) {
+  SG_REQUIRE_ROBOT_FILE(urdf, "panda/franka_panda.urdf");
+  newcomerPipeline(urdf, false, {"base_link", "panda_leftfinger", "panda_rightfinger", "panda_link7"});
+}
+
 }  // namespace
 }  // namespace sg::test
