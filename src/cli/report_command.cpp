@@ -93,8 +93,8 @@ void registerReportCommand(CLI::App& app) {
       "                        sticks out farthest marked\n"
       "`fit` writes the same report unless --no-report; `validate` adds the simulation section.\n\n"
       "Example:\n"
-      "  sphereguard report --spheres output/panda/spheres.yaml --urdf panda/franka_panda.urdf \\\n"
-      "      --out output/panda --compare panda/curobo_franka.yml --compare-format curobo");
+      "  sphereguard report --spheres output/panda/spheres.yaml --out output/panda \\\n"
+      "      --compare panda/curobo_franka.yml --compare-format curobo");
   cmd->add_option("--spheres", options->spheres, "Our spheres.yaml (written by `fit`)")
       ->required()
       ->check(CLI::ExistingFile);

@@ -65,8 +65,8 @@ void registerSimCommand(CLI::App& app) {
       "or are derived from the arms' home end-effector positions.\n"
       "Controllers: none (nominal tracking), paper, guarded (the runtime's two modes), apf (potential field).\n\n"
       "Example:\n"
-      "  sphereguard sim --spheres output/demo/spheres.yaml --urdf meshes/demo_dual_arm/demo_dual_arm.urdf \\\n"
-      "    --config configs/demo.yaml --scenario crossing:2 --controller guarded --csv crossing2.csv");
+      "  sphereguard sim --spheres output/demo/spheres.yaml --scenario crossing:2 --controller guarded --csv crossing2.csv\n"
+      "  (the URDF and config are the ones the spheres file records; --urdf / --config override them)");
   addSetupOptions(cmd, options->setup, "home poses, targets", false);
   cmd->add_option("--scenario", options->scenario, "same_target | crossing[:1-3] | random[:SEED] | random:SEED#INDEX")->capture_default_str();
   cmd->add_option("--controller", options->controller, "none | paper | guarded | apf")->capture_default_str();

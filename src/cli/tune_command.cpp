@@ -181,8 +181,8 @@ void registerTuneCommand(CLI::App& app) {
       "runtime loads unchanged.\n"
       "Exits with code 12 when the tuned setting misses the constraints on the held-out batch.\n\n"
       "Example:\n"
-      "  sphereguard tune --spheres output/demo/control_points.yaml --urdf meshes/demo_dual_arm/demo_dual_arm.urdf \\\n"
-      "    --config configs/demo.yaml --out output/demo/tuned.yaml --batch 30 --seed 1");
+      "  sphereguard tune --spheres output/demo/control_points.yaml --out output/demo/tuned.yaml --batch 30 --seed 1\n"
+      "  (the URDF and config are the ones the spheres file records; --urdf / --config override them)");
   addSetupOptions(cmd, options->setup, "simulation and tuning sections", true);
   cmd->add_option("--out", options->out, "The tuned control-point YAML (written atomically)")->required();
   cmd->add_option("--batch", options->batch, "Random training scenarios (default: the config's, 30)");

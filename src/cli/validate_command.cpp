@@ -121,8 +121,8 @@ void registerValidateCommand(CLI::App& app) {
       "then the other); where neither order is free of contact the paths block each other, and the\n"
       "column success(seq) gives each controller's success rate on the scenarios that have an order.\n\n"
       "Example:\n"
-      "  sphereguard validate --spheres output/demo/spheres.yaml --urdf meshes/demo_dual_arm/demo_dual_arm.urdf \\\n"
-      "    --config configs/demo.yaml --batch 200 --json output/demo/validate.json");
+      "  sphereguard validate --spheres output/demo/spheres.yaml --batch 200 --json output/demo/validate.json\n"
+      "  (the URDF and config are the ones the spheres file records; --urdf / --config override them)");
   addSetupOptions(cmd, options->setup, "home poses, targets", false);
   addCoarseOption(cmd, options->setup);
   cmd->add_option("--batch", options->batch, "Number of random scenarios")->capture_default_str();
@@ -144,7 +144,7 @@ void registerValidateCommand(CLI::App& app) {
       "distance between the arms' real link meshes. A conservative model never exceeds it. Prints the\n"
       "number of violations (gap > distance + 0.1 mm) and the worst case; exits with code 12 on any.\n\n"
       "Example:\n"
-      "  sphereguard audit --spheres output/demo/spheres.yaml --urdf meshes/demo_dual_arm/demo_dual_arm.urdf");
+      "  sphereguard audit --spheres output/demo/spheres.yaml");
   addSetupOptions(acmd, audit->setup, "arms (with --coarse-spheres)", false);
   addCoarseOption(acmd, audit->setup);
   acmd->add_option("--configurations", audit->audit.configurations, "Random configurations")->capture_default_str();
