@@ -100,8 +100,6 @@ RecordedRobot recordedRobot(const fs::path& spheres) {
   recorded.config_sha256 = set.robot->config_sha256;
   for (const auto& [package, dir] : set.robot->package_dirs)
     recorded.package_dirs.push_back(package + "=" + resolveRecorded(dir, folder).string());
-  for (const auto& arm : set.robot->arms) recorded.arms.push_back({arm.name, arm.base, arm.tip, arm.tool});
-  recorded.body_links = set.robot->body_links;
   return recorded;
 }
 

@@ -44,8 +44,6 @@ struct RecordedRobot {
   std::filesystem::path urdf, config;
   std::string urdf_sha256, config_sha256;  // fit's spheres.yaml only
   std::vector<std::string> package_dirs;   // PKG=DIR
-  std::vector<robot::ArmSpec> arms;        // fit's spheres.yaml: the arms fit used
-  std::vector<std::string> body_links;
 };
 RecordedRobot recordedRobot(const std::filesystem::path& spheres);
 

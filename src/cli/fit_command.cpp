@@ -88,14 +88,17 @@ void writeFitOutputs(const std::filesystem::path& dir, const fit::SphereSet& set
   writeFileAtomically(dir / "spheres.yaml", spheres_yaml);
 }
 
+// `arms_used`: the arms as the config gives them or as they were proposed (for the record).
 fit::RobotFitOptions robotFitOptions(const FitCommandOptions& cmd, const robot::RobotModel& model,
-                                     const std::optional<robot::RobotConfig>& config, std::vector<std::string>& said) {
+                                     const std::optional<robot::RobotConfig>& config, std::vector<std::string>& said,
+                                     std::vector<robot::ArmSpec>& arms_used) {
   fit::RobotFitOptions options;
   options.geometry = config ? config->geometry : robot::GeometryKind::Collision;
   if (!cmd.geometry.empty()) options.geometry = robot::parseGeometryKind(cmd.geometry);
 
   std::set<std::string> in_arms;
   if (config) {
+    arms_used = config->arms;
     for (const auto& arm : config->arms) {
       options.arms.push_back({arm.name, fit::armBodies(model, arm.base, arm.tip)});
       in_arms.insert(options.arms.back().links.begin(), options.arms.back().links.end());
@@ -116,6 +119,7 @@ fit::RobotFitOptions robotFitOptions(const FitCommandOptions& cmd, const robot::
     if (arms.empty())
       throw Error(ErrorKind::Arm, cmd.urdf, "arms", "no chain of >= 6 movable joints found: give --config naming the arms");
     for (const auto& arm : arms) {
+      arms_used.push_back(arm.spec);
       options.arms.push_back({arm.spec.name, fit::armBodies(model, arm.spec.base, arm.spec.tip)});
       in_arms.insert(options.arms.back().links.begin(), options.arms.back().links.end());
       said.push_back("arm " + arm.spec.name + ": " + arm.spec.base + " → " + arm.spec.tip +
@@ -126,18 +130,12 @@ fit::RobotFitOptions robotFitOptions(const FitCommandOptions& cmd, const robot::
   // a link without spheres is invisible to the controller. A body whose geometry failed to
   // load counts (requireFittableGeometry then says what failed).
   if (!config || config->fit.links.empty()) {
-    std::set<std::string> bodies(options.body_links.begin(), options.body_links.end());
+    const std::set<std::string> listed(options.body_links.begin(), options.body_links.end());
     std::set<std::string> excluded;
     if (config) excluded.insert(config->exclude_links.begin(), config->exclude_links.end());
     std::vector<std::string> added, skipped;
-    for (const auto& link : model.links()) {
-      const std::string body = model.movingAncestor(link.name).first;
-      if (in_arms.count(body) || bodies.count(body)) continue;
-      bool has_geometry = false;
-      for (const auto& name : model.rigidBodyLinks(body))
-        has_geometry = has_geometry || !model.link(name).geometry(options.geometry).elements.empty();
-      if (!has_geometry) continue;
-      bodies.insert(body);
+    for (const auto& body : fit::bodiesOutsideArms(model, in_arms, options.geometry)) {
+      if (listed.count(body)) continue;
       if (excluded.count(body)) {
         skipped.push_back(body);
         continue;
@@ -258,8 +256,8 @@ void requireFittableGeometry(const FitCommandOptions& cmd, const robot::RobotMod
 }
 
 // What later commands need to find this robot again from the spheres.yaml alone.
-fit::RobotRecord robotRecord(const FitCommandOptions& cmd, const robot::RobotModel& model,
-                             const std::optional<robot::RobotConfig>& config, const fit::RobotFitOptions& options) {
+fit::RobotRecord robotRecord(const FitCommandOptions& cmd, const std::optional<robot::RobotConfig>& config,
+                             const std::vector<robot::ArmSpec>& arms, const fit::RobotFitOptions& options) {
   fit::RobotRecord record;
   record.urdf = pathRecordedIn(cmd.urdf, cmd.out);
   record.urdf_sha256 = sha256HexOfFile(cmd.urdf);
@@ -270,12 +268,7 @@ fit::RobotRecord robotRecord(const FitCommandOptions& cmd, const robot::RobotMod
   record.geometry = robot::geometryKindName(options.geometry);
   for (const auto& [package, dir] : parsePackageDirs(cmd.package_dirs))
     record.package_dirs.emplace_back(package, pathRecordedIn(dir, cmd.out));
-  if (config) {
-    for (const auto& arm : config->arms) record.arms.push_back({arm.name, arm.base, arm.tip, arm.tool});
-  } else {
-    for (const auto& arm : robot::proposeNamedArms(model))
-      record.arms.push_back({arm.spec.name, arm.spec.base, arm.spec.tip, arm.spec.tool});
-  }
+  for (const auto& arm : arms) record.arms.push_back({arm.name, arm.base, arm.tip, arm.tool});
   record.body_links = options.body_links;
   return record;
 }
@@ -289,7 +282,8 @@ void runFit(const FitCommandOptions& cmd) {
   if (config) robot::checkRobotConfigAgainst(*config, model);
 
   std::vector<std::string> said;
-  const fit::RobotFitOptions options = robotFitOptions(cmd, model, config, said);
+  std::vector<robot::ArmSpec> arms;
+  const fit::RobotFitOptions options = robotFitOptions(cmd, model, config, said, arms);
   std::vector<std::string> warnings;
   requireFittableGeometry(cmd, model, config, options, warnings);
   printWarnings(warnings);
@@ -304,7 +298,7 @@ void runFit(const FitCommandOptions& cmd) {
               << (link.note.empty() ? "" : "  (" + link.note + ")") << "\n"
               << std::flush;
   });
-  set.robot = robotRecord(cmd, model, config, options);
+  set.robot = robotRecord(cmd, config, arms, options);
   std::cout << "\n" << metricsTable(set);
   if (!set.note.empty()) std::cout << "note: " << set.note << "\n";
   writeFitOutputs(cmd.out, set);

@@ -102,14 +102,7 @@ void runInit(const InitOptions& options) {
   std::set<std::string> in_arms;
   for (const auto& arm : arms)
     for (const auto& link : fit::armBodies(model, arm.spec.base, arm.spec.tip)) in_arms.insert(link);
-  std::vector<std::string> body_links;
-  std::set<std::string> seen;
-  for (const auto& link : model.links()) {
-    const std::string body = model.movingAncestor(link.name).first;
-    if (in_arms.count(body) || seen.count(body)) continue;
-    seen.insert(body);
-    if (!model.rigidBodyMesh(body, robot::GeometryKind::Collision).empty()) body_links.push_back(body);
-  }
+  const std::vector<std::string> body_links = fit::bodiesOutsideArms(model, in_arms, robot::GeometryKind::Collision);
 
   std::optional<sim::HomeSearch> home;
   if (arms.size() == 2) {

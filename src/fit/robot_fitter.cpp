@@ -206,6 +206,21 @@ std::vector<std::string> armBodies(const robot::RobotModel& model, const std::st
   return bodies;
 }
 
+std::vector<std::string> bodiesOutsideArms(const robot::RobotModel& model, const std::set<std::string>& arm_bodies,
+                                           robot::GeometryKind kind) {
+  std::vector<std::string> bodies;
+  std::set<std::string> seen;
+  for (const auto& link : model.links()) {
+    const std::string body = model.movingAncestor(link.name).first;
+    if (arm_bodies.count(body) || !seen.insert(body).second) continue;
+    bool has_geometry = false;
+    for (const auto& name : model.rigidBodyLinks(body))
+      has_geometry = has_geometry || !model.link(name).geometry(kind).elements.empty();
+    if (has_geometry) bodies.push_back(body);
+  }
+  return bodies;
+}
+
 geometry::MeshShape linkShape(const robot::RobotModel& model, const std::string& link, robot::GeometryKind kind) {
   const robot::Mesh mesh = model.rigidBodyMesh(link, kind);
   geometry::TriangleMesh triangles;

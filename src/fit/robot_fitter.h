@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -52,6 +53,11 @@ using LinkProgress = std::function<void(const LinkSpheres&)>;
 // (flat, encloses no volume), or when no link has geometry at all. `progress` is called
 // (serialized) as each link finishes.
 SphereSet fitRobot(const robot::RobotModel& model, const RobotFitOptions& options, const LinkProgress& progress = {});
+
+// The moving bodies outside `arm_bodies` that have `kind` geometry elements (loaded or not:
+// a broken one must be reported, not skipped), in tree order: what is fitted as body links.
+std::vector<std::string> bodiesOutsideArms(const robot::RobotModel& model, const std::set<std::string>& arm_bodies,
+                                           robot::GeometryKind kind);
 
 // The link's geometry as a MeshShape (rigidBodyMesh of the moving body).
 geometry::MeshShape linkShape(const robot::RobotModel& model, const std::string& link, robot::GeometryKind kind);

@@ -78,7 +78,6 @@ std::string voteText(const SideVotes& votes) {
 
 }  // namespace
 
-static std::vector<NamedArm> nameArms(const RobotModel& model);
 
 std::string sideNamedBy(const std::string& name) {
   bool left = false, right = false;
@@ -88,13 +87,6 @@ std::string sideNamedBy(const std::string& name) {
   }
   if (left == right) return "";
   return left ? "left" : "right";
-}
-
-std::vector<NamedArm> proposeNamedArms(const RobotModel& model) {
-  std::vector<NamedArm> arms = nameArms(model);
-  if (arms.size() == 2 && arms[1].spec.name == "left") std::swap(arms[0], arms[1]);  // left first, as configs list them
-  for (auto& arm : arms) arm.spec.tool = proposeToolFrame(model, arm.spec.tip);
-  return arms;
 }
 
 std::string proposeToolFrame(const RobotModel& model, const std::string& tip) {
@@ -146,6 +138,7 @@ std::string proposeToolFrame(const RobotModel& model, const std::string& tip) {
   return std::max_element(fixed.begin(), fixed.end(), [](const auto& a, const auto& b) { return a.second < b.second; })->first;
 }
 
+// The arms proposeArms finds, named (see the header), in tree order.
 static std::vector<NamedArm> nameArms(const RobotModel& model) {
   const std::vector<ArmProposal> proposals = model.proposeArms();
   std::vector<NamedArm> arms;
@@ -202,6 +195,13 @@ static std::vector<NamedArm> nameArms(const RobotModel& model) {
     arms[i].spec.name = "arm" + std::to_string(i + 1);
     arms[i].evidence = "one of " + std::to_string(arms.size()) + " chains, numbered in tree order";
   }
+  return arms;
+}
+
+std::vector<NamedArm> proposeNamedArms(const RobotModel& model) {
+  std::vector<NamedArm> arms = nameArms(model);
+  if (arms.size() == 2 && arms[1].spec.name == "left") std::swap(arms[0], arms[1]);  // left first, as configs list them
+  for (auto& arm : arms) arm.spec.tool = proposeToolFrame(model, arm.spec.tip);
   return arms;
 }
 

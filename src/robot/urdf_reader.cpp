@@ -238,10 +238,6 @@ GeometryElement toElement(const urdf::Geometry* geometry, const urdf::Pose& orig
   return element;
 }
 
-size_t countProblems(const std::vector<XmlTree::GeometryXml>& xml) {
-  return static_cast<size_t>(std::count_if(xml.begin(), xml.end(), [](const auto& g) { return !g.problem.empty(); }));
-}
-
 JointKind toJointKind(int type) {
   switch (type) {
     case urdf::Joint::REVOLUTE: return JointKind::Revolute;
@@ -274,6 +270,9 @@ UrdfDescription parseUrdf(const std::string& xml, const std::string& file) {
     // (the fit refuses it by name); the others take urdfdom's elements in turn.
     auto addElements = [&](const auto& parsed, const std::vector<XmlTree::GeometryXml>& xml, const char* kind,
                            LinkGeometry& geometry) {
+      // urdfdom either read every element (a bad origin then parsed as NaN) or gave up on
+      // some: only in the first case does a broken element use up one of urdfdom's.
+      const bool urdfdom_read_all = parsed.size() == xml.size();
       size_t next = 0;
       for (size_t i = 0; i < xml.size(); ++i) {
         const std::string element_name =
@@ -285,8 +284,7 @@ UrdfDescription parseUrdf(const std::string& xml, const std::string& file) {
                          (xml[i].problem.empty() ? "urdfdom could not read it" + (urdfdom_errors.empty() ? "" : " (" + urdfdom_errors + ")")
                                                  : xml[i].problem);
           geometry.elements.push_back(std::move(broken));
-          // urdfdom kept an element with a bad origin (parsed as NaN) only if it read it at all.
-          if (!xml[i].problem.empty() && parsed.size() + countProblems(xml) > xml.size() && next < parsed.size()) ++next;
+          if (urdfdom_read_all) ++next;
           continue;
         }
         const auto& g = parsed[next++];

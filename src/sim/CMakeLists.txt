@@ -16,6 +16,7 @@ add_library(sphereguard_sim
   simulation_config.cpp
   scenario.cpp
   home_search.cpp
+  joint_sampling.cpp
   metrics.cpp
   simulator.cpp
   validation.cpp

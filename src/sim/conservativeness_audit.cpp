@@ -10,14 +10,12 @@
 #include <thread>
 #include <vector>
 
-#include "sim/scenario.h"
+#include "sim/joint_sampling.h"
 #include "sim/sphere_gap.h"
 #include <Eigen/Cholesky>
 
 namespace sg::sim {
 namespace {
-
-double unitUniform(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
 
 struct Sample {
   double gap = 0, distance = 0;
@@ -45,8 +43,7 @@ AuditResult auditConservativeness(const config::ControlModel& model, const MeshG
         const kin::Chain& chain = model.arms[static_cast<size_t>(a)].chain;
         for (int k = 0; k < chain.dof(); ++k) {
           const auto& joint = chain.joints()[static_cast<size_t>(k)];
-          const bool bounded = joint.type != kin::JointType::Continuous && std::isfinite(joint.lower) &&
-                               std::isfinite(joint.upper) && joint.upper > joint.lower;
+          const bool bounded = hasFiniteRange(joint);
           const double lo = bounded ? joint.lower : -M_PI, hi = bounded ? joint.upper : M_PI;
           q[a][k] = lo + (hi - lo) * unitUniform(rng);
         }

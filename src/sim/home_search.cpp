@@ -7,29 +7,13 @@
 #include <random>
 
 #include "runtime/controller.h"
-#include "sim/scenario.h"
+#include "sim/joint_sampling.h"
 
 namespace sg::sim {
 namespace {
 
 constexpr int kMaxDraws = 6000;
 constexpr uint64_t kSeed = 0x5eedu;  // fixed: the home is part of the robot, not of a batch
-
-bool bounded(const kin::ChainJoint& joint) {
-  return joint.type != kin::JointType::Continuous && std::isfinite(joint.lower) && std::isfinite(joint.upper) &&
-         joint.upper > joint.lower;
-}
-
-double unitUniform(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
-
-Eigen::VectorXd middleOfRanges(const kin::Chain& chain) {
-  Eigen::VectorXd q(chain.dof());
-  for (int k = 0; k < chain.dof(); ++k) {
-    const auto& joint = chain.joints()[static_cast<size_t>(k)];
-    q[k] = bounded(joint) ? 0.5 * (joint.lower + joint.upper) : 0.0;
-  }
-  return q;
-}
 
 // The arm's length scale: the distance from its first joint to its tool, summed link by link
 // at the zero pose (the most it can reach).
@@ -46,9 +30,8 @@ struct ArmCheck {
   bool regular = false;  // the tool's position Jacobian is well away from singular
 };
 
-ArmCheck checkArm(const kin::Chain& chain, const Eigen::VectorXd& q, double reach) {
-  kin::ChainPose pose(chain.dof());
-  chain.forward(q, pose);
+// `pose`: the chain's forward kinematics at the candidate.
+ArmCheck checkArm(const kin::Chain& chain, const kin::ChainPose& pose, double reach) {
   ArmCheck check;
   // In front: the tool at least a fifth of the reach ahead (+x) of the shoulder.
   check.in_front = pose.tip.translation().x() - pose.origins.col(0).x() >= 0.2 * reach;
@@ -91,7 +74,7 @@ HomeSearch searchHomePose(const config::ControlModel& model, const std::array<st
     for (int a = 0; a < 2; ++a) {
       chains[a]->forward(q[a], pose[a]);
       if (configured[a]) continue;
-      const ArmCheck check = checkArm(*chains[a], q[a], reach[a]);
+      const ArmCheck check = checkArm(*chains[a], pose[a], reach[a]);
       if (!check.regular) return std::nullopt;
       j.in_front = j.in_front && check.in_front;
     }
@@ -126,15 +109,8 @@ HomeSearch searchHomePose(const config::ControlModel& model, const std::array<st
   for (int draw = 1; draw <= kMaxDraws && first_passing == 0; ++draw) {
     const double radius = std::min(1.0, 0.05 + 1.5 * draw / kMaxDraws);
     std::array<Eigen::VectorXd, 2> q = middle;
-    for (int a = 0; a < 2; ++a) {
-      if (configured[a]) continue;
-      for (int k = 0; k < chains[a]->dof(); ++k) {
-        const auto& joint = chains[a]->joints()[static_cast<size_t>(k)];
-        const double half_range = bounded(joint) ? 0.5 * (joint.upper - joint.lower) : M_PI;
-        q[a][k] += (2 * unitUniform(rng) - 1) * radius * half_range;
-      }
-      q[a] = clampToLimits(*chains[a], q[a]);
-    }
+    for (int a = 0; a < 2; ++a)
+      if (!configured[a]) q[a] = drawAround(*chains[a], middle[a], radius, rng);
     // The same joint values first: a symmetric home, where the arms are built as mirror images.
     std::vector<std::array<Eigen::VectorXd, 2>> candidates;
     if (same_kind) candidates.push_back({q[0], clampToLimits(*chains[1], q[0])});

@@ -12,26 +12,6 @@
 #include "sim/sphere_gap.h"
 
 namespace sg::sim {
-namespace {
-
-bool bounded(const kin::ChainJoint& joint) {
-  return joint.type != kin::JointType::Continuous && std::isfinite(joint.lower) && std::isfinite(joint.upper) &&
-         joint.upper > joint.lower;
-}
-
-// Half-open unit interval from 53 random bits: the same numbers on every platform, unlike
-// std::uniform_real_distribution.
-double unitUniform(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
-
-}  // namespace
-
-Eigen::VectorXd clampToLimits(const kin::Chain& chain, Eigen::VectorXd q) {
-  for (int k = 0; k < chain.dof(); ++k) {
-    const auto& joint = chain.joints()[static_cast<size_t>(k)];
-    if (bounded(joint)) q[k] = std::clamp(q[k], joint.lower, joint.upper);
-  }
-  return q;
-}
 
 double segmentDistance(const Eigen::Vector3d& a0, const Eigen::Vector3d& a1, const Eigen::Vector3d& b0,
                        const Eigen::Vector3d& b1) {
@@ -213,13 +193,7 @@ Scenario ScenarioSet::random(uint64_t seed, int index) const {
     std::array<Eigen::VectorXd, 2> q;
     for (int a = 0; a < 2; ++a) {
       const kin::Chain& chain = model_->arms[static_cast<size_t>(a)].chain;
-      q[a] = home_[a];
-      for (int k = 0; k < chain.dof(); ++k) {
-        const auto& joint = chain.joints()[static_cast<size_t>(k)];
-        const double half_range = bounded(joint) ? 0.5 * (joint.upper - joint.lower) : M_PI;
-        q[a][k] += (2 * unitUniform(rng) - 1) * config_.random.spread * half_range;
-      }
-      q[a] = clampToLimits(chain, q[a]);
+      q[a] = drawAround(chain, home_[a], config_.random.spread, rng);
       chain.forward(q[a], target_pose[a]);
     }
     const double path_distance = segmentDistance(home_pose[0].tip.translation(), target_pose[0].tip.translation(),

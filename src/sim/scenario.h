@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "config/control_model.h"
+#include "sim/joint_sampling.h"  // clampToLimits, for the users of scenarios
 #include "sim/planner.h"
 #include "sim/simulation_config.h"
 #include "sim/sphere_gap.h"
@@ -73,8 +74,5 @@ class ScenarioSet {
 // Smallest distance between segments [a0, a1] and [b0, b1].
 double segmentDistance(const Eigen::Vector3d& a0, const Eigen::Vector3d& a1, const Eigen::Vector3d& b0,
                        const Eigen::Vector3d& b1);
-
-// Joint positions clamped into the chain's limits.
-Eigen::VectorXd clampToLimits(const kin::Chain& chain, Eigen::VectorXd q);
 
 }  // namespace sg::sim
