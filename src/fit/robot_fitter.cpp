@@ -418,8 +418,12 @@ SphereSet fitRobot(const robot::RobotModel& model, const RobotFitOptions& option
     out.link = job.link;
     out.method = method;
     out.geometry_closed = job.shape->closed();
+    out.solid = job.shape->solidKind();
     if (!job.shape->closed() || job.shape->repair().used_convex_hull)
       out.note = "surface not closed: inside tests use its convex hull";
+    else if (job.shape->repair().filled_holes > 0)
+      out.note = "surface open: closed by filling " + std::to_string(job.shape->repair().filled_holes) +
+                 (job.shape->repair().filled_holes == 1 ? " hole" : " holes");
     CertificationOptions certification = options.certification;
     certification.seed = linkSeed(options.seed ^ 0xC3A5C85C97CB3127ull, job.link);
     const CertificationReport report = certifyCoverage(*job.shape, spheres, certification);
@@ -510,6 +514,7 @@ SphereSet evaluateSphereSet(const robot::RobotModel& model, const SphereSet& set
     try {
       const geometry::MeshShape shape = linkShape(model, out.link, kind);
       out.geometry_closed = shape.closed();
+      out.solid = shape.solidKind();
       out.metrics = evaluate(shape, out.spheres, linkSeed(seed ^ 0x9AE16A3B2F90404Full, out.link), options);
     } catch (const Error& e) {
       failed[i] = e.what();

@@ -3,6 +3,7 @@ find_package(CGAL REQUIRED)
 add_library(sphereguard_geometry
   triangle_mesh.cpp
   mesh_repair.cpp
+  hole_filling.cpp
   triangle_queries.cpp
   mesh_shape.cpp
   sphere_union_volume.cpp)

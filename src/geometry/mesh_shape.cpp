@@ -9,9 +9,11 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include "common/error.h"
+#include "geometry/hole_filling.h"
 #include "geometry/mesh_repair.h"
 #include "geometry/triangle_queries.h"
 
@@ -286,6 +288,10 @@ MeshShape::MeshShape(MeshShape&&) noexcept = default;
 MeshShape& MeshShape::operator=(MeshShape&&) noexcept = default;
 MeshShape::~MeshShape() = default;
 
+// Below this share of its hull's volume a filled surface is taken for a skin (see build()).
+// Open boxes, tubes and concave brackets fill to 50-100%; Baxter's visual covers to 5-15%.
+constexpr double kMinFilledShareOfHull = 0.25;
+
 MeshShape MeshShape::build(const TriangleMesh& mesh, const std::string& name) {
   auto impl = std::make_unique<Impl>();
   impl->name = name;
@@ -298,6 +304,49 @@ MeshShape MeshShape::build(const TriangleMesh& mesh, const std::string& name) {
   if (!(diagonal > 0)) throw Error(ErrorKind::Geometry, name, "", "mesh has zero extent");
 
   RepairedMesh repaired = repairMesh(mesh, 1e-9 * diagonal, name);
+  std::string fill_failure;
+  if (!repaired.report.closed) {
+    // An open surface that a few patches make watertight is the link's own shape; its
+    // convex hull can be much larger (concave bodies, hands, brackets).
+    const HoleFilling filled = fillHoles(repaired.mesh);
+    if (filled.failure.empty()) {
+      RepairedMesh closed;
+      try {
+        closed = repairMesh(filled.mesh, 1e-9 * diagonal, name);
+      } catch (const Error&) {
+        closed.report.closed = false;  // the patches cancelled the surface: a flat sheet
+      }
+      // A skin modelled with both faces of its wall (covers of visual meshes) fills into
+      // that thin wall: watertight, but not the body behind it. The hull stays the solid.
+      double share_of_hull = 0;
+      if (closed.report.closed) {
+        const double hull_volume = meshSignedVolume(convexHull(closed.mesh.vertices));
+        share_of_hull = hull_volume > 0 ? meshSignedVolume(closed.mesh) / hull_volume : 0;
+      }
+      if (closed.report.closed && share_of_hull < kMinFilledShareOfHull) {
+        char share[32];
+        std::snprintf(share, sizeof share, "%.0f%%", 100 * share_of_hull);
+        fill_failure = std::string("filled, it is a thin wall (") + share + " of its convex hull's volume), a skin";
+      } else if (closed.report.closed) {
+        RepairReport report = repaired.report;
+        report.closed = true;
+        report.shells = closed.report.shells;
+        report.reoriented = report.reoriented || closed.report.reoriented;
+        report.filled_holes = filled.holes;
+        report.filled_area = filled.patch_area;
+        char area[64];
+        std::snprintf(area, sizeof area, "%.1f", filled.patch_area * 1e4);
+        report.note += std::string(report.note.empty() ? "" : "; ") + "closed by filling " +
+                       std::to_string(filled.holes) + (filled.holes == 1 ? " hole (" : " holes (") + area + " cm²)";
+        repaired = std::move(closed);
+        repaired.report = report;
+      } else {
+        fill_failure = "filling its holes did not make it watertight";
+      }
+    } else {
+      fill_failure = filled.failure;
+    }
+  }
   impl->report = repaired.report;
   impl->surface = std::move(repaired.mesh);
   impl->area = meshArea(impl->surface);
@@ -323,7 +372,7 @@ MeshShape MeshShape::build(const TriangleMesh& mesh, const std::string& name) {
     impl->inside_shells.push_back(std::make_unique<InsideShell>(toTriangles(impl->solid)));
     impl->hull_bvh = TriangleBvh(impl->solid);
     impl->report.note = "surface is not closed (" + (impl->report.note.empty() ? "open" : impl->report.note) +
-                        "); inside tests use its convex hull";
+                        "), holes not filled: " + fill_failure + "; inside tests use its convex hull";
   }
   impl->bounds = meshBounds(impl->solid);
   impl->surface_bvh = TriangleBvh(impl->surface);
@@ -360,6 +409,10 @@ MeshShape MeshShape::build(const TriangleMesh& mesh, const std::string& name) {
 const std::string& MeshShape::name() const { return impl_->name; }
 const RepairReport& MeshShape::repair() const { return impl_->report; }
 bool MeshShape::closed() const { return impl_->report.closed; }
+const char* MeshShape::solidKind() const {
+  if (impl_->report.used_convex_hull) return "convex hull";
+  return impl_->report.filled_holes > 0 ? "holes filled" : "closed";
+}
 const TriangleMesh& MeshShape::surface() const { return impl_->surface; }
 const TriangleMesh& MeshShape::solid() const { return impl_->solid; }
 double MeshShape::volume() const { return impl_->volume; }

@@ -21,7 +21,9 @@ struct RepairReport {
   int removed_duplicate_faces = 0;  // repeats of a face; both faces of an oppositely oriented pair
   bool reoriented = false;          // some faces were flipped to make the orientation consistent/outward
   bool closed = false;              // the repaired surface is a closed 2-manifold
-  bool used_convex_hull = false;    // inside tests use the convex hull (surface not closed)
+  bool used_convex_hull = false;    // inside tests use the convex hull (surface not closed, not fillable)
+  int filled_holes = 0;             // > 0: the input was open; these holes were filled to close it
+  double filled_area = 0;           // [m²] area of the patches that filled them
   int shells = 0;                   // connected components of the repaired surface
   std::string note;                 // human-readable summary of anything unusual
 };
@@ -31,8 +33,9 @@ class MeshShape {
  public:
   // Repairs the mesh (merges duplicate vertices within 1e-9 of the bounding-box diagonal,
   // drops degenerate and duplicate faces, orients consistently and outward), detects
-  // closedness; if not closed, uses the convex hull as the solid for inside tests and says
-  // so in the note. Throws sg::Error(Geometry, name, "", ...) for empty, NaN or
+  // closedness; if not closed, fills its holes (hole_filling.h) and, when that makes it
+  // watertight, goes on with the filled surface; otherwise uses the convex hull as the solid
+  // for inside tests. The report and its note say which. Throws sg::Error(Geometry, name, "", ...) for empty, NaN or
   // zero-volume input.
   static MeshShape build(const TriangleMesh& mesh, const std::string& name);
 
@@ -42,8 +45,10 @@ class MeshShape {
 
   const std::string& name() const;
   const RepairReport& repair() const;
-  bool closed() const;                  // the input (after repair) is a closed 2-manifold
-  const TriangleMesh& surface() const;  // repaired input surface (what must be covered)
+  bool closed() const;                  // surface() is a closed 2-manifold (as given, or after filling)
+  // How the solid was obtained, for metrics: "closed", "holes filled" or "convex hull".
+  const char* solidKind() const;
+  const TriangleMesh& surface() const;  // repaired input surface, holes filled (what must be covered)
   const TriangleMesh& solid() const;    // closed surface of the solid (surface() or its convex hull)
   double volume() const;                // of solid()
   double area() const;                  // of surface()

@@ -100,6 +100,7 @@ FitReportInput prepareFitReport(const robot::RobotModel& robot, robot::GeometryK
     out.spheres = fit::cylinderModel(shape, static_cast<int>(link.spheres.size()));
     out.metrics = fit::evaluate(shape, out.spheres, seed);
     out.geometry_closed = shape.closed();
+    out.solid = shape.solidKind();
   });
   cylinder.total = fit::totalMetrics(cylinder.links);
   input.cylinder = std::move(cylinder);
@@ -148,12 +149,15 @@ ReportFiles writeFitReport(const FitReportInput& input, const std::filesystem::p
   // One figure per link.
   std::vector<std::filesystem::path> link_pngs(input.spheres.links.size());
   std::vector<LinkFindings> link_findings(input.spheres.links.size());
+  std::vector<std::string> link_solids(input.spheres.links.size(), "unusable");
   forEachIndex(input.spheres.links.size(), input.threads, [&](size_t i) {
     const fit::LinkSpheres& link = input.spheres.links[i];
     const robot::Mesh mesh = robot.rigidBodyMesh(link.link, input.geometry);
     std::optional<geometry::MeshShape> shape;
     try {
       shape.emplace(fit::linkShape(robot, link.link, input.geometry));
+      link_solids[i] = shape->solidKind();
+      if (shape->repair().filled_holes > 0) link_solids[i] += " (" + std::to_string(shape->repair().filled_holes) + ")";
     } catch (const Error&) {
       // No usable solid: the figure still shows the mesh and spheres, without the marks.
     }
@@ -187,7 +191,9 @@ ReportFiles writeFitReport(const FitReportInput& input, const std::filesystem::p
   html += "<p class=\"note\">Spheres of " + htmlEscape(robot_name) + " (" + htmlEscape(geometry_name) +
           " geometry, URDF " + htmlEscape(robot.urdfPath().filename().string()) +
           "). Coverage counts surface samples within 0.1 mm of a sphere; the excess ratio is the volume the "
-          "spheres add outside the geometry, relative to the geometry's volume.</p>\n";
+          "spheres add outside the geometry, relative to the geometry's volume. The solid is the link's own "
+          "closed surface; an open one is closed by filling its holes (how many in brackets) when that makes "
+          "it watertight and not a thin skin, else its convex hull stands in for inside tests.</p>\n";
   HtmlTable summary;
   summary.caption = "Whole robot (volumes summed over links, worst cases as maxima)";
   summary.header = {"set", "spheres", "surface coverage", "gap max", "gap p95", "excess ratio", "volume ratio",
@@ -211,7 +217,7 @@ ReportFiles writeFitReport(const FitReportInput& input, const std::filesystem::p
   HtmlTable table;
   table.caption = "Per link (sphereguard's fit); click a link for its figure";
   table.header = {"link", "spheres", "surface coverage", "gap max", "gap p95", "excess ratio", "volume ratio",
-                  "protrusion max", "worst gap found"};
+                  "protrusion max", "worst gap found", "solid"};
   if (input.cylinder) table.header.push_back("cylinder excess");
   if (input.compare) table.header.push_back(input.compare_label + " excess");
   for (size_t i = 0; i < input.spheres.links.size(); ++i) {
@@ -221,6 +227,7 @@ ReportFiles writeFitReport(const FitReportInput& input, const std::filesystem::p
     const auto cells = metricCells(link.metrics);
     row.insert(row.end(), cells.begin(), cells.end());
     row.push_back(gapCell(link_findings[i].worst_gap));
+    row.push_back(htmlEscape(link_solids[i]));
     if (input.cylinder) {
       const auto* c = input.cylinder->find(link.link);
       row.push_back(htmlEscape(c && !c->spheres.empty() ? formatFixed(c->metrics.excess_ratio, 3) : "n/a"));

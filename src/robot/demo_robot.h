@@ -21,7 +21,7 @@ namespace sg::robot {
 struct DemoLinkMesh {
   std::string link;           // URDF link name
   std::string relative_path;  // mesh file, relative to the URDF's folder ("meshes/torso.stl")
-  Mesh mesh;                  // closed, outward-oriented, in the link frame
+  Mesh mesh;                  // outward-oriented, in the link frame; closed but for TorsoTwin's torso
   // Volume of the smooth solid the mesh approximates (profile of revolution, rounded box
   // or extruded outline), computed from the design, not from the triangles.
   double design_volume = 0;
@@ -34,14 +34,23 @@ struct DemoRobot {
   std::vector<DemoLinkMesh> meshes;
 };
 
+// Which robot to build. Standard is the demo. TorsoTwin is the same arms built the way other
+// vendors build robots, so that the suite meets what the demo never shows it: arms on a
+// revolute torso joint (torso_yaw, ±0.6 rad), names that say the side only by a suffix
+// (link1_l, joint1_r, ...), a palm with two fingers on prismatic joints (finger_a_l,
+// finger_b_l: 0-15 mm outwards) and a torso mesh that is open at the bottom (not closed,
+// as many vendor meshes are not).
+enum class DemoVariant { Standard, TorsoTwin };
+
 // The robot in memory; the same result on every call.
-DemoRobot buildDemoRobot();
+DemoRobot buildDemoRobot(DemoVariant variant = DemoVariant::Standard);
 
 // Binary STL (little-endian) of `mesh`; the 80-byte header carries `solid_name`.
 std::string binaryStl(const Mesh& mesh, const std::string& solid_name);
 
 // Writes the URDF and meshes/<link>.stl under `out_dir`, each file atomically; returns the
 // paths written, URDF first. Throws sg::Error(Io) when a file cannot be written.
-std::vector<std::filesystem::path> writeDemoRobot(const std::filesystem::path& out_dir);
+std::vector<std::filesystem::path> writeDemoRobot(const std::filesystem::path& out_dir,
+                                                  DemoVariant variant = DemoVariant::Standard);
 
 }  // namespace sg::robot

@@ -244,12 +244,13 @@ TEST(Metrics, HalfCoveredCubeHasTheExpectedGaps) {
   EXPECT_NEAR(m.excess_ratio, 4.0 / 3.0 * std::numbers::pi * 0.001, 2e-4);
 }
 
-TEST(LinkFit, OpenMeshUsesItsHullAndIsStillCovered) {
+TEST(LinkFit, OpenMeshIsClosedByFillingAndIsStillCovered) {
   geometry::TriangleMesh open = test::boxMesh({0.1, 0.06, 0.04});
   open.triangles.erase(open.triangles.begin() + 2, open.triangles.begin() + 4);  // drop the top face
   const MeshShape shape = MeshShape::build(open, "open_box");
-  EXPECT_FALSE(shape.closed());
-  EXPECT_TRUE(shape.repair().used_convex_hull);
+  EXPECT_TRUE(shape.closed());
+  EXPECT_STREQ(shape.solidKind(), "holes filled");
+  EXPECT_FALSE(shape.repair().used_convex_hull);
   EXPECT_NEAR(shape.volume(), 0.2 * 0.12 * 0.08, 1e-9);
   const std::vector<Sphere> spheres = fitAndCertify(shape, 2);
   const Metrics m = evaluate(shape, spheres, 8, quickEvaluation());

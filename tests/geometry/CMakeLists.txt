@@ -2,6 +2,7 @@ sg_add_test(test_geometry
   SOURCES
     test_mesh_shape.cpp
     test_mesh_repair.cpp
+    test_hole_filling.cpp
     test_sampling.cpp
     test_sphere_union_volume.cpp
     test_real_meshes.cpp

@@ -91,35 +91,44 @@ TEST(MeshRepair, MixedOrientationIsMadeConsistent) {
   }
 }
 
-TEST(MeshRepair, OpenShellUsesConvexHull) {
-  TriangleMesh m = unitCube();
-  m.triangles.erase(m.triangles.begin() + 2, m.triangles.begin() + 4);  // the z = 1 face
-  const MeshShape open = MeshShape::build(m, "open.dae");
+TEST(MeshRepair, UnfillableOpenShellUsesConvexHull) {
+  // Two open-top unit boxes whose rims share a corner: that vertex lies on both holes, so
+  // they are not filled, and the inside tests use the hull (a hexagonal prism, volume 3).
+  auto lidless = [](const Eigen::Vector3d& min) {
+    TriangleMesh m = boxMesh(min, min + Eigen::Vector3d::Ones());
+    m.triangles.erase(m.triangles.begin() + 2, m.triangles.begin() + 4);  // the z = 1 face
+    return m;
+  };
+  const MeshShape open = MeshShape::build(test::merged(lidless({0, 0, 0}), lidless({1, 1, 0})), "open.dae");
   EXPECT_FALSE(open.closed());
   EXPECT_FALSE(open.repair().closed);
   EXPECT_TRUE(open.repair().used_convex_hull);
+  EXPECT_STREQ(open.solidKind(), "convex hull");
   EXPECT_NE(open.repair().note.find("convex hull"), std::string::npos) << open.repair().note;
-  EXPECT_NEAR(open.volume(), 1.0, 1e-12);
-  EXPECT_NEAR(open.area(), 5.0, 1e-12);  // of the surface that must be covered
-  EXPECT_NEAR(meshArea(open.solid()), 6.0, 1e-12);
+  EXPECT_NEAR(open.volume(), 3.0, 1e-12);
+  EXPECT_NEAR(open.area(), 10.0, 1e-12);  // of the surface that must be covered
+  EXPECT_NEAR(meshArea(open.solid()), 10.0 + 2 * std::sqrt(2.0), 1e-12);
   EXPECT_TRUE(open.inside({0.5, 0.5, 0.5}));
   EXPECT_TRUE(open.inside({0.5, 0.5, 0.99}));
+  EXPECT_TRUE(open.inside({0.5, 1.5, 0.5}));  // beside the boxes, inside their hull
   EXPECT_FALSE(open.inside({0.5, 0.5, 1.01}));
   // Unsigned distance is to the open surface (the missing lid is not there), signed to the hull.
   EXPECT_NEAR(open.distanceToSurface({0.5, 0.5, 0.9}), 0.5, 1e-12);
   EXPECT_NEAR(open.signedDistance({0.5, 0.5, 0.9}), -0.1, 1e-12);
 }
 
-TEST(MeshRepair, OpenShellAmongClosedShellsUsesHullOfAll) {
+TEST(MeshRepair, OpenShellAmongClosedShellsIsFilledOnItsOwn) {
   TriangleMesh lidless = boxMesh({2, 0, 0}, {3, 1, 1});
   lidless.triangles.pop_back();
   const TriangleMesh m = test::merged(unitCube(), lidless);
   const MeshShape shape = MeshShape::build(m, "mixed");
-  EXPECT_FALSE(shape.closed());
-  EXPECT_TRUE(shape.repair().used_convex_hull);
+  EXPECT_TRUE(shape.closed());
+  EXPECT_FALSE(shape.repair().used_convex_hull);
+  EXPECT_EQ(shape.repair().filled_holes, 1);
   EXPECT_EQ(shape.repair().shells, 2);
-  EXPECT_NEAR(shape.volume(), 3.0, 1e-12);
-  EXPECT_TRUE(shape.inside({1.5, 0.5, 0.5}));  // between the boxes, inside their hull
+  EXPECT_NEAR(shape.volume(), 2.0, 1e-12);
+  EXPECT_FALSE(shape.inside({1.5, 0.5, 0.5}));  // between the boxes: the hull would count it
+  EXPECT_TRUE(shape.inside({2.5, 0.5, 0.5}));
 }
 
 TEST(MeshRepair, EdgeSharingCubesAreNonManifold) {

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -149,6 +150,57 @@ TEST(UnconfiguredRobot, DualUr10eNewcomerPipeline) {
 TEST(UnconfiguredRobot, PandaNewcomerPipelineCoversBaseAndFingers) {
   SG_REQUIRE_ROBOT_FILE(urdf, "panda/franka_panda.urdf");
   newcomerPipeline(urdf, false, {"base_link", "panda_leftfinger", "panda_rightfinger", "panda_link7"});
+}
+
+// The number in `column` (0 = the name) of the table row that starts with `row`; -1 if absent.
+double tableCell(const std::string& table, const std::string& row, int column) {
+  size_t at = table.find("\n" + row + " ");
+  if (at == std::string::npos) return -1;
+  std::istringstream line(table.substr(at + 1, table.find('\n', at + 1) - at - 1));
+  std::string cell;
+  for (int k = 0; k <= column && line >> cell; ++k) {
+  }
+  return std::stod(cell);
+}
+
+// The suite's own second robot, unlike the demo in every way issue 16 names: arms on a
+// revolute torso joint, sides named by a suffix only, prismatic fingers, an open torso mesh.
+TEST(UnconfiguredRobot, TorsoTwinNewcomerPipeline) {
+  TempDir dir;
+  const fs::path robot = dir.path() / "twin";
+  expectRuns({"make-demo-robot", "--variant", "torso-twin", "--out", robot.string()}, dir.path() / "make", "make-demo-robot");
+  const fs::path urdf = robot / "sg_torso_twin.urdf";
+  const fs::path out = dir.path() / "D";
+  expectRuns({"fit", "--urdf", urdf.string(), "--out", out.string(), "--no-report", "--spheres-per-arm", "8"},
+             dir.path() / "fit", "fit");
+  const std::string fit_log = readFile(dir.path() / "fit.stdout");
+  EXPECT_NE(fit_log.find("arm left: torso → link7_l, tool tool_l"), std::string::npos) << fit_log;
+  EXPECT_NE(fit_log.find("arm right: torso → link7_r, tool tool_r"), std::string::npos) << fit_log;
+  EXPECT_NE(fit_log.find("body links (in no arm, with geometry): base, torso, finger_a_l, finger_b_l, finger_a_r, "
+                         "finger_b_r"),
+            std::string::npos)
+      << fit_log;
+  EXPECT_NE(fit_log.find("covers finger_a_joint_l's travel [0, 0.015] m"), std::string::npos) << fit_log;
+  // The open torso is closed by filling its bottom, not replaced by its hull.
+  const std::string metrics = readFile(out / "metrics.json");
+  const size_t torso = metrics.find("\"torso\": {");
+  ASSERT_NE(torso, std::string::npos) << metrics;
+  const std::string torso_entry = metrics.substr(torso, metrics.find('}', torso) - torso);
+  EXPECT_NE(torso_entry.find("\"solid\": \"holes filled\""), std::string::npos) << torso_entry;
+  EXPECT_NE(torso_entry.find("\"certified_gap_bound\": 0.0"), std::string::npos) << torso_entry;
+
+  const std::string spheres = (out / "spheres.yaml").string();
+  expectRuns({"export", "--spheres", spheres, "--format", "curobo", "--out", (out / "curobo.yml").string()},
+             dir.path() / "curobo", "export curobo");
+  const CliResult validate = runCli({"validate", "--spheres", spheres, "--batch", "6", "--duration", "6", "--no-report",
+                                     "--threads", "1", "--seed", "3"},
+                                    dir.path() / "validate");
+  ASSERT_EQ(validate.exit_code, 0) << validate.stdout_text << validate.stderr_text;
+  EXPECT_NE(validate.stdout_text.find("home pose: searched"), std::string::npos) << validate.stdout_text;
+  EXPECT_EQ(tableCell(validate.stdout_text, "guarded", 2), 0) << validate.stdout_text;  // collisions
+  EXPECT_GE(tableCell(validate.stdout_text, "guarded", 3), 90.0) << validate.stdout_text;  // success [%]
+  expectRuns({"report", "--spheres", spheres, "--out", out.string(), "--threads", "1"}, dir.path() / "report", "report");
+  EXPECT_TRUE(fs::exists(out / "report" / "index.html"));
 }
 
 }  // namespace
