@@ -539,7 +539,7 @@ DemoRobot buildDemoRobot(DemoVariant variant) {
 
 std::string binaryStl(const Mesh& mesh, const std::string& solid_name) {
   std::string bytes(80, ' ');
-  const std::string header = "sphereguard demo_dual_arm " + solid_name;
+  const std::string header = "sphereguard " + solid_name;
   bytes.replace(0, std::min<size_t>(header.size(), 80), header.substr(0, 80));
   auto put_u32 = [&](uint32_t v) {
     for (int i = 0; i < 4; ++i) bytes.push_back(static_cast<char>((v >> (8 * i)) & 0xff));
@@ -569,7 +569,7 @@ std::vector<std::filesystem::path> writeDemoRobot(const std::filesystem::path& o
   writeFileAtomically(written.back(), robot.urdf);
   for (const auto& m : robot.meshes) {
     written.push_back(out_dir / m.relative_path);
-    writeFileAtomically(written.back(), binaryStl(m.mesh, m.link));
+    writeFileAtomically(written.back(), binaryStl(m.mesh, robot.name + " " + m.link));
   }
   return written;
 }

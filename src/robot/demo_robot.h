@@ -45,7 +45,7 @@ enum class DemoVariant { Standard, TorsoTwin };
 // The robot in memory; the same result on every call.
 DemoRobot buildDemoRobot(DemoVariant variant = DemoVariant::Standard);
 
-// Binary STL (little-endian) of `mesh`; the 80-byte header carries `solid_name`.
+// Binary STL (little-endian) of `mesh`; the 80-byte header reads "sphereguard <solid_name>".
 std::string binaryStl(const Mesh& mesh, const std::string& solid_name);
 
 // Writes the URDF and meshes/<link>.stl under `out_dir`, each file atomically; returns the

@@ -306,5 +306,50 @@ TEST(DemoRobot, ConfiguredHomePoseHasBothHandsInFrontAndTheArmsApart) {
             << distance << " m apart\n";
 }
 
+// The second robot the suite generates (make-demo-robot --variant torso-twin): what it
+// advertises, checked with urdfdom and the tests' own mesh code.
+TEST(DemoRobot, TorsoTwinIsTheDemoBuiltAnotherWay) {
+  TempDir tmp;
+  const auto written = robot::writeDemoRobot(tmp.path(), robot::DemoVariant::TorsoTwin);
+  ASSERT_EQ(written.size(), 1u + 3u + 2u * 10u);  // URDF; base, torso, head; 7 links, palm, 2 fingers per arm
+  EXPECT_EQ(written.front().filename(), "sg_torso_twin.urdf");
+  auto model = parseUrdfFile(written.front());
+  ASSERT_NE(model, nullptr);
+  ASSERT_NE(model->getJoint("torso_yaw"), nullptr);
+  EXPECT_EQ(model->getJoint("torso_yaw")->type, urdf::Joint::REVOLUTE);
+  EXPECT_EQ(model->getJoint("torso_yaw")->parent_link_name, "base");
+  for (const char* side : {"l", "r"}) {
+    const std::string s = side;
+    EXPECT_EQ(model->getJoint("joint1_" + s)->parent_link_name, "torso");
+    EXPECT_EQ(model->getLink("left_link1"), nullptr);  // no side word anywhere
+    for (const std::string finger : {"finger_a_", "finger_b_"}) {
+      const auto joint = model->getJoint(finger + "joint_" + s);
+      ASSERT_NE(joint, nullptr) << finger << s;
+      EXPECT_EQ(joint->type, urdf::Joint::PRISMATIC);
+      EXPECT_EQ(joint->parent_link_name, "palm_" + s);
+      EXPECT_DOUBLE_EQ(joint->limits->upper, 0.015);
+      // Each finger opens away from the palm's middle: its axis points from the palm's centre to it.
+      const auto meshes = collisionMeshes(*model, written.front());
+      const TriMesh& mesh = meshes.at(finger + s);
+      Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+      for (const auto& v : mesh.vertices) centre += v;
+      centre /= static_cast<double>(mesh.vertices.size());
+      EXPECT_GT(centre.y() * joint->axis.y, 0.0) << finger << s;
+    }
+  }
+  const auto meshes = collisionMeshes(*model, written.front());
+  // The torso is open at the bottom (its boundary is the flat bottom's rim), every other mesh closed.
+  for (const auto& [link, mesh] : meshes) {
+    const Topology topo = topology(mesh);
+    if (link == "torso") EXPECT_GT(topo.edges_not_shared_by_two, 0) << link;
+    else EXPECT_EQ(topo.edges_not_shared_by_two, 0) << link;
+  }
+  // Palm and closed fingers are the demo's gripper cut in three: the same volume.
+  const double pieces = signedVolume(meshes.at("palm_l")) + signedVolume(meshes.at("finger_a_l")) +
+                        signedVolume(meshes.at("finger_b_l"));
+  EXPECT_NEAR(pieces, (0.05 * 0.10 + 2 * 0.06 * 0.016) * 0.05, 1e-9);
+  EXPECT_EQ(readFile(tmp.path() / "meshes" / "torso.stl").substr(0, 31), "sphereguard sg_torso_twin torso");
+}
+
 }  // namespace
 }  // namespace sg::test
