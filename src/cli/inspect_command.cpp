@@ -12,6 +12,8 @@
 #include "cli/commands.h"
 #include "cli/control_model_source.h"
 #include "common/error.h"
+#include "fit/robot_fitter.h"
+#include "geometry/mesh_shape.h"
 #include "robot/robot_config.h"
 #include "robot/robot_inspection.h"
 #include "robot/robot_model.h"
@@ -38,7 +40,19 @@ void runInspect(const InspectOptions& options) {
   robot::GeometryKind geometry = config ? config->geometry : robot::GeometryKind::Collision;
   if (!options.geometry.empty()) geometry = robot::parseGeometryKind(options.geometry);
 
-  const robot::RobotInspection inspection = robot::inspectRobot(model, geometry, config ? &*config : nullptr);
+  robot::RobotInspection inspection = robot::inspectRobot(model, geometry, config ? &*config : nullptr);
+  // What fit will make of each open surface: its holes filled, or its convex hull (and why).
+  for (auto& link : inspection.links) {
+    if (link.triangles == 0 || link.topology.closed()) continue;
+    try {
+      const geometry::MeshShape shape = fit::linkShape(model, link.link, geometry);
+      link.solid_note = shape.repair().filled_holes > 0
+                            ? "closed by filling " + std::to_string(shape.repair().filled_holes) + " hole(s)"
+                            : std::string(shape.solidKind()) + " (" + shape.repair().note + ")";
+    } catch (const Error& e) {
+      link.solid_note = std::string("unusable: ") + e.what();
+    }
+  }
   std::cout << robot::formatInspection(model, inspection);
   if (!inspection.errors.empty())
     std::cout << "\nwarning: " << inspection.errors.size() << " geometry element(s) could not be loaded (listed above); "
@@ -55,7 +69,8 @@ void registerInspectCommand(CLI::App& app) {
       "  - the kinematic tree (every joint with its type and limits),\n"
       "  - the arms: from --config, or proposed automatically (chains of >= 6 movable joints),\n"
       "  - per link: the geometry's source files, triangle count, whether it is a closed surface,\n"
-      "    its volume (closed meshes only) and bounding box in the link frame,\n"
+      "    its volume (closed meshes only) and bounding box in the link frame, and for an open\n"
+      "    surface what fit makes of it (its holes filled, or its convex hull and why),\n"
       "  - the geometry elements that could not be loaded (missing or broken mesh files).\n"
       "Missing meshes are reported but do not fail the command (exit 0 with a warning count);\n"
       "a broken URDF (malformed XML, two roots, joint loops) fails with exit code 3.\n\n"

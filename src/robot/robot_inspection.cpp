@@ -144,6 +144,7 @@ std::string formatInspection(const RobotModel& model, const RobotInspection& ins
     if (link.triangles > 0 && !closed)
       s << "      open: " << link.topology.boundary_edges << " boundary, " << link.topology.non_manifold_edges
         << " non-manifold, " << link.topology.misoriented_edges << " misoriented edges\n";
+    if (!link.solid_note.empty()) s << "      fit: " << link.solid_note << "\n";
   }
   s << "  total: " << inspection.total_triangles << " triangles\n";
 

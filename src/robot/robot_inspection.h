@@ -20,6 +20,9 @@ struct LinkGeometrySummary {
   int triangles = 0;
   MeshTopology topology;             // of the merged geometry
   Eigen::AlignedBox3d bounds;        // link frame
+  // For an open surface, what fit will do with it ("holes filled (1)", "convex hull: ...").
+  // The robot layer has no geometry library; the caller fills it (inspect does).
+  std::string solid_note;
 };
 
 struct ArmSummary {

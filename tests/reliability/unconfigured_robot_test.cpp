@@ -170,6 +170,9 @@ TEST(UnconfiguredRobot, TorsoTwinNewcomerPipeline) {
   const fs::path robot = dir.path() / "twin";
   expectRuns({"make-demo-robot", "--variant", "torso-twin", "--out", robot.string()}, dir.path() / "make", "make-demo-robot");
   const fs::path urdf = robot / "sg_torso_twin.urdf";
+  const CliResult inspect = runCli({"inspect", urdf.string()}, dir.path() / "inspect");
+  EXPECT_EQ(inspect.exit_code, 0) << inspect.stderr_text;
+  EXPECT_NE(inspect.stdout_text.find("      fit: closed by filling 1 hole(s)\n"), std::string::npos) << inspect.stdout_text;
   const fs::path out = dir.path() / "D";
   expectRuns({"fit", "--urdf", urdf.string(), "--out", out.string(), "--no-report", "--spheres-per-arm", "8"},
              dir.path() / "fit", "fit");
