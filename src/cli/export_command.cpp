@@ -14,6 +14,7 @@
 #include "config/curobo_spheres.h"
 #include "config/source_hash.h"
 #include "config/spherized_urdf.h"
+#include "config/srdf.h"
 #include "fit/sphere_set_io.h"
 
 namespace sg::cli {
@@ -47,6 +48,46 @@ config::ControlModel loadModel(const ExportOptions& options, std::vector<std::st
   return buildControlModel(robot.model, robotConfigFor(robot, set), set, build);
 }
 
+// MoveIt's disabled pairs from the ignored pairs. Our pairs are between moving bodies, each
+// a URDF link with the links fixed to it merged in (the hand on the flange); MoveIt checks
+// URDF links one by one, so every link with collision geometry of one body is paired with
+// every such link of the other, and the links of one body with each other (Adjacent: they
+// are bolted together).
+void writeSrdfFor(const ExportOptions& options, const config::ControlModel& model) {
+  if (options.robot.urdf.empty() && model.urdf.empty())
+    throw Error(ErrorKind::Usage, "--urdf", "", "--format srdf needs the robot's URDF (give --urdf)");
+  RobotSource source = options.robot;
+  if (source.urdf.empty()) source.urdf = model.urdf;
+  robot::LoadOptions load;
+  load.package_dirs = parsePackageDirs(source.package_dirs);
+  load.load_meshes = false;
+  const robot::RobotModel robot = robot::RobotModel::load(source.urdf, load);
+  auto bodyLinks = [&](const std::string& link) {
+    if (robot.findLink(link) == nullptr)
+      throw Error(ErrorKind::Urdf, source.urdf, link, "the spheres name a link this URDF does not have");
+    std::vector<std::string> links;
+    for (const auto& name : robot.rigidBodyLinks(link))
+      if (name == link || !robot.link(name).collision.elements.empty()) links.push_back(name);
+    return links;
+  };
+  std::vector<config::DisabledPair> pairs;
+  for (const auto& ignored : model.ignored_pairs) {
+    const std::string reason = config::moveitReason(ignored.reason);
+    for (const auto& a : bodyLinks(ignored.link_a))
+      for (const auto& b : bodyLinks(ignored.link_b)) pairs.push_back({a, b, reason});
+  }
+  for (const auto& link : config::spheresPerLink(model)) {
+    const auto links = bodyLinks(link.link);
+    for (size_t i = 0; i < links.size(); ++i)
+      for (size_t j = i + 1; j < links.size(); ++j) pairs.push_back({links[i], links[j], "Adjacent"});
+  }
+  config::writeSrdf(options.out, model.robot_name, pairs,
+                    "sphereguard export --format srdf: the link pairs whose spheres sphereguard never compares "
+                    "(adjacent, in contact at the zero pose, always or never in contact over the sampled poses of the "
+                    "arms, the joints outside them held at 0). "
+                    "Merge these lines into the robot's MoveIt SRDF.");
+}
+
 void runExport(ExportOptions options) {
   completeFromRecord(options.spheres, options.robot);
   std::vector<std::string> warnings;
@@ -58,6 +99,8 @@ void runExport(ExportOptions options) {
     config::writeControlYaml(options.out, model);
   } else if (options.format == "curobo") {
     config::writeCuroboSpheres(options.out, model);
+  } else if (options.format == "srdf") {
+    writeSrdfFor(options, model);
   } else {
     const std::filesystem::path urdf = std::filesystem::path(options.robot.urdf.empty() ? model.urdf : options.robot.urdf);
     if (!std::filesystem::is_regular_file(urdf))
@@ -79,21 +122,26 @@ void runExport(ExportOptions options) {
 
 void registerExportCommand(CLI::App& app) {
   auto options = std::make_shared<ExportOptions>();
-  auto* cmd = app.add_subcommand("export", "Write the control-point YAML, cuRobo spheres or a spherized URDF");
+  auto* cmd = app.add_subcommand("export", "Write the control-point YAML, cuRobo spheres, a spherized URDF or MoveIt's disabled pairs");
   cmd->description(
-      "Write a robot's spheres in one of three formats:\n"
+      "Write a robot's spheres in one of four formats:\n"
       "  ours    the control-point YAML the runtime controller loads (docs/control_points.md)\n"
       "  curobo  robot_cfg.kinematics.collision_spheres for cuRobo (link -> {center, radius})\n"
       "  urdf    the source URDF with each fitted link's <collision> replaced by <sphere>s\n"
+      "  srdf    MoveIt <disable_collisions> of the link pairs sphereguard never compares, to\n"
+      "          merge into the robot's SRDF (reasons Adjacent, Default, Always, Never, User);\n"
+      "          Default and Always are judged on the spheres, which are larger than the meshes:\n"
+      "          review those before MoveIt relies on them\n"
       "--spheres is a control-point YAML (its source hash is checked against the URDF and\n"
       "meshes: a mismatch warns, or fails with --strict-hash, exit 9) or the spheres.yaml that\n"
       "`fit` wrote. Either records its URDF (and config): --urdf and --config override them.\n\n"
       "Examples:\n"
       "  sphereguard export --spheres out/panda/spheres.yaml --format curobo --out out/panda/curobo.yml\n"
-      "  sphereguard export --spheres out/panda/spheres.yaml --format urdf --out out/panda/spherized.urdf");
+      "  sphereguard export --spheres out/panda/spheres.yaml --format urdf --out out/panda/spherized.urdf\n"
+      "  sphereguard export --spheres out/panda/spheres.yaml --format srdf --out out/panda/disabled.srdf");
   cmd->add_option("--spheres", options->spheres, "Control-point YAML or fit's spheres.yaml")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--format", options->format, "ours | curobo | urdf")
-      ->check(CLI::IsMember({"ours", "curobo", "urdf"}))
+  cmd->add_option("--format", options->format, "ours | curobo | urdf | srdf")
+      ->check(CLI::IsMember({"ours", "curobo", "urdf", "srdf"}))
       ->capture_default_str();
   cmd->add_option("--out", options->out, "Output file (written atomically)")->required();
   cmd->add_option("--urdf", options->robot.urdf,

@@ -13,7 +13,9 @@ add_library(sphereguard_config
   source_hash.cpp
   link_spheres.cpp
   curobo_spheres.cpp
-  spherized_urdf.cpp)
+  xml_text.cpp
+  spherized_urdf.cpp
+  srdf.cpp)
 add_library(sphereguard::config ALIAS sphereguard_config)
 target_link_libraries(sphereguard_config PUBLIC sphereguard::kinematics sphereguard::common yaml-cpp)
 target_include_directories(sphereguard_config PUBLIC

@@ -6,6 +6,7 @@
 #include "common/atomic_file.h"
 #include "common/error.h"
 #include "config/number_text.h"
+#include "config/xml_text.h"
 
 namespace sg::config {
 namespace {
@@ -154,19 +155,6 @@ class UrdfScanner {
   std::string file_;
 };
 
-std::string xmlEscape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 // Start of the line holding `pos` when only blanks precede it there, else `pos`.
 size_t lineStartIfBlank(std::string_view text, size_t pos) {

@@ -6,6 +6,7 @@ sg_add_test(test_config
     test_controller_parameters_yaml.cpp
     test_source_hash.cpp
     test_curobo_spheres.cpp
+    test_srdf.cpp
   LIBS sphereguard::config)
 
 # urdfdom only as the independent parser the spherized URDF must satisfy (test-only).

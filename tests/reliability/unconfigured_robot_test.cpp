@@ -3,7 +3,9 @@
 // file records its URDF (relative to itself, with its hash) and the arms fit used.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -108,6 +110,26 @@ TEST(UnconfiguredRobot, InitWritesAConfigThatFitAndInspectAccept) {
   EXPECT_NE(readFile(dir.path() / "validate.stdout").find("home pose: configured (simulation.home)"), std::string::npos);
 }
 
+// An SRDF from `export --format srdf` names only links the URDF has, and has pairs of each
+// kind that every robot has: neighbours on a joint.
+void expectSrdfOfUrdfLinks(const fs::path& srdf, const fs::path& urdf) {
+  const std::string text = readFile(srdf);
+  const std::string urdf_text = readFile(urdf);
+  const std::regex pair_line(R"re(<disable_collisions link1="([^"]+)" link2="([^"]+)" reason="(Adjacent|Default|Always|Never|User)"/>)re");
+  int pairs = 0, adjacent = 0;
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), pair_line); it != std::sregex_iterator(); ++it) {
+    ++pairs;
+    adjacent += (*it)[3] == "Adjacent";
+    for (int k : {1, 2}) {
+      const std::regex link("<link\\s+name\\s*=\\s*[\"']" + (*it)[k].str() + "[\"']");
+      EXPECT_TRUE(std::regex_search(urdf_text, link)) << (*it)[k] << " is not a link of " << urdf;
+    }
+  }
+  EXPECT_GT(pairs, 0) << text;
+  EXPECT_GT(adjacent, 0) << text;
+  EXPECT_EQ(pairs, static_cast<int>(std::count(text.begin(), text.end(), '\n')) - 4) << "a line that is not a pair";
+}
+
 // The real robots with no config, the newcomer's way: fit (a small budget, to keep CI short),
 // then export, validate and report from the spheres file alone. The Panda has one arm:
 // validate says so (exit 2) and the rest runs.
@@ -123,6 +145,9 @@ void newcomerPipeline(const fs::path& urdf, bool two_arms, const std::vector<std
              dir.path() / "curobo", "export curobo");
   expectRuns({"export", "--spheres", spheres, "--out", (out / "control_points.yaml").string()}, dir.path() / "ours",
              "export ours");
+  expectRuns({"export", "--spheres", spheres, "--format", "srdf", "--out", (out / "disabled.srdf").string()},
+             dir.path() / "srdf", "export srdf");
+  expectSrdfOfUrdfLinks(out / "disabled.srdf", urdf);
   const std::vector<std::string> validate{"validate", "--spheres", (out / "control_points.yaml").string(), "--batch", "2",
                                           "--duration", "5", "--no-report", "--threads", "1"};
   if (two_arms) {
@@ -195,6 +220,12 @@ TEST(UnconfiguredRobot, TorsoTwinNewcomerPipeline) {
   const std::string spheres = (out / "spheres.yaml").string();
   expectRuns({"export", "--spheres", spheres, "--format", "curobo", "--out", (out / "curobo.yml").string()},
              dir.path() / "curobo", "export curobo");
+  expectRuns({"export", "--spheres", spheres, "--format", "srdf", "--out", (out / "disabled.srdf").string()},
+             dir.path() / "srdf", "export srdf");
+  expectSrdfOfUrdfLinks(out / "disabled.srdf", urdf);
+  // The palm is bolted to the flange: MoveIt must not check that pair.
+  EXPECT_NE(readFile(out / "disabled.srdf").find("link1=\"link7_l\" link2=\"palm_l\" reason=\"Adjacent\""),
+            std::string::npos);
   const CliResult validate = runCli({"validate", "--spheres", spheres, "--batch", "6", "--duration", "6", "--no-report",
                                      "--threads", "1", "--seed", "3"},
                                     dir.path() / "validate");
