@@ -38,6 +38,7 @@ void runImport(const ImportOptions& options) {
     build.extra_ignored_pairs = curobo.self_collision_ignore;
   } else {
     set = fit::readUrdfSpheres(options.file);
+    if (!set.note.empty()) warnings.push_back(set.note);
   }
   const LoadedRobot robot = loadRobotSource(options.robot);
   const config::ControlModel model = buildControlModel(robot.model, robot.config, set, build);
@@ -58,10 +59,12 @@ void registerImportCommand(CLI::App& app) {
   cmd->description(
       "Read another tool's spheres and write them as our control-point YAML (the same model\n"
       "`fit` + `export` give: arm chains, spheres on frames, ignored pairs, source hash).\n"
-      "  curobo  a cuRobo robot config (robot_cfg.kinematics.collision_spheres; its\n"
-      "          self_collision_ignore is merged after checking every link name against the URDF;\n"
-      "          negative-radius placeholder spheres are skipped and reported)\n"
+      "  curobo  a cuRobo robot config (robot_cfg.kinematics.collision_spheres, inline or naming\n"
+      "          a spheres file) or a bare spheres file (top-level collision_spheres); its\n"
+      "          self_collision_ignore is merged after checking every link name against the URDF\n"
       "  urdf    a URDF whose links carry <sphere> collision elements\n"
+      "In both, spheres with radius <= 0 (cuRobo's placeholders) are skipped and counted in a\n"
+      "warning, as compare and report do.\n"
       "The arms come from --config, or are proposed from the URDF when it is absent.\n\n"
       "Example:\n"
       "  sphereguard import --format curobo --urdf panda/franka_panda.urdf panda/curobo_franka.yml \\\n"

@@ -522,6 +522,7 @@ SphereSet evaluateSphereSet(const robot::RobotModel& model, const SphereSet& set
     evaluated[i] = std::move(out);
   });
   std::ostringstream note;
+  if (!set.note.empty()) note << set.note << ". ";  // what reading the set found (skipped placeholders)
   for (size_t i = 0; i < order.size(); ++i) {
     if (failed[i].empty())
       result.links.push_back(std::move(evaluated[i]));

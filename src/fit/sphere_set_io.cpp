@@ -10,6 +10,7 @@
 #include "common/atomic_file.h"
 #include "common/error.h"
 #include "common/sha256.h"
+#include "config/curobo_spheres.h"
 #include "robot/robot_model.h"
 
 namespace sg::fit {
@@ -61,31 +62,6 @@ YAML::Node parseYaml(const std::string& text, const std::string& file) {
 }
 
 YAML::Node loadYaml(const std::filesystem::path& path) { return parseYaml(readFile(path), path.string()); }
-
-// link → [{center, radius}, ...] as used by cuRobo.
-void readSphereMap(const YAML::Node& map, const std::string& file, SphereSet& set, const std::string& method) {
-  if (!map.IsMap()) throw Error(ErrorKind::Io, file, "collision_spheres", "expected a map of link → spheres");
-  for (const auto& entry : map) {
-    LinkSpheres link;
-    link.link = entry.first.as<std::string>();
-    link.method = method;
-    if (entry.second.IsSequence()) {
-      for (size_t i = 0; i < entry.second.size(); ++i) {
-        const Sphere sphere =
-            readSphere(entry.second[i], file, "collision_spheres." + link.link + "[" + std::to_string(i) + "]");
-        // cuRobo marks unused slots with a negative radius: not a sphere.
-        if (sphere.radius < 0) {
-          link.note = "negative-radius placeholder spheres skipped";
-          continue;
-        }
-        link.spheres.push_back(sphere);
-      }
-    } else if (!entry.second.IsNull()) {
-      throw Error(ErrorKind::Io, file, "collision_spheres." + link.link, "expected a list of spheres");
-    }
-    set.links.push_back(std::move(link));
-  }
-}
 
 // metrics.json's names (DESIGN.md §2.2) for the real-valued fields of Metrics, in the order
 // they are written; `n` is written first and read as an integer.
@@ -240,26 +216,19 @@ SphereSet readOurSpheresText(const std::string& text, const std::string& file) {
 }
 
 SphereSet readCuroboSpheres(const std::filesystem::path& path) {
-  const YAML::Node root = loadYaml(path);
-  const std::string file = path.string();
+  // One reader of cuRobo's files for every command (import, compare, report): its rules for
+  // robot configs, bare spheres files and referenced ones, and for radius <= 0 placeholders.
+  const config::CuroboSpheres curobo = config::readCuroboSpheres(path);
   SphereSet set;
-  set.source = "curobo: " + file;
-  YAML::Node spheres;
-  if (root["robot_cfg"] && root["robot_cfg"]["kinematics"]) spheres = root["robot_cfg"]["kinematics"]["collision_spheres"];
-  if (!spheres) spheres = root["collision_spheres"];
-  if (!spheres) throw Error(ErrorKind::Io, file, "robot_cfg.kinematics.collision_spheres", "missing");
-  if (spheres.IsScalar()) {
-    // cuRobo may keep the spheres in their own file, named relative to the config.
-    const std::filesystem::path other = path.parent_path() / spheres.as<std::string>();
-    if (!std::filesystem::exists(other))
-      throw Error(ErrorKind::Io, file, "robot_cfg.kinematics.collision_spheres",
-                  "names " + other.string() + ", which does not exist");
-    const YAML::Node inner = loadYaml(other);
-    if (!inner["collision_spheres"]) throw Error(ErrorKind::Io, other.string(), "collision_spheres", "missing");
-    readSphereMap(inner["collision_spheres"], other.string(), set, "imported curobo");
-    return set;
+  set.source = "curobo: " + path.string();
+  for (const auto& list : curobo.links) {
+    LinkSpheres link;
+    link.link = list.link;
+    link.method = "imported curobo";
+    for (const auto& sphere : list.spheres) link.spheres.push_back({sphere.center, sphere.radius});
+    set.links.push_back(std::move(link));
   }
-  readSphereMap(spheres, file, set, "imported curobo");
+  for (const auto& warning : curobo.warnings) set.note += (set.note.empty() ? "" : "; ") + warning;
   return set;
 }
 
@@ -269,12 +238,17 @@ SphereSet readUrdfSpheres(const std::filesystem::path& path) {
   const robot::RobotModel model = robot::RobotModel::load(path, options);
   SphereSet set;
   set.source = "urdf: " + path.string();
+  int skipped = 0;
   for (const auto& link : model.links()) {
     LinkSpheres out;
     out.link = link.name;
     out.method = "imported urdf";
     for (const auto& element : link.collision.elements) {
       if (element.shape != robot::GeometryElement::Shape::Sphere) continue;
+      if (!(element.radius > 0)) {  // as cuRobo's placeholders: not a sphere
+        ++skipped;
+        continue;
+      }
       Sphere s;
       s.center = element.origin.translation();
       s.radius = element.radius;
@@ -282,6 +256,8 @@ SphereSet readUrdfSpheres(const std::filesystem::path& path) {
     }
     if (!out.spheres.empty()) set.links.push_back(std::move(out));
   }
+  if (skipped > 0)
+    set.note = path.string() + ": " + std::to_string(skipped) + " <sphere> element(s) with radius <= 0 skipped";
   if (set.links.empty())
     throw Error(ErrorKind::Io, path.string(), "collision", "no <sphere> collision geometry in any link");
   return set;
