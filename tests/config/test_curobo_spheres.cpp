@@ -100,10 +100,37 @@ TEST(CuroboSpheres, ExportHasOneEntryPerLinkInTheLinksOwnFrame) {
   const auto& arm = model.arms[0];
   const Eigen::Vector3d in_hand(spheres["left_hand"][0]["center"][0].as<double>(), spheres["left_hand"][0]["center"][1].as<double>(),
                                 spheres["left_hand"][0]["center"][2].as<double>());
-  EXPECT_LT((arm.attached_links[0].offset * in_hand - arm.spheres[8].center).norm(), 1e-15);
+  // (Within a picometre per coordinate: exports snap round-trip noise, CentersComeBackAsTheyWentIn.)
+  EXPECT_LT((arm.attached_links[0].offset * in_hand - arm.spheres[8].center).norm(), 1e-12);
   // The torso's sphere in the torso frame: its pose is a +0.5 z shift.
   EXPECT_NEAR(spheres["torso"][0]["center"][2].as<double>(), 0.0, 1e-15);
   EXPECT_EQ(spheres["left_link3"][0]["radius"].as<double>(), arm.spheres[3].radius);
+}
+
+TEST(CuroboSpheres, CentersComeBackAsTheyWentIn) {
+  // A body sphere at (0.01, 0.02, 0.03) in its link, stored in the root frame through a
+  // rotated and shifted link pose, comes back in the link frame as the same numbers, not as
+  // 0.009999999999999995 (the control model holds root-frame centers; exports undo the pose).
+  auto model = sg::test::syntheticModel(0);
+  ASSERT_FALSE(model.body_links.empty());
+  ASSERT_FALSE(model.body.empty());
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.linear() = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  pose.translation() = Eigen::Vector3d(0.1, -0.3, 0.77);
+  model.body_links[0].pose = pose;
+  const Eigen::Vector3d in_link(0.01, 0.02, 0.03);
+  model.body[0].link = model.body_links[0].link;
+  model.body[0].center = pose * in_link;
+  const auto lists = sg::config::spheresPerLink(model);
+  bool found = false;
+  for (const auto& list : lists)
+    if (list.link == model.body_links[0].link) {
+      found = true;
+      EXPECT_EQ(list.spheres[0].center.x(), 0.01);
+      EXPECT_EQ(list.spheres[0].center.y(), 0.02);
+      EXPECT_EQ(list.spheres[0].center.z(), 0.03);
+    }
+  EXPECT_TRUE(found);
 }
 
 }  // namespace
