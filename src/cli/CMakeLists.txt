@@ -8,6 +8,7 @@ add_executable(sphereguard
   init_command.cpp
   compare_command.cpp
   export_command.cpp
+  curobo_export.cpp
   import_command.cpp
   control_model_builder.cpp
   control_model_source.cpp

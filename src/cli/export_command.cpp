@@ -8,6 +8,7 @@
 
 #include "cli/commands.h"
 #include "cli/control_model_source.h"
+#include "cli/curobo_export.h"
 #include "common/atomic_file.h"
 #include "common/error.h"
 #include "config/control_yaml.h"
@@ -28,6 +29,7 @@ struct ExportOptions {
   bool strict_hash = false;
   int pair_samples = 1000;
   unsigned seed = 1;
+  std::string curobo_version = "2";
 };
 
 config::ControlModel loadModel(const ExportOptions& options, std::vector<std::string>& warnings) {
@@ -48,23 +50,28 @@ config::ControlModel loadModel(const ExportOptions& options, std::vector<std::st
   return buildControlModel(robot.model, robotConfigFor(robot, set), set, build);
 }
 
+// The robot the spheres were fitted on (for the formats that name its links and joints).
+robot::RobotModel loadRobotFor(const ExportOptions& options, const config::ControlModel& model) {
+  const std::string urdf = options.robot.urdf.empty() ? model.urdf : options.robot.urdf;
+  if (urdf.empty() || !std::filesystem::is_regular_file(urdf))
+    throw Error(ErrorKind::Usage, "--urdf", urdf,
+                "--format " + options.format + " needs the robot's URDF and this one does not exist (give --urdf)");
+  robot::LoadOptions load;
+  load.package_dirs = parsePackageDirs(options.robot.package_dirs);
+  return robot::RobotModel::load(urdf, load);
+}
+
 // MoveIt's disabled pairs from the ignored pairs. Our pairs are between moving bodies, each
 // a URDF link with the links fixed to it merged in (the hand on the flange); MoveIt checks
 // URDF links one by one, so every link with collision geometry of one body is paired with
 // every such link of the other, and the links of one body with each other (Adjacent: they
 // are bolted together).
 void writeSrdfFor(const ExportOptions& options, const config::ControlModel& model) {
-  if (options.robot.urdf.empty() && model.urdf.empty())
-    throw Error(ErrorKind::Usage, "--urdf", "", "--format srdf needs the robot's URDF (give --urdf)");
-  RobotSource source = options.robot;
-  if (source.urdf.empty()) source.urdf = model.urdf;
-  robot::LoadOptions load;
-  load.package_dirs = parsePackageDirs(source.package_dirs);
-  load.load_meshes = false;
-  const robot::RobotModel robot = robot::RobotModel::load(source.urdf, load);
+  const robot::RobotModel robot = loadRobotFor(options, model);
+  const std::string urdf = robot.urdfPath().string();
   auto bodyLinks = [&](const std::string& link) {
     if (robot.findLink(link) == nullptr)
-      throw Error(ErrorKind::Urdf, source.urdf, link, "the spheres name a link this URDF does not have");
+      throw Error(ErrorKind::Urdf, urdf, link, "the spheres name a link this URDF does not have");
     std::vector<std::string> links;
     for (const auto& name : robot.rigidBodyLinks(link))
       if (name == link || !robot.link(name).collision.elements.empty()) links.push_back(name);
@@ -98,7 +105,12 @@ void runExport(ExportOptions options) {
                     options.out);
     config::writeControlYaml(options.out, model);
   } else if (options.format == "curobo") {
-    config::writeCuroboSpheres(options.out, model);
+    const config::CuroboVersion version = config::parseCuroboVersion(options.curobo_version);
+    const robot::RobotModel robot = loadRobotFor(options, model);
+    writeFileAtomically(options.out, config::toCuroboRobotConfigYaml(curoboRobotConfig(robot, model), version));
+  } else if (options.format == "curobo-spheres") {
+    const robot::RobotModel robot = loadRobotFor(options, model);
+    writeFileAtomically(options.out, config::toCuroboSpheresYaml(spheresOnUrdfLinks(robot, model), model.robot_name));
   } else if (options.format == "srdf") {
     writeSrdfFor(options, model);
   } else {
@@ -124,9 +136,13 @@ void registerExportCommand(CLI::App& app) {
   auto options = std::make_shared<ExportOptions>();
   auto* cmd = app.add_subcommand("export", "Write the control-point YAML, cuRobo spheres, a spherized URDF or MoveIt's disabled pairs");
   cmd->description(
-      "Write a robot's spheres in one of four formats:\n"
+      "Write a robot's spheres in one of five formats:\n"
       "  ours    the control-point YAML the runtime controller loads (docs/control_points.md)\n"
-      "  curobo  robot_cfg.kinematics.collision_spheres for cuRobo (link -> {center, radius})\n"
+      "  curobo  a complete cuRobo robot config (--curobo-version 2, the default, or 0.7: the two\n"
+      "          loaders accept different keys): urdf_path, base_link, tool frames, the spheres on\n"
+      "          each URDF link in its own frame, buffers, self_collision_ignore from the ignored\n"
+      "          pairs, the joints outside the arms locked, cspace (docs/curobo.md)\n"
+      "  curobo-spheres  the top-level collision_spheres file a cuRobo robot config can name\n"
       "  urdf    the source URDF with each fitted link's <collision> replaced by <sphere>s\n"
       "  srdf    MoveIt <disable_collisions> of the link pairs sphereguard never compares, to\n"
       "          merge into the robot's SRDF (reasons Adjacent, Default, Always, Never, User);\n"
@@ -140,8 +156,8 @@ void registerExportCommand(CLI::App& app) {
       "  sphereguard export --spheres out/panda/spheres.yaml --format urdf --out out/panda/spherized.urdf\n"
       "  sphereguard export --spheres out/panda/spheres.yaml --format srdf --out out/panda/disabled.srdf");
   cmd->add_option("--spheres", options->spheres, "Control-point YAML or fit's spheres.yaml")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--format", options->format, "ours | curobo | urdf | srdf")
-      ->check(CLI::IsMember({"ours", "curobo", "urdf", "srdf"}))
+  cmd->add_option("--format", options->format, "ours | curobo | curobo-spheres | urdf | srdf")
+      ->check(CLI::IsMember({"ours", "curobo", "curobo-spheres", "urdf", "srdf"}))
       ->capture_default_str();
   cmd->add_option("--out", options->out, "Output file (written atomically)")->required();
   cmd->add_option("--urdf", options->robot.urdf,
@@ -149,6 +165,9 @@ void registerExportCommand(CLI::App& app) {
   cmd->add_option("--config", options->robot.config, "Robot config naming the arms (default: the one --spheres records, else the arms fit used)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--package-dir", options->robot.package_dirs, "PKG=DIR for package:// mesh paths (repeatable)");
+  cmd->add_option("--curobo-version", options->curobo_version, "cuRobo loader --format curobo writes for: 2 | 0.7")
+      ->check(CLI::IsMember({"2", "0.7"}))
+      ->capture_default_str();
   cmd->add_flag("--strict-hash", options->strict_hash, "Fail (exit 9) when the URDF or meshes changed since the fit");
   cmd->add_option("--pair-samples", options->pair_samples, "Random poses for the ignored-pair search")->capture_default_str();
   cmd->add_option("--seed", options->seed, "Seed of the ignored-pair search")->capture_default_str();

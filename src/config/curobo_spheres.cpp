@@ -92,22 +92,90 @@ void readIgnore(const Source& source, const YAML::Node& map, const std::string& 
 
 std::string toCuroboSpheresYaml(const std::vector<LinkSphereList>& links, const std::string& robot_name) {
   std::string out;
-  out += "# Collision spheres of " + robot_name + " for cuRobo, written by sphereguard export.\n";
-  out += "# Merge robot_cfg.kinematics.collision_spheres and collision_link_names into the robot's cuRobo config.\n";
-  out += "robot_cfg:\n  kinematics:\n";
-  out += "    collision_link_names:" + std::string(links.empty() ? " []" : "") + "\n";
-  for (const auto& link : links) out += "      - " + yamlString(link.link) + "\n";
-  out += "    collision_spheres:" + std::string(links.empty() ? " {}" : "") + "\n";
+  out += "# Collision spheres of " + robot_name + " for cuRobo, written by sphereguard export --format curobo-spheres.\n";
+  out += "# A robot config names this file as collision_spheres: FILE (cuRobo resolves it under its\n";
+  out += "# content/configs/robot folder).\n";
+  out += "collision_spheres:" + std::string(links.empty() ? " {}" : "") + "\n";
   for (const auto& link : links) {
-    out += "      " + yamlString(link.link) + ":\n";
+    out += "  " + yamlString(link.link) + ":\n";
     for (const auto& sphere : link.spheres)
-      out += "        - center: " + yamlVector(sphere.center) + "\n          radius: " + formatDouble(sphere.radius) + "\n";
+      out += "    - center: " + yamlVector(sphere.center) + "\n      radius: " + formatDouble(sphere.radius) + "\n";
   }
   return out;
 }
 
-void writeCuroboSpheres(const std::filesystem::path& path, const ControlModel& model) {
-  writeFileAtomically(path, toCuroboSpheresYaml(spheresPerLink(model), model.robot_name));
+CuroboVersion parseCuroboVersion(const std::string& text) {
+  if (text == "2" || text == "2.0") return CuroboVersion::V2;
+  if (text == "0.7") return CuroboVersion::V07;
+  throw Error(ErrorKind::Usage, "--curobo-version", text, "expected 2 or 0.7");
+}
+
+namespace {
+
+// A YAML float: cuRobo checks isinstance(x, float), and PyYAML reads "0" or "15" as ints.
+std::string yamlFloat(double value) {
+  std::string text = formatDouble(value);
+  if (text.find_first_of(".eEn") == std::string::npos) text += ".0";
+  return text;
+}
+
+std::string yamlList(const std::vector<std::string>& items) {
+  std::string out = "[";
+  for (size_t i = 0; i < items.size(); ++i) out += (i ? ", " : "") + yamlString(items[i]);
+  return out + "]";
+}
+
+std::string yamlFloatList(const std::vector<double>& values) {
+  std::string out = "[";
+  for (size_t i = 0; i < values.size(); ++i) out += (i ? ", " : "") + yamlFloat(values[i]);
+  return out + "]";
+}
+
+}  // namespace
+
+std::string toCuroboRobotConfigYaml(const CuroboRobotConfig& c, CuroboVersion version) {
+  const bool v2 = version == CuroboVersion::V2;
+  const std::string in = "    ";
+  std::string out;
+  out += "# cuRobo " + std::string(v2 ? "v2" : "v0.7") + " robot config of " + c.robot_name +
+         ", written by sphereguard export --format curobo.\n";
+  out += "# Spheres in each URDF link's own frame; joints outside the arms locked where sphereguard holds them.\n";
+  out += "robot_cfg:\n  kinematics:\n";
+  if (v2) out += in + "format_version: 2.0\n";
+  out += in + "urdf_path: " + yamlString(c.urdf_path) + "\n";
+  out += in + "asset_root_path: " + yamlString(c.asset_root_path) + "\n";
+  out += in + "base_link: " + yamlString(c.base_link) + "\n";
+  if (v2) {
+    out += in + "tool_frames: " + yamlList(c.tool_frames) + "\n";
+  } else {
+    out += in + "ee_link: " + yamlString(c.tool_frames.empty() ? c.base_link : c.tool_frames.front()) + "\n";
+    out += in + "link_names: " + yamlList(c.tool_frames) + "\n";
+  }
+  std::vector<std::string> names;
+  for (const auto& link : c.spheres) names.push_back(link.link);
+  out += in + "collision_link_names: " + yamlList(names) + "\n";
+  out += in + "collision_spheres:" + std::string(c.spheres.empty() ? " {}" : "") + "\n";
+  for (const auto& link : c.spheres) {
+    out += in + "  " + yamlString(link.link) + ":\n";
+    for (const auto& sphere : link.spheres)
+      out += in + "    - center: " + yamlVector(sphere.center) + "\n" + in + "      radius: " + formatDouble(sphere.radius) + "\n";
+  }
+  out += in + "collision_sphere_buffer: " + yamlFloat(c.collision_sphere_buffer) + "\n";
+  out += in + "self_collision_buffer:" + std::string(c.self_collision_buffer.empty() ? " {}" : "") + "\n";
+  for (const auto& [link, buffer] : c.self_collision_buffer) out += in + "  " + yamlString(link) + ": " + yamlFloat(buffer) + "\n";
+  out += in + "self_collision_ignore:" + std::string(c.self_collision_ignore.empty() ? " {}" : "") + "\n";
+  for (const auto& [link, others] : c.self_collision_ignore) out += in + "  " + yamlString(link) + ": " + yamlList(others) + "\n";
+  out += in + "lock_joints:" + std::string(c.lock_joints.empty() ? " {}" : "") + "\n";
+  for (const auto& [joint, position] : c.lock_joints) out += in + "  " + yamlString(joint) + ": " + yamlFloat(position) + "\n";
+  const std::vector<double> ones(c.joint_names.size(), 1.0);
+  out += in + "cspace:\n";
+  out += in + "  joint_names: " + yamlList(c.joint_names) + "\n";
+  out += in + "  " + (v2 ? "default_joint_position" : "retract_config") + ": " + yamlFloatList(c.default_joint_position) + "\n";
+  out += in + "  null_space_weight: " + yamlFloatList(ones) + "\n";
+  out += in + "  cspace_distance_weight: " + yamlFloatList(ones) + "\n";
+  out += in + "  max_acceleration: " + yamlFloat(c.max_acceleration) + "\n";
+  out += in + "  max_jerk: " + yamlFloat(c.max_jerk) + "\n";
+  return out;
 }
 
 CuroboSpheres readCuroboSpheres(const std::filesystem::path& path) {

@@ -27,6 +27,7 @@ struct Joint {
   Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  // parent link frame → joint frame
   Eigen::Vector3d axis = Eigen::Vector3d::UnitX();
   double lower = 0, upper = 0, max_velocity = 0, max_effort = 0;
+  std::string mimic;  // <mimic joint="..."/>: the joint this one follows ("" = none)
   bool movable() const { return kind == JointKind::Revolute || kind == JointKind::Continuous || kind == JointKind::Prismatic; }
 };
 

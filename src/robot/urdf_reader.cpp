@@ -308,6 +308,7 @@ UrdfDescription parseUrdf(const std::string& xml, const std::string& file) {
       Joint joint;
       joint.name = joint_name;
       joint.kind = toJointKind(urdf_joint->type);
+      if (urdf_joint->mimic) joint.mimic = urdf_joint->mimic->joint_name;
       joint.parent_link = urdf_joint->parent_link_name;
       joint.child_link = urdf_joint->child_link_name;
       joint.origin = toIsometry(urdf_joint->parent_to_joint_origin_transform);

@@ -92,10 +92,11 @@ TEST(CuroboSpheres, ExportHasOneEntryPerLinkInTheLinksOwnFrame) {
   const auto model = sg::test::syntheticModel(0);
   const std::string text = sg::config::toCuroboSpheresYaml(sg::config::spheresPerLink(model), model.robot_name);
   const YAML::Node root = YAML::Load(text);
-  const YAML::Node spheres = root["robot_cfg"]["kinematics"]["collision_spheres"];
+  // A bare spheres file: top-level collision_spheres, as cuRobo's spheres/*.yml.
+  EXPECT_EQ(root.size(), 1u);
+  const YAML::Node spheres = root["collision_spheres"];
   // Every link carrying spheres, exactly once: 8 frames + hand per arm, and the torso.
   EXPECT_EQ(spheres.size(), 2u * 9u + 1u);
-  EXPECT_EQ(root["robot_cfg"]["kinematics"]["collision_link_names"].size(), spheres.size());
   // The hand's sphere is given in the hand's frame: offset * exported = center in frame 7.
   const auto& arm = model.arms[0];
   const Eigen::Vector3d in_hand(spheres["left_hand"][0]["center"][0].as<double>(), spheres["left_hand"][0]["center"][1].as<double>(),

@@ -1,0 +1,22 @@
+#pragma once
+// A complete cuRobo robot config (config::CuroboRobotConfig) from a control model and its
+// robot: the spheres split back onto the URDF links they cover, the base link that reaches
+// every one of them, the joints outside the arms locked, the ignored pairs as
+// self_collision_ignore. Loader rules it follows: docs/curobo.md.
+#include <string>
+#include <vector>
+
+#include "config/control_model.h"
+#include "config/curobo_spheres.h"
+#include "robot/robot_model.h"
+
+namespace sg::cli {
+
+// Our spheres sit on moving bodies, each a URDF link with the links fixed to it merged in
+// (the Panda's hand on panda_link7). Each sphere goes back to the link of that body whose
+// geometry is nearest its center, in that link's frame; links without geometry get none.
+std::vector<config::LinkSphereList> spheresOnUrdfLinks(const robot::RobotModel& robot, const config::ControlModel& model);
+
+config::CuroboRobotConfig curoboRobotConfig(const robot::RobotModel& robot, const config::ControlModel& model);
+
+}  // namespace sg::cli

@@ -1,0 +1,135 @@
+// export --format curobo against a written-down emulation of cuRobo's two loaders
+// (curobo_loader_emulation.h): the demo, and the Panda and dual UR10e with no config, load
+// in the version each file is written for; the emulation itself rejects what cuRobo rejects.
+#include <gtest/gtest.h>
+#include <urdf_parser/urdf_parser.h>
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+#include <string>
+
+#include "common/atomic_file.h"
+#include "curobo_loader_emulation.h"
+#include "reliability/cli_runner.h"
+#include "support/test_support.h"
+
+namespace sg::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string joined(const std::vector<std::string>& errors) {
+  std::string out;
+  for (const auto& e : errors) out += "  " + e + "\n";
+  return out;
+}
+
+void replaceOnce(std::string& text, const std::string& from, const std::string& to) {
+  const size_t at = text.find(from);
+  ASSERT_NE(at, std::string::npos) << from;
+  text.replace(at, from.size(), to);
+}
+
+// fit (small budget) then export in both cuRobo versions and as a spheres file.
+struct Exported {
+  std::string v2, v07, spheres;
+};
+Exported fitAndExport(const fs::path& urdf, const fs::path& dir) {
+  Exported out;
+  const fs::path fit = dir / "D";
+  const CliResult r = runCli({"fit", "--urdf", urdf.string(), "--out", fit.string(), "--no-report", "--spheres-per-arm", "6"},
+                             dir / "fit");
+  EXPECT_EQ(r.exit_code, 0) << r.stderr_text;
+  const std::string spheres = (fit / "spheres.yaml").string();
+  for (const auto& [version, file] : {std::pair{std::string("2"), std::string("v2.yml")}, std::pair{std::string("0.7"), std::string("v07.yml")}}) {
+    const CliResult e = runCli({"export", "--spheres", spheres, "--format", "curobo", "--curobo-version", version, "--out",
+                                (dir / file).string()},
+                               dir / ("export_" + file));
+    EXPECT_EQ(e.exit_code, 0) << e.stderr_text;
+  }
+  const CliResult s = runCli({"export", "--spheres", spheres, "--format", "curobo-spheres", "--out", (dir / "spheres.yml").string()},
+                             dir / "export_spheres");
+  EXPECT_EQ(s.exit_code, 0) << s.stderr_text;
+  out.v2 = readFile(dir / "v2.yml");
+  out.v07 = readFile(dir / "v07.yml");
+  out.spheres = readFile(dir / "spheres.yml");
+  return out;
+}
+
+// Each sphere link is a URDF link with collision geometry of its own, in the spheres file too.
+void expectSpheresOnLinksWithGeometry(const Exported& exported, const fs::path& urdf) {
+  const auto model = urdf::parseURDF(readFile(urdf));
+  ASSERT_NE(model, nullptr);
+  const YAML::Node config = YAML::Load(exported.v2)["robot_cfg"]["kinematics"];
+  const YAML::Node bare = YAML::Load(exported.spheres);
+  ASSERT_EQ(bare.size(), 1u);
+  ASSERT_EQ(bare["collision_spheres"].size(), config["collision_spheres"].size());
+  for (const auto& entry : config["collision_spheres"]) {
+    const std::string link = entry.first.Scalar();
+    const auto urdf_link = model->getLink(link);
+    ASSERT_NE(urdf_link, nullptr) << link;
+    EXPECT_NE(urdf_link->collision, nullptr) << link << " has no collision geometry but got spheres";
+    EXPECT_EQ(bare["collision_spheres"][link].size(), entry.second.size()) << link;
+  }
+}
+
+TEST(CuroboExport, DemoLoadsInBothVersionsAndTheEmulationRejectsWhatCuroboRejects) {
+  TempDir dir;
+  const Exported exported = fitAndExport(demoUrdf(), dir.path());
+  EXPECT_TRUE(curoboLoadErrors(exported.v2, CuroboLoader::V2).empty()) << joined(curoboLoadErrors(exported.v2, CuroboLoader::V2));
+  EXPECT_TRUE(curoboLoadErrors(exported.v07, CuroboLoader::V07).empty())
+      << joined(curoboLoadErrors(exported.v07, CuroboLoader::V07));
+  expectSpheresOnLinksWithGeometry(exported, demoUrdf());
+  // The two loaders take disjoint keys: each version's file fails the other loader.
+  EXPECT_FALSE(curoboLoadErrors(exported.v2, CuroboLoader::V07).empty());
+  EXPECT_FALSE(curoboLoadErrors(exported.v07, CuroboLoader::V2).empty());
+  // What cuRobo trips on, one at a time.
+  auto rejected = [&](const std::string& from, const std::string& to, const std::string& expected) {
+    std::string text = exported.v2;
+    replaceOnce(text, from, to);
+    const auto errors = curoboLoadErrors(text, CuroboLoader::V2);
+    EXPECT_NE(joined(errors).find(expected), std::string::npos) << from << " -> " << to << ":\n" << joined(errors);
+  };
+  rejected("collision_sphere_buffer: 0.0", "collision_sphere_buffer: 0", "not a float");
+  rejected("self_collision_buffer:", "self_collision_bufferX:", "unexpected keyword");
+  const std::string base = YAML::Load(exported.v2)["robot_cfg"]["kinematics"]["base_link"].Scalar();
+  rejected("base_link: " + base, "base_link: left_link3", "not below base_link");
+  rejected("max_acceleration: ", "max_acceleration: 15\n      old_max_acceleration: ", "unexpected keyword");
+  rejected("joint_names: [left_joint1, ", "joint_names: [", "missing active tree joint left_joint1");
+  // Without the buffer dicts cuRobo crashes on None.copy().
+  std::string no_buffer = exported.v2;
+  const size_t start = no_buffer.find("    self_collision_buffer:");
+  const size_t end = no_buffer.find("    self_collision_ignore:");
+  ASSERT_NE(start, std::string::npos);
+  no_buffer.erase(start, end - start);
+  EXPECT_NE(joined(curoboLoadErrors(no_buffer, CuroboLoader::V2)).find("self_collision_buffer must be a dict"), std::string::npos);
+}
+
+void expectRobotLoads(const fs::path& urdf) {
+  TempDir dir;
+  const Exported exported = fitAndExport(urdf, dir.path());
+  EXPECT_TRUE(curoboLoadErrors(exported.v2, CuroboLoader::V2).empty()) << joined(curoboLoadErrors(exported.v2, CuroboLoader::V2));
+  EXPECT_TRUE(curoboLoadErrors(exported.v07, CuroboLoader::V07).empty())
+      << joined(curoboLoadErrors(exported.v07, CuroboLoader::V07));
+  expectSpheresOnLinksWithGeometry(exported, urdf);
+}
+
+TEST(CuroboExport, PandaLoadsWithItsHandOnItsOwnLink) {
+  SG_REQUIRE_ROBOT_FILE(urdf, "panda/franka_panda.urdf");
+  expectRobotLoads(urdf);
+  TempDir dir;
+  const Exported exported = fitAndExport(urdf, dir.path());
+  const YAML::Node k = YAML::Load(exported.v2)["robot_cfg"]["kinematics"];
+  EXPECT_EQ(k["base_link"].Scalar(), "panda_link0");  // base_link (the URDF root) has no geometry of its own
+  EXPECT_TRUE(k["collision_spheres"]["panda_hand"]) << exported.v2.substr(0, 1500);
+  EXPECT_TRUE(k["lock_joints"]["panda_finger_joint1"]);
+  EXPECT_TRUE(k["self_collision_ignore"]["panda_hand"]);
+}
+
+TEST(CuroboExport, DualUr10eLoads) {
+  SG_REQUIRE_ROBOT_FILE(urdf, "dual_ur10e/dual_ur10e.urdf");
+  expectRobotLoads(urdf);
+}
+
+}  // namespace
+}  // namespace sg::test
