@@ -11,7 +11,7 @@ packages=(
   libboost-dev libyaml-cpp-dev libcli11-dev libfcl-dev nlohmann-json3-dev
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev
   # tests and benchmarks only (KDL is the independent kinematics oracle, never a runtime need)
-  libgtest-dev libgmock-dev libbenchmark-dev liborocos-kdl-dev libkdl-parser-dev
+  libgtest-dev libgmock-dev libbenchmark-dev liborocos-kdl-dev libkdl-parser-dev liburdfdom-tools
   # fuzzing and sanitizers
   clang libclang-rt-14-dev
 )

@@ -30,6 +30,7 @@ struct ExportOptions {
   int pair_samples = 1000;
   unsigned seed = 1;
   std::string curobo_version = "2";
+  bool keep_unfitted = false;
 };
 
 config::ControlModel loadModel(const ExportOptions& options, std::vector<std::string>& warnings) {
@@ -118,11 +119,14 @@ void runExport(ExportOptions options) {
     if (!std::filesystem::is_regular_file(urdf))
       throw Error(ErrorKind::Usage, "--urdf", urdf.string(),
                   "the source URDF is needed for --format urdf and this one does not exist (give --urdf)");
-    const auto unfitted = config::writeSpherizedUrdf(options.out, urdf, model);
+    const robot::RobotModel robot = loadRobotFor(options, model);
+    const auto unfitted = config::writeSpherizedUrdf(options.out, urdf, spheresOnUrdfLinks(robot, model), options.keep_unfitted);
     if (!unfitted.empty()) {
       std::string list;
       for (const auto& l : unfitted) list += (list.empty() ? "" : ", ") + l;
-      warnings.push_back(std::to_string(unfitted.size()) + " link(s) without spheres keep their collision geometry: " + list);
+      warnings.push_back(std::to_string(unfitted.size()) + " link(s) with collision geometry got no spheres: " +
+                         (options.keep_unfitted ? "they keep it (--keep-unfitted): " : "their <collision> elements were "
+                                                  "removed (--keep-unfitted keeps them): ") + list);
     }
   }
   std::cout << "exported " << model.robot_name << " (" << options.format << ") to " << options.out << "\n";
@@ -143,7 +147,8 @@ void registerExportCommand(CLI::App& app) {
       "          each URDF link in its own frame, buffers, self_collision_ignore from the ignored\n"
       "          pairs, the joints outside the arms locked, cspace (docs/curobo.md)\n"
       "  curobo-spheres  the top-level collision_spheres file a cuRobo robot config can name\n"
-      "  urdf    the source URDF with each fitted link's <collision> replaced by <sphere>s\n"
+      "  urdf    the source URDF with every <collision> replaced by <sphere>s on the link they\n"
+      "          cover (links left without spheres lose theirs, with a warning; --keep-unfitted)\n"
       "  srdf    MoveIt <disable_collisions> of the link pairs sphereguard never compares, to\n"
       "          merge into the robot's SRDF (reasons Adjacent, Default, Always, Never, User);\n"
       "          Default and Always are judged on the spheres, which are larger than the meshes:\n"
@@ -168,6 +173,8 @@ void registerExportCommand(CLI::App& app) {
   cmd->add_option("--curobo-version", options->curobo_version, "cuRobo loader --format curobo writes for: 2 | 0.7")
       ->check(CLI::IsMember({"2", "0.7"}))
       ->capture_default_str();
+  cmd->add_flag("--keep-unfitted", options->keep_unfitted,
+                "--format urdf: links with collision geometry but no spheres keep it (default: removed, with a warning)");
   cmd->add_flag("--strict-hash", options->strict_hash, "Fail (exit 9) when the URDF or meshes changed since the fit");
   cmd->add_option("--pair-samples", options->pair_samples, "Random poses for the ignored-pair search")->capture_default_str();
   cmd->add_option("--seed", options->seed, "Seed of the ignored-pair search")->capture_default_str();

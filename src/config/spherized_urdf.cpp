@@ -224,6 +224,7 @@ SpherizedUrdf spherizeUrdf(std::string_view text, const std::vector<LinkSphereLi
       if (e.parent == static_cast<int>(index) && e.name == "collision") collisions.push_back(&e);
     const auto sphere_it = by_link.find(name);
     if (sphere_it == by_link.end()) {
+      if (collisions.empty()) continue;  // nothing to collide with: nothing to say
       result.unfitted_links.push_back(name);
       if (options.keep_unfitted_collisions) continue;
       for (const ElementSpan* c : collisions)
@@ -272,11 +273,12 @@ SpherizedUrdf spherizeUrdf(std::string_view text, const std::vector<LinkSphereLi
 }
 
 std::vector<std::string> writeSpherizedUrdf(const std::filesystem::path& output, const std::filesystem::path& source_urdf,
-                                            const ControlModel& model) {
+                                            const std::vector<LinkSphereList>& links, bool keep_unfitted_collisions) {
   SpherizeOptions options;
+  options.keep_unfitted_collisions = keep_unfitted_collisions;
   options.source_folder = std::filesystem::absolute(source_urdf).parent_path();
   options.output_folder = std::filesystem::absolute(output).parent_path();
-  SpherizedUrdf result = spherizeUrdf(readFile(source_urdf), spheresPerLink(model), source_urdf.string(), options);
+  SpherizedUrdf result = spherizeUrdf(readFile(source_urdf), links, source_urdf.string(), options);
   writeFileAtomically(output, result.text);
   return result.unfitted_links;
 }

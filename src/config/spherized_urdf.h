@@ -15,8 +15,9 @@
 namespace sg::config {
 
 struct SpherizeOptions {
-  // Links without spheres keep their original collision geometry (true) or lose it (false).
-  bool keep_unfitted_collisions = true;
+  // Links with collision geometry but no spheres lose it (false: tools that want spheres
+  // only, such as VAMP's code generator, refuse anything else) or keep it (true).
+  bool keep_unfitted_collisions = false;
   // When set, relative mesh filenames (no "scheme://") are rewritten from `source_folder`
   // to `output_folder`, so the spherized URDF still finds its visual meshes elsewhere.
   std::filesystem::path source_folder;
@@ -25,7 +26,7 @@ struct SpherizeOptions {
 
 struct SpherizedUrdf {
   std::string text;
-  std::vector<std::string> unfitted_links;  // URDF links that got no spheres
+  std::vector<std::string> unfitted_links;  // URDF links with <collision> elements that got no spheres
 };
 
 // Throws sg::Error(Urdf, file_label, ...) when the text is not a URDF it can process or a
@@ -33,10 +34,10 @@ struct SpherizedUrdf {
 SpherizedUrdf spherizeUrdf(std::string_view urdf_text, const std::vector<LinkSphereList>& links,
                            const std::string& file_label, const SpherizeOptions& options = {});
 
-// Reads `source_urdf`, spherizes it with `model`'s spheres (spheresPerLink) and writes it
-// atomically to `output`, mesh paths rewritten for the output's folder. Returns the links
-// that got no spheres.
+// Reads `source_urdf`, spherizes it with `links` (each URDF link's spheres in its own frame)
+// and writes it atomically to `output`, mesh paths rewritten for the output's folder.
+// Returns the links with collision geometry that got no spheres.
 std::vector<std::string> writeSpherizedUrdf(const std::filesystem::path& output, const std::filesystem::path& source_urdf,
-                                            const ControlModel& model);
+                                            const std::vector<LinkSphereList>& links, bool keep_unfitted_collisions);
 
 }  // namespace sg::config

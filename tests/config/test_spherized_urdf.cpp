@@ -111,14 +111,15 @@ TEST(SpherizedUrdf, SelfClosingLinksCommentsAndUnfittedLinks) {
   EXPECT_EQ(model->getLink("a")->collision_array[0]->origin.position.y, 2.0);
   ASSERT_EQ(model->getLink("b")->collision_array.size(), 2u);
   EXPECT_EQ(model->getLink("b")->collision_array[1]->origin.position.z, 1e-5);
-  EXPECT_EQ(model->getLink("c")->collision_array[0]->geometry->type, urdf::Geometry::BOX);  // kept
+  EXPECT_TRUE(model->getLink("c")->collision_array.empty());  // no spheres: no collision (the default)
   EXPECT_EQ(result.text.find("cylinder"), std::string::npos);
+  EXPECT_EQ(result.text.find("<box"), std::string::npos);
 
-  sg::config::SpherizeOptions drop;
-  drop.keep_unfitted_collisions = false;
-  const auto dropped = urdf::parseURDF(sg::config::spherizeUrdf(urdf, lists, "r.urdf", drop).text);
-  ASSERT_TRUE(dropped);
-  EXPECT_TRUE(dropped->getLink("c")->collision_array.empty());
+  sg::config::SpherizeOptions keep;
+  keep.keep_unfitted_collisions = true;
+  const auto kept = urdf::parseURDF(sg::config::spherizeUrdf(urdf, lists, "r.urdf", keep).text);
+  ASSERT_TRUE(kept);
+  EXPECT_EQ(kept->getLink("c")->collision_array[0]->geometry->type, urdf::Geometry::BOX);
 }
 
 TEST(SpherizedUrdf, UnknownLinksAndBrokenXmlAreErrors) {

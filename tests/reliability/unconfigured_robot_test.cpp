@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <regex>
 #include <sstream>
@@ -130,6 +131,22 @@ void expectSrdfOfUrdfLinks(const fs::path& srdf, const fs::path& urdf) {
   EXPECT_EQ(pairs, static_cast<int>(std::count(text.begin(), text.end(), '\n')) - 4) << "a line that is not a pair";
 }
 
+// A spherized URDF that urdfdom's own check_urdf accepts, with nothing but spheres to
+// collide (VAMP's code generator refuses any other collision geometry).
+void expectSpheresOnlyUrdf(const fs::path& spherized, const fs::path& log) {
+  const std::string text = readFile(spherized);
+  const std::regex non_sphere(R"re(<collision\b(?:(?!</collision>)[\s\S])*?<(mesh|box|cylinder)\b)re");
+  std::smatch found;
+  EXPECT_FALSE(std::regex_search(text, found, non_sphere)) << found.str().substr(0, 300);
+  EXPECT_NE(text.find("<sphere radius="), std::string::npos);
+  if (std::system("command -v check_urdf > /dev/null 2>&1") != 0) {
+    ADD_FAILURE() << "check_urdf is missing: scripts/setup.sh installs liburdfdom-tools";
+    return;
+  }
+  const std::string command = "check_urdf '" + spherized.string() + "' > '" + log.string() + "' 2>&1";
+  EXPECT_EQ(std::system(command.c_str()), 0) << readFile(log);
+}
+
 // The real robots with no config, the newcomer's way: fit (a small budget, to keep CI short),
 // then export, validate and report from the spheres file alone. The Panda has one arm:
 // validate says so (exit 2) and the rest runs.
@@ -148,6 +165,9 @@ void newcomerPipeline(const fs::path& urdf, bool two_arms, const std::vector<std
   expectRuns({"export", "--spheres", spheres, "--format", "srdf", "--out", (out / "disabled.srdf").string()},
              dir.path() / "srdf", "export srdf");
   expectSrdfOfUrdfLinks(out / "disabled.srdf", urdf);
+  expectRuns({"export", "--spheres", spheres, "--format", "urdf", "--out", (out / "spherized.urdf").string()},
+             dir.path() / "spherized", "export urdf");
+  expectSpheresOnlyUrdf(out / "spherized.urdf", dir.path() / "check_urdf.log");
   const std::vector<std::string> validate{"validate", "--spheres", (out / "control_points.yaml").string(), "--batch", "2",
                                           "--duration", "5", "--no-report", "--threads", "1"};
   if (two_arms) {
@@ -223,6 +243,9 @@ TEST(UnconfiguredRobot, TorsoTwinNewcomerPipeline) {
   expectRuns({"export", "--spheres", spheres, "--format", "srdf", "--out", (out / "disabled.srdf").string()},
              dir.path() / "srdf", "export srdf");
   expectSrdfOfUrdfLinks(out / "disabled.srdf", urdf);
+  expectRuns({"export", "--spheres", spheres, "--format", "urdf", "--out", (out / "spherized.urdf").string()},
+             dir.path() / "spherized", "export urdf");
+  expectSpheresOnlyUrdf(out / "spherized.urdf", dir.path() / "check_urdf.log");
   // The palm is bolted to the flange: MoveIt must not check that pair.
   EXPECT_NE(readFile(out / "disabled.srdf").find("link1=\"link7_l\" link2=\"palm_l\" reason=\"Adjacent\""),
             std::string::npos);
