@@ -304,7 +304,7 @@ std::vector<Row> badInputs() {
   {
     Row row{"IoOutputFolderIsAFile",
             {{"control_points.yaml", readFile(sourceDir() / "tests/config/valid_minimal.yaml")}, {"out", "a file"}},
-            {"export", "--spheres", "{dir}/control_points.yaml", "--format", "curobo", "--out", "{dir}/out/sub/curobo.yml"},
+            {"export", "--spheres", "{dir}/control_points.yaml", "--format", "ours", "--out", "{dir}/out/sub/control_points.yaml"},
             ErrorKind::Io,
             {"out/sub", "cannot create folder"},
             "out/sub"};
