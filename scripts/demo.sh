@@ -28,7 +28,7 @@ step "2/5 fit spheres to every arm link (certified coverage), draw the fit repor
 
 step "3/5 export the control-point YAML and the formats of other tools"
 "$sg" export --spheres "$out/spheres.yaml" --urdf "$urdf" --config "$config" --format ours --out "$out/control_points.yaml"
-"$sg" export --spheres "$out/control_points.yaml" --format curobo --out "$out/curobo_spheres.yml"
+"$sg" export --spheres "$out/control_points.yaml" --format curobo --out "$out/curobo_robot.yml"
 "$sg" export --spheres "$out/control_points.yaml" --format urdf --out "$out/spherized.urdf"
 
 step "4/5 validate: standard scenarios + $batch random, four controllers, real-mesh ground truth, simulation report"
@@ -47,7 +47,7 @@ step "summary"
 echo "  spheres (fit):          $out/spheres.yaml"
 echo "  metrics:                $out/metrics.json"
 echo "  control-point YAML:     $out/control_points.yaml"
-echo "  cuRobo spheres:         $out/curobo_spheres.yml"
+echo "  cuRobo robot config:    $out/curobo_robot.yml"
 echo "  spherized URDF:         $out/spherized.urdf"
 echo "  validation table:       $out/validation.json"
 [ "$tune_evaluations" -gt 0 ] && echo "  tuned control points:   $out/tuned_control_points.yaml"
