@@ -3,6 +3,7 @@
 #include <cctype>
 
 #include "common/atomic_file.h"
+#include "config/xml_text.h"
 
 namespace sg::report {
 namespace {
@@ -48,20 +49,8 @@ bool looksNumeric(const std::string& cell) {
 
 }  // namespace
 
-std::string htmlEscape(const std::string& text) {
-  std::string out;
-  out.reserve(text.size());
-  for (char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
+// HTML text and attributes need what XML's do.
+std::string htmlEscape(const std::string& text) { return config::xmlEscape(text); }
 
 std::string HtmlTable::html() const {
   std::string out = "<table>\n";

@@ -147,6 +147,16 @@ void expectSpheresOnlyUrdf(const fs::path& spherized, const fs::path& log) {
   EXPECT_EQ(std::system(command.c_str()), 0) << readFile(log);
 }
 
+// export --format srdf and --format urdf from `spheres`, each checked as above.
+void expectMoveItAndUrdfExports(const std::string& spheres, const fs::path& urdf, const fs::path& out, const fs::path& logs) {
+  expectRuns({"export", "--spheres", spheres, "--format", "srdf", "--out", (out / "disabled.srdf").string()}, logs / "srdf",
+             "export srdf");
+  expectSrdfOfUrdfLinks(out / "disabled.srdf", urdf);
+  expectRuns({"export", "--spheres", spheres, "--format", "urdf", "--out", (out / "spherized.urdf").string()},
+             logs / "spherized", "export urdf");
+  expectSpheresOnlyUrdf(out / "spherized.urdf", logs / "check_urdf.log");
+}
+
 // The real robots with no config, the newcomer's way: fit (a small budget, to keep CI short),
 // then export, validate and report from the spheres file alone. The Panda has one arm:
 // validate says so (exit 2) and the rest runs.
@@ -162,12 +172,7 @@ void newcomerPipeline(const fs::path& urdf, bool two_arms, const std::vector<std
              dir.path() / "curobo", "export curobo");
   expectRuns({"export", "--spheres", spheres, "--out", (out / "control_points.yaml").string()}, dir.path() / "ours",
              "export ours");
-  expectRuns({"export", "--spheres", spheres, "--format", "srdf", "--out", (out / "disabled.srdf").string()},
-             dir.path() / "srdf", "export srdf");
-  expectSrdfOfUrdfLinks(out / "disabled.srdf", urdf);
-  expectRuns({"export", "--spheres", spheres, "--format", "urdf", "--out", (out / "spherized.urdf").string()},
-             dir.path() / "spherized", "export urdf");
-  expectSpheresOnlyUrdf(out / "spherized.urdf", dir.path() / "check_urdf.log");
+  expectMoveItAndUrdfExports(spheres, urdf, out, dir.path());
   const std::vector<std::string> validate{"validate", "--spheres", (out / "control_points.yaml").string(), "--batch", "2",
                                           "--duration", "5", "--no-report", "--threads", "1"};
   if (two_arms) {
@@ -240,12 +245,7 @@ TEST(UnconfiguredRobot, TorsoTwinNewcomerPipeline) {
   const std::string spheres = (out / "spheres.yaml").string();
   expectRuns({"export", "--spheres", spheres, "--format", "curobo", "--out", (out / "curobo.yml").string()},
              dir.path() / "curobo", "export curobo");
-  expectRuns({"export", "--spheres", spheres, "--format", "srdf", "--out", (out / "disabled.srdf").string()},
-             dir.path() / "srdf", "export srdf");
-  expectSrdfOfUrdfLinks(out / "disabled.srdf", urdf);
-  expectRuns({"export", "--spheres", spheres, "--format", "urdf", "--out", (out / "spherized.urdf").string()},
-             dir.path() / "spherized", "export urdf");
-  expectSpheresOnlyUrdf(out / "spherized.urdf", dir.path() / "check_urdf.log");
+  expectMoveItAndUrdfExports(spheres, urdf, out, dir.path());
   // The palm is bolted to the flange: MoveIt must not check that pair.
   EXPECT_NE(readFile(out / "disabled.srdf").find("link1=\"link7_l\" link2=\"palm_l\" reason=\"Adjacent\""),
             std::string::npos);
