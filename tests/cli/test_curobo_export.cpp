@@ -131,5 +131,43 @@ TEST(CuroboExport, DualUr10eLoads) {
   expectRobotLoads(urdf);
 }
 
+// cuRobo's own files, in both shapes: the shipped robot config, and a bare spheres file
+// made from it (top-level collision_spheres). import takes both, compare measures the same.
+void expectBothShapesRead(const fs::path& urdf, const fs::path& shipped) {
+  TempDir dir;
+  YAML::Emitter bare;
+  bare << YAML::BeginMap << YAML::Key << "collision_spheres" << YAML::Value
+       << YAML::Load(readFile(shipped))["robot_cfg"]["kinematics"]["collision_spheres"] << YAML::EndMap;
+  writeFileAtomically(dir.path() / "bare.yml", std::string(bare.c_str()) + "\n");
+  std::string tables[2];
+  int k = 0;
+  for (const fs::path& file : {shipped, dir.path() / "bare.yml"}) {
+    const CliResult imported = runCli({"import", "--format", "curobo", file.string(), "--urdf", urdf.string(), "--out",
+                                       (dir.path() / ("cp" + std::to_string(k) + ".yaml")).string()},
+                                      dir.path() / ("import" + std::to_string(k)));
+    EXPECT_EQ(imported.exit_code, 0) << file << ": " << imported.stderr_text;
+    const CliResult compared = runCli({"compare", "--urdf", urdf.string(), "--spheres", file.string(), "--format", "curobo",
+                                       "--threads", "1"},
+                                      dir.path() / ("compare" + std::to_string(k)));
+    EXPECT_EQ(compared.exit_code, 0) << file << ": " << compared.stderr_text;
+    tables[k] = compared.stdout_text.substr(compared.stdout_text.find('\n'));  // past "theirs: <file>"
+    ++k;
+  }
+  EXPECT_EQ(tables[0], tables[1]);
+  EXPECT_NE(tables[0].find("total"), std::string::npos) << tables[0];
+}
+
+TEST(CuroboFiles, ShippedFrankaInBothShapes) {
+  SG_REQUIRE_ROBOT_FILE(urdf, "panda/franka_panda.urdf");
+  SG_REQUIRE_ROBOT_FILE(shipped, "panda/curobo_franka.yml");
+  expectBothShapesRead(urdf, shipped);
+}
+
+TEST(CuroboFiles, ShippedDualUr10eInBothShapes) {
+  SG_REQUIRE_ROBOT_FILE(urdf, "dual_ur10e/dual_ur10e.urdf");
+  SG_REQUIRE_ROBOT_FILE(shipped, "dual_ur10e/curobo_dual_ur10e.yml");
+  expectBothShapesRead(urdf, shipped);
+}
+
 }  // namespace
 }  // namespace sg::test
