@@ -105,20 +105,19 @@ TEST(CuroboExport, DemoLoadsInBothVersionsAndTheEmulationRejectsWhatCuroboReject
   EXPECT_NE(joined(curoboLoadErrors(no_buffer, CuroboLoader::V2)).find("self_collision_buffer must be a dict"), std::string::npos);
 }
 
-void expectRobotLoads(const fs::path& urdf) {
-  TempDir dir;
-  const Exported exported = fitAndExport(urdf, dir.path());
+Exported expectRobotLoads(const fs::path& urdf, const fs::path& dir) {
+  const Exported exported = fitAndExport(urdf, dir);
   EXPECT_TRUE(curoboLoadErrors(exported.v2, CuroboLoader::V2).empty()) << joined(curoboLoadErrors(exported.v2, CuroboLoader::V2));
   EXPECT_TRUE(curoboLoadErrors(exported.v07, CuroboLoader::V07).empty())
       << joined(curoboLoadErrors(exported.v07, CuroboLoader::V07));
   expectSpheresOnLinksWithGeometry(exported, urdf);
+  return exported;
 }
 
 TEST(CuroboExport, PandaLoadsWithItsHandOnItsOwnLink) {
   SG_REQUIRE_ROBOT_FILE(urdf, "panda/franka_panda.urdf");
-  expectRobotLoads(urdf);
   TempDir dir;
-  const Exported exported = fitAndExport(urdf, dir.path());
+  const Exported exported = expectRobotLoads(urdf, dir.path());
   const YAML::Node k = YAML::Load(exported.v2)["robot_cfg"]["kinematics"];
   EXPECT_EQ(k["base_link"].Scalar(), "panda_link0");  // base_link (the URDF root) has no geometry of its own
   EXPECT_TRUE(k["collision_spheres"]["panda_hand"]) << exported.v2.substr(0, 1500);
@@ -128,7 +127,8 @@ TEST(CuroboExport, PandaLoadsWithItsHandOnItsOwnLink) {
 
 TEST(CuroboExport, DualUr10eLoads) {
   SG_REQUIRE_ROBOT_FILE(urdf, "dual_ur10e/dual_ur10e.urdf");
-  expectRobotLoads(urdf);
+  TempDir dir;
+  expectRobotLoads(urdf, dir.path());
 }
 
 // cuRobo's own files, in both shapes: the shipped robot config, and a bare spheres file
