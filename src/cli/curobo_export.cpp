@@ -13,13 +13,10 @@
 namespace sg::cli {
 namespace {
 
-bool hasGeometry(const robot::Link& link, const std::string& kind) {
-  const robot::LinkGeometry& geometry = kind == "visual" ? link.visual : link.collision;
-  return !geometry.merged.empty();
-}
-
-// Distance from p to the box (0 inside) and to the nearest vertex, for ranking candidates.
+// Distance from p to the box (0 inside) and squared distance to the nearest vertex, for
+// ranking candidates; a mesh that did not load ranks last.
 std::pair<double, double> distanceTo(const robot::Mesh& mesh, const Eigen::Vector3d& p) {
+  if (mesh.empty()) return {std::numeric_limits<double>::infinity(), 0};
   const Eigen::AlignedBox3d box = mesh.bounds();
   const double to_box = (p - p.cwiseMax(box.min()).cwiseMin(box.max())).norm();
   double to_vertex = std::numeric_limits<double>::infinity();
@@ -41,6 +38,16 @@ std::vector<std::string> pathFromRoot(const robot::RobotModel& robot, const std:
 
 }  // namespace
 
+std::vector<std::string> bodyLinksWithGeometry(const robot::RobotModel& robot, const std::string& body_link,
+                                               robot::GeometryKind kind) {
+  if (robot.findLink(body_link) == nullptr)
+    throw Error(ErrorKind::Urdf, robot.urdfPath().string(), body_link, "the spheres name a link this URDF does not have");
+  std::vector<std::string> links;
+  for (const auto& name : robot.rigidBodyLinks(body_link))
+    if (!robot.link(name).geometry(kind).elements.empty()) links.push_back(name);
+  return links;
+}
+
 std::vector<config::LinkSphereList> spheresOnUrdfLinks(const robot::RobotModel& robot, const config::ControlModel& model) {
   std::vector<config::LinkSphereList> out;
   auto listFor = [&out](const std::string& link) -> config::LinkSphereList& {
@@ -49,12 +56,9 @@ std::vector<config::LinkSphereList> spheresOnUrdfLinks(const robot::RobotModel& 
     out.push_back({link, {}});
     return out.back();
   };
+  const robot::GeometryKind kind = robot::parseGeometryKind(model.geometry);
   for (const auto& body : config::spheresPerLink(model)) {
-    if (robot.findLink(body.link) == nullptr)
-      throw Error(ErrorKind::Urdf, robot.urdfPath().string(), body.link, "the spheres name a link this URDF does not have");
-    std::vector<std::string> candidates;
-    for (const auto& name : robot.rigidBodyLinks(body.link))
-      if (hasGeometry(robot.link(name), model.geometry)) candidates.push_back(name);
+    const std::vector<std::string> candidates = bodyLinksWithGeometry(robot, body.link, kind);
     if (candidates.size() <= 1) {
       // One link carries the body's geometry (itself, or one fixed child when the body link is bare).
       const std::string owner = candidates.empty() ? body.link : candidates.front();
@@ -68,8 +72,7 @@ std::vector<config::LinkSphereList> spheresOnUrdfLinks(const robot::RobotModel& 
       Eigen::Vector3d best_center = sphere.center;
       for (const auto& name : candidates) {
         const Eigen::Vector3d center = robot.zeroPose(name).inverse() * robot.zeroPose(body.link) * sphere.center;
-        const robot::LinkGeometry& geometry = model.geometry == "visual" ? robot.link(name).visual : robot.link(name).collision;
-        const auto distance = distanceTo(geometry.merged, center);
+        const auto distance = distanceTo(robot.link(name).geometry(kind).merged, center);
         if (distance < best_distance) {
           best_distance = distance;
           best = name;
@@ -93,9 +96,10 @@ config::CuroboRobotConfig curoboRobotConfig(const robot::RobotModel& robot, cons
   // base_link: the deepest link on every path from the root to a collision link or tool frame.
   std::vector<std::string> targets = c.tool_frames;
   for (const auto& list : c.spheres) targets.push_back(list.link);
-  std::vector<std::string> common = pathFromRoot(robot, targets.front());
-  for (const auto& target : targets) {
-    const auto path = pathFromRoot(robot, target);
+  std::vector<std::vector<std::string>> paths;
+  for (const auto& target : targets) paths.push_back(pathFromRoot(robot, target));
+  std::vector<std::string> common = paths.front();
+  for (const auto& path : paths) {
     size_t k = 0;
     while (k < common.size() && k < path.size() && common[k] == path[k]) ++k;
     common.resize(k);
@@ -112,8 +116,7 @@ config::CuroboRobotConfig curoboRobotConfig(const robot::RobotModel& robot, cons
       c.default_joint_position.push_back(std::clamp(0.0, joint.lower, joint.upper));
     }
   std::vector<std::string> locked;
-  for (const auto& target : targets) {
-    const auto path = pathFromRoot(robot, target);
+  for (const auto& path : paths) {
     for (size_t k = common.size(); k < path.size(); ++k) {
       const robot::Joint& joint = *robot.findJoint(robot.link(path[k]).parent_joint);
       // A mimic joint follows its leader: cuRobo refuses it in lock_joints and cspace.

@@ -15,6 +15,11 @@ namespace sg::cli {
 // Our spheres sit on moving bodies, each a URDF link with the links fixed to it merged in
 // (the Panda's hand on panda_link7). Each sphere goes back to the link of that body whose
 // geometry is nearest its center, in that link's frame; links without geometry get none.
+// The links of `body_link`'s rigid body (itself and the links fixed to it) that have geometry
+// of `kind` in the URDF. Throws sg::Error(Urdf) when the URDF has no such link.
+std::vector<std::string> bodyLinksWithGeometry(const robot::RobotModel& robot, const std::string& body_link,
+                                               robot::GeometryKind kind);
+
 std::vector<config::LinkSphereList> spheresOnUrdfLinks(const robot::RobotModel& robot, const config::ControlModel& model);
 
 config::CuroboRobotConfig curoboRobotConfig(const robot::RobotModel& robot, const config::ControlModel& model);

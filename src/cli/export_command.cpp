@@ -3,6 +3,7 @@
 // sphere set `fit` wrote.
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <iostream>
 #include <memory>
 
@@ -52,13 +53,14 @@ config::ControlModel loadModel(const ExportOptions& options, std::vector<std::st
 }
 
 // The robot the spheres were fitted on (for the formats that name its links and joints).
-robot::RobotModel loadRobotFor(const ExportOptions& options, const config::ControlModel& model) {
+robot::RobotModel loadRobotFor(const ExportOptions& options, const config::ControlModel& model, bool load_meshes = true) {
   const std::string urdf = options.robot.urdf.empty() ? model.urdf : options.robot.urdf;
   if (urdf.empty() || !std::filesystem::is_regular_file(urdf))
     throw Error(ErrorKind::Usage, "--urdf", urdf,
                 "--format " + options.format + " needs the robot's URDF and this one does not exist (give --urdf)");
   robot::LoadOptions load;
   load.package_dirs = parsePackageDirs(options.robot.package_dirs);
+  load.load_meshes = load_meshes;
   return robot::RobotModel::load(urdf, load);
 }
 
@@ -68,14 +70,10 @@ robot::RobotModel loadRobotFor(const ExportOptions& options, const config::Contr
 // every such link of the other, and the links of one body with each other (Adjacent: they
 // are bolted together).
 void writeSrdfFor(const ExportOptions& options, const config::ControlModel& model) {
-  const robot::RobotModel robot = loadRobotFor(options, model);
-  const std::string urdf = robot.urdfPath().string();
+  const robot::RobotModel robot = loadRobotFor(options, model, /*load_meshes=*/false);  // names and elements only
   auto bodyLinks = [&](const std::string& link) {
-    if (robot.findLink(link) == nullptr)
-      throw Error(ErrorKind::Urdf, urdf, link, "the spheres name a link this URDF does not have");
-    std::vector<std::string> links;
-    for (const auto& name : robot.rigidBodyLinks(link))
-      if (name == link || !robot.link(name).collision.elements.empty()) links.push_back(name);
+    std::vector<std::string> links = bodyLinksWithGeometry(robot, link, robot::GeometryKind::Collision);
+    if (std::find(links.begin(), links.end(), link) == links.end()) links.insert(links.begin(), link);
     return links;
   };
   std::vector<config::DisabledPair> pairs;
@@ -115,12 +113,9 @@ void runExport(ExportOptions options) {
   } else if (options.format == "srdf") {
     writeSrdfFor(options, model);
   } else {
-    const std::filesystem::path urdf = std::filesystem::path(options.robot.urdf.empty() ? model.urdf : options.robot.urdf);
-    if (!std::filesystem::is_regular_file(urdf))
-      throw Error(ErrorKind::Usage, "--urdf", urdf.string(),
-                  "the source URDF is needed for --format urdf and this one does not exist (give --urdf)");
     const robot::RobotModel robot = loadRobotFor(options, model);
-    const auto unfitted = config::writeSpherizedUrdf(options.out, urdf, spheresOnUrdfLinks(robot, model), options.keep_unfitted);
+    const auto unfitted =
+        config::writeSpherizedUrdf(options.out, robot.urdfPath(), spheresOnUrdfLinks(robot, model), options.keep_unfitted);
     if (!unfitted.empty()) {
       std::string list;
       for (const auto& l : unfitted) list += (list.empty() ? "" : ", ") + l;

@@ -417,9 +417,8 @@ SphereSet fitRobot(const robot::RobotModel& model, const RobotFitOptions& option
     LinkSpheres out;
     out.link = job.link;
     out.method = method;
-    out.geometry_closed = job.shape->closed();
     out.solid = job.shape->solidKind();
-    if (!job.shape->closed() || job.shape->repair().used_convex_hull)
+    if (!job.shape->closed())
       out.note = "surface not closed: inside tests use its convex hull";
     else if (job.shape->repair().filled_holes > 0)
       out.note = "surface open: closed by filling " + std::to_string(job.shape->repair().filled_holes) +
@@ -513,7 +512,6 @@ SphereSet evaluateSphereSet(const robot::RobotModel& model, const SphereSet& set
     LinkSpheres out = bodies[order[i]];
     try {
       const geometry::MeshShape shape = linkShape(model, out.link, kind);
-      out.geometry_closed = shape.closed();
       out.solid = shape.solidKind();
       out.metrics = evaluate(shape, out.spheres, linkSeed(seed ^ 0x9AE16A3B2F90404Full, out.link), options);
     } catch (const Error& e) {

@@ -37,8 +37,8 @@ struct LinkSpheres {
   std::vector<Sphere> spheres;
   Metrics metrics;                 // filled by fitting or by evaluation
   std::string method;              // "optimized (NLopt ...)", "cylinder", "imported curobo", ...
-  bool geometry_closed = true;     // false: inside tests used the convex hull
   std::string solid = "closed";    // what the inside tests used: "closed", "holes filled", "convex hull"
+  bool geometryClosed() const { return solid != "convex hull"; }
   int swept_copies = 1;            // > 1: the fitted spheres copied along a prismatic joint's travel (joint_sweep.h)
   std::string note;                // anything unusual: hull used, mirrored from another link, ...
 };

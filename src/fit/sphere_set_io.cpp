@@ -281,7 +281,7 @@ std::string metricsJson(const SphereSet& set, std::string_view spheres_yaml) {
   for (const auto& link : set.links) {
     nlohmann::ordered_json entry = metricsObject(link.metrics);
     entry["method"] = link.method;
-    entry["geometry_closed"] = link.geometry_closed;
+    entry["geometry_closed"] = link.geometryClosed();
     entry["solid"] = link.solid;
     if (!link.note.empty()) entry["note"] = link.note;
     links[link.link] = entry;

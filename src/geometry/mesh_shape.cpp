@@ -288,9 +288,51 @@ MeshShape::MeshShape(MeshShape&&) noexcept = default;
 MeshShape& MeshShape::operator=(MeshShape&&) noexcept = default;
 MeshShape::~MeshShape() = default;
 
-// Below this share of its hull's volume a filled surface is taken for a skin (see build()).
+namespace {
+
+// Below this share of its hull's volume a filled surface is taken for a skin (see closeByFilling).
 // Open boxes, tubes and concave brackets fill to 50-100%; Baxter's visual covers to 5-15%.
 constexpr double kMinFilledShareOfHull = 0.25;
+
+// An open surface that a few patches make watertight is the link's own shape; its convex hull
+// can be much larger (concave bodies, hands, brackets). Replaces `repaired` by the filled,
+// re-repaired surface and returns "" when that is closed and not a skin; otherwise leaves it
+// and returns why not.
+std::string closeByFilling(RepairedMesh& repaired, double merge_tolerance, const std::string& name) {
+  const HoleFilling filled = fillHoles(repaired.mesh);
+  if (!filled.failure.empty()) return filled.failure;
+  RepairedMesh closed;
+  try {
+    closed = repairMesh(filled.mesh, merge_tolerance, name);
+  } catch (const Error&) {
+    return "filling its holes did not make it watertight";  // the patches cancelled the surface: a flat sheet
+  }
+  if (!closed.report.closed) return "filling its holes did not make it watertight";
+  // A skin modelled with both faces of its wall (covers of visual meshes) fills into that
+  // thin wall: watertight, but not the body behind it. The hull stays the solid.
+  const double hull_volume = meshSignedVolume(convexHull(closed.mesh.vertices));
+  const double share_of_hull = hull_volume > 0 ? meshSignedVolume(closed.mesh) / hull_volume : 0;
+  if (share_of_hull < kMinFilledShareOfHull) {
+    char share[32];
+    std::snprintf(share, sizeof share, "%.0f%%", 100 * share_of_hull);
+    return std::string("filled, it is a thin wall (") + share + " of its convex hull's volume), a skin";
+  }
+  RepairReport report = repaired.report;
+  report.closed = true;
+  report.shells = closed.report.shells;
+  report.reoriented = report.reoriented || closed.report.reoriented;
+  report.filled_holes = filled.holes;
+  report.filled_area = filled.patch_area;
+  char area[64];
+  std::snprintf(area, sizeof area, "%.1f", filled.patch_area * 1e4);
+  report.note += std::string(report.note.empty() ? "" : "; ") + "closed by filling " + std::to_string(filled.holes) +
+                 (filled.holes == 1 ? " hole (" : " holes (") + area + " cm²)";
+  repaired = std::move(closed);
+  repaired.report = report;
+  return "";
+}
+
+}  // namespace
 
 MeshShape MeshShape::build(const TriangleMesh& mesh, const std::string& name) {
   auto impl = std::make_unique<Impl>();
@@ -304,49 +346,7 @@ MeshShape MeshShape::build(const TriangleMesh& mesh, const std::string& name) {
   if (!(diagonal > 0)) throw Error(ErrorKind::Geometry, name, "", "mesh has zero extent");
 
   RepairedMesh repaired = repairMesh(mesh, 1e-9 * diagonal, name);
-  std::string fill_failure;
-  if (!repaired.report.closed) {
-    // An open surface that a few patches make watertight is the link's own shape; its
-    // convex hull can be much larger (concave bodies, hands, brackets).
-    const HoleFilling filled = fillHoles(repaired.mesh);
-    if (filled.failure.empty()) {
-      RepairedMesh closed;
-      try {
-        closed = repairMesh(filled.mesh, 1e-9 * diagonal, name);
-      } catch (const Error&) {
-        closed.report.closed = false;  // the patches cancelled the surface: a flat sheet
-      }
-      // A skin modelled with both faces of its wall (covers of visual meshes) fills into
-      // that thin wall: watertight, but not the body behind it. The hull stays the solid.
-      double share_of_hull = 0;
-      if (closed.report.closed) {
-        const double hull_volume = meshSignedVolume(convexHull(closed.mesh.vertices));
-        share_of_hull = hull_volume > 0 ? meshSignedVolume(closed.mesh) / hull_volume : 0;
-      }
-      if (closed.report.closed && share_of_hull < kMinFilledShareOfHull) {
-        char share[32];
-        std::snprintf(share, sizeof share, "%.0f%%", 100 * share_of_hull);
-        fill_failure = std::string("filled, it is a thin wall (") + share + " of its convex hull's volume), a skin";
-      } else if (closed.report.closed) {
-        RepairReport report = repaired.report;
-        report.closed = true;
-        report.shells = closed.report.shells;
-        report.reoriented = report.reoriented || closed.report.reoriented;
-        report.filled_holes = filled.holes;
-        report.filled_area = filled.patch_area;
-        char area[64];
-        std::snprintf(area, sizeof area, "%.1f", filled.patch_area * 1e4);
-        report.note += std::string(report.note.empty() ? "" : "; ") + "closed by filling " +
-                       std::to_string(filled.holes) + (filled.holes == 1 ? " hole (" : " holes (") + area + " cm²)";
-        repaired = std::move(closed);
-        repaired.report = report;
-      } else {
-        fill_failure = "filling its holes did not make it watertight";
-      }
-    } else {
-      fill_failure = filled.failure;
-    }
-  }
+  const std::string fill_failure = repaired.report.closed ? "" : closeByFilling(repaired, 1e-9 * diagonal, name);
   impl->report = repaired.report;
   impl->surface = std::move(repaired.mesh);
   impl->area = meshArea(impl->surface);

@@ -99,7 +99,6 @@ FitReportInput prepareFitReport(const robot::RobotModel& robot, robot::GeometryK
     const geometry::MeshShape shape = fit::linkShape(robot, link.link, geometry);
     out.spheres = fit::cylinderModel(shape, static_cast<int>(link.spheres.size()));
     out.metrics = fit::evaluate(shape, out.spheres, seed);
-    out.geometry_closed = shape.closed();
     out.solid = shape.solidKind();
   });
   cylinder.total = fit::totalMetrics(cylinder.links);
