@@ -10,8 +10,12 @@ packages=(
   libeigen3-dev liburdfdom-dev libtinyxml2-dev libconsole-bridge-dev libassimp-dev libnlopt-cxx-dev libcgal-dev libgmp-dev libmpfr-dev
   libboost-dev libyaml-cpp-dev libcli11-dev libfcl-dev nlohmann-json3-dev
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev
+  # the report's 3D viewer inlines three.js from here
+  libjs-three
   # tests and benchmarks only (KDL is the independent kinematics oracle, never a runtime need)
   libgtest-dev libgmock-dev libbenchmark-dev liborocos-kdl-dev libkdl-parser-dev liburdfdom-tools
+  # the viewer's browser test (headless, software GL)
+  chromium
   # fuzzing and sanitizers
   clang libclang-rt-14-dev
 )

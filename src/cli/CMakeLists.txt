@@ -17,8 +17,19 @@ add_executable(sphereguard
   validate_command.cpp
   report_command.cpp
   report_writer.cpp
+  provenance.cpp
   tune_command.cpp)
 target_link_libraries(sphereguard PRIVATE CLI11::CLI11 sphereguard::common sphereguard::robot sphereguard::fit
   sphereguard::config sphereguard::sim sphereguard::report)
 # The executable sits at build/sphereguard, where the README and scripts expect it.
 set_target_properties(sphereguard PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# The report's provenance names the version and the commit this build was configured from.
+find_package(Git QUIET)
+set(SG_COMMIT "")
+if(GIT_FOUND)
+  execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+    OUTPUT_VARIABLE SG_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+endif()
+set_source_files_properties(provenance.cpp PROPERTIES
+  COMPILE_DEFINITIONS "SG_VERSION=\"${PROJECT_VERSION}\";SG_COMMIT=\"${SG_COMMIT}\"")

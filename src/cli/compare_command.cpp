@@ -97,9 +97,9 @@ void registerCompareCommand(CLI::App& app) {
   cmd->add_option("--urdf", options->urdf, "The robot's URDF")->required()->check(CLI::ExistingFile);
   cmd->add_option("--config", options->config, "Robot config (for the geometry kind)")->check(CLI::ExistingFile);
   cmd->add_option("--spheres", options->spheres, "The other sphere set")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--format", options->format, "curobo | urdf | ours")
+  cmd->add_option("--format", options->format, "curobo | xrdf | urdf | ours")
       ->required()
-      ->check(CLI::IsMember({"curobo", "urdf", "ours"}));
+      ->check(CLI::IsMember({"curobo", "xrdf", "urdf", "ours"}));
   cmd->add_option("--ours", options->ours, "Our spheres.yaml (from `fit`)")->check(CLI::ExistingFile);
   cmd->add_option("--geometry", options->geometry, "collision (default) or visual")
       ->check(CLI::IsMember({"collision", "visual"}));

@@ -164,4 +164,35 @@ config::CuroboRobotConfig curoboRobotConfig(const robot::RobotModel& robot, cons
   return c;
 }
 
+config::XrdfDescription xrdfDescription(const robot::RobotModel& robot, const config::ControlModel& model) {
+  const config::CuroboRobotConfig c = curoboRobotConfig(robot, model);
+  config::XrdfDescription d;
+  d.robot_name = c.robot_name;
+  d.urdf_path = c.urdf_path;
+  d.base_link = c.base_link;
+  d.tool_frames = c.tool_frames;
+  d.geometry_group = (c.robot_name.empty() ? std::string("robot") : c.robot_name) + "_spheres";
+  d.spheres = c.spheres;
+  for (const auto& list : c.spheres) d.collision_buffer.push_back({list.link, c.collision_sphere_buffer});
+  d.self_collision_buffer = c.self_collision_buffer;
+  d.self_collision_ignore = c.self_collision_ignore;
+  auto fileOrder = [&](const std::string& joint) { return robot.findJoint(joint)->file_order; };
+  for (size_t i = 0; i < c.joint_names.size(); ++i) d.default_joint_positions.push_back({c.joint_names[i], c.default_joint_position[i]});
+  // The converter locks every actuated joint outside the c-space, also those outside the tree
+  // it builds, at its default (else 0): give each one, held where the simulation holds it.
+  for (const auto& joint : robot.joints()) {
+    if (!joint.movable() || !joint.mimic.empty()) continue;
+    if (std::find(c.joint_names.begin(), c.joint_names.end(), joint.name) != c.joint_names.end()) continue;
+    const double position = joint.kind == robot::JointKind::Continuous ? 0.0 : std::clamp(0.0, joint.lower, joint.upper);
+    d.default_joint_positions.push_back({joint.name, position});
+  }
+  std::stable_sort(d.default_joint_positions.begin(), d.default_joint_positions.end(),
+                   [&](const auto& a, const auto& b) { return fileOrder(a.first) < fileOrder(b.first); });
+  for (const auto& arm : model.arms)
+    for (const auto& joint : arm.chain.joints()) d.cspace.push_back({joint.name, kin::accelerationLimit(joint), c.max_jerk});
+  std::stable_sort(d.cspace.begin(), d.cspace.end(),
+                   [&](const auto& a, const auto& b) { return fileOrder(a.name) < fileOrder(b.name); });
+  return d;
+}
+
 }  // namespace sg::cli

@@ -8,6 +8,7 @@
 
 #include "config/control_model.h"
 #include "config/curobo_spheres.h"
+#include "config/xrdf.h"
 #include "robot/robot_model.h"
 
 namespace sg::cli {
@@ -23,5 +24,10 @@ std::vector<std::string> bodyLinksWithGeometry(const robot::RobotModel& robot, c
 std::vector<config::LinkSphereList> spheresOnUrdfLinks(const robot::RobotModel& robot, const config::ControlModel& model);
 
 config::CuroboRobotConfig curoboRobotConfig(const robot::RobotModel& robot, const config::ControlModel& model);
+
+// The same description as XRDF: the c-space (the arms' joints with their acceleration limits)
+// and every default position in the URDF file's joint order, which cuRobo's XRDF converter
+// pairs by position; jerk limits are cuRobo's default (URDF and our model have none).
+config::XrdfDescription xrdfDescription(const robot::RobotModel& robot, const config::ControlModel& model);
 
 }  // namespace sg::cli

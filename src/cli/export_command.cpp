@@ -112,6 +112,12 @@ void runExport(ExportOptions options) {
     writeFileAtomically(options.out, config::toCuroboSpheresYaml(spheresOnUrdfLinks(robot, model), model.robot_name));
   } else if (options.format == "srdf") {
     writeSrdfFor(options, model);
+  } else if (options.format == "xrdf") {
+    const robot::RobotModel robot = loadRobotFor(options, model);
+    writeFileAtomically(options.out, config::toXrdfYaml(xrdfDescription(robot, model)));
+    const std::string extension = std::filesystem::path(options.out).extension().string();
+    if (extension != ".xrdf" && extension != ".XRDF")
+      warnings.push_back(options.out + ": cuRobo reads a file as XRDF only when its name ends in .xrdf");
   } else {
     const robot::RobotModel robot = loadRobotFor(options, model);
     const auto unfitted =
@@ -133,9 +139,9 @@ void runExport(ExportOptions options) {
 
 void registerExportCommand(CLI::App& app) {
   auto options = std::make_shared<ExportOptions>();
-  auto* cmd = app.add_subcommand("export", "Write the control-point YAML, cuRobo spheres, a spherized URDF or MoveIt's disabled pairs");
+  auto* cmd = app.add_subcommand("export", "Write the control-point YAML, cuRobo config or spheres, XRDF, a spherized URDF or MoveIt's disabled pairs");
   cmd->description(
-      "Write a robot's spheres in one of five formats:\n"
+      "Write a robot's spheres in one of six formats:\n"
       "  ours    the control-point YAML the runtime controller loads (docs/control_points.md)\n"
       "  curobo  a complete cuRobo robot config (--curobo-version 2, the default, or 0.7: the two\n"
       "          loaders accept different keys): urdf_path, base_link, tool frames, the spheres on\n"
@@ -148,16 +154,20 @@ void registerExportCommand(CLI::App& app) {
       "          merge into the robot's SRDF (reasons Adjacent, Default, Always, Never, User);\n"
       "          Default and Always are judged on the spheres, which are larger than the meshes:\n"
       "          review those before MoveIt relies on them\n"
+      "  xrdf    the XRDF robot description of cuRobo and Isaac Sim (format_version 1.0): c-space,\n"
+      "          tool frames, the spheres as one geometry group for collision and self-collision,\n"
+      "          buffers, ignored pairs; it is loaded with the robot's URDF (docs/curobo.md)\n"
       "--spheres is a control-point YAML (its source hash is checked against the URDF and\n"
       "meshes: a mismatch warns, or fails with --strict-hash, exit 9) or the spheres.yaml that\n"
       "`fit` wrote. Either records its URDF (and config): --urdf and --config override them.\n\n"
       "Examples:\n"
       "  sphereguard export --spheres out/panda/spheres.yaml --format curobo --out out/panda/curobo.yml\n"
       "  sphereguard export --spheres out/panda/spheres.yaml --format urdf --out out/panda/spherized.urdf\n"
-      "  sphereguard export --spheres out/panda/spheres.yaml --format srdf --out out/panda/disabled.srdf");
+      "  sphereguard export --spheres out/panda/spheres.yaml --format srdf --out out/panda/disabled.srdf\n"
+      "  sphereguard export --spheres out/panda/spheres.yaml --format xrdf --out out/panda/panda.xrdf");
   cmd->add_option("--spheres", options->spheres, "Control-point YAML or fit's spheres.yaml")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--format", options->format, "ours | curobo | curobo-spheres | urdf | srdf")
-      ->check(CLI::IsMember({"ours", "curobo", "curobo-spheres", "urdf", "srdf"}))
+  cmd->add_option("--format", options->format, "ours | curobo | curobo-spheres | urdf | srdf | xrdf")
+      ->check(CLI::IsMember({"ours", "curobo", "curobo-spheres", "urdf", "srdf", "xrdf"}))
       ->capture_default_str();
   cmd->add_option("--out", options->out, "Output file (written atomically)")->required();
   cmd->add_option("--urdf", options->robot.urdf,

@@ -313,6 +313,7 @@ void runFit(const FitCommandOptions& cmd) {
   request.seed = options.seed;
   request.threads = options.threads;
   request.out = cmd.out;
+  request.warnings = warnings;
   writeFitReportFor(request);
 }
 

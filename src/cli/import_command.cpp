@@ -10,6 +10,7 @@
 #include "common/error.h"
 #include "config/control_yaml.h"
 #include "config/curobo_spheres.h"
+#include "config/xrdf.h"
 #include "fit/sphere_set_io.h"
 
 namespace sg::cli {
@@ -31,10 +32,11 @@ void runImport(const ImportOptions& options) {
   build.pair_seed = options.seed;
   build.warnings = &warnings;
   fit::SphereSet set;
-  if (options.format == "curobo") {
-    const config::CuroboSpheres curobo = config::readCuroboSpheres(options.file);
+  if (options.format == "curobo" || options.format == "xrdf") {
+    const config::CuroboSpheres curobo =
+        options.format == "xrdf" ? config::readXrdf(options.file) : config::readCuroboSpheres(options.file);
     warnings.insert(warnings.end(), curobo.warnings.begin(), curobo.warnings.end());
-    set = sphereSetFromLinkSpheres(curobo.links, "curobo: " + options.file, "imported curobo");
+    set = sphereSetFromLinkSpheres(curobo.links, options.format + ": " + options.file, "imported " + options.format);
     build.extra_ignored_pairs = curobo.self_collision_ignore;
   } else {
     set = fit::readUrdfSpheres(options.file);
@@ -55,21 +57,23 @@ void runImport(const ImportOptions& options) {
 
 void registerImportCommand(CLI::App& app) {
   auto options = std::make_shared<ImportOptions>();
-  auto* cmd = app.add_subcommand("import", "Turn a cuRobo sphere set or a spherized URDF into a control-point YAML");
+  auto* cmd = app.add_subcommand("import", "Turn a cuRobo sphere set, an XRDF or a spherized URDF into a control-point YAML");
   cmd->description(
       "Read another tool's spheres and write them as our control-point YAML (the same model\n"
       "`fit` + `export` give: arm chains, spheres on frames, ignored pairs, source hash).\n"
       "  curobo  a cuRobo robot config (robot_cfg.kinematics.collision_spheres, inline or naming\n"
       "          a spheres file) or a bare spheres file (top-level collision_spheres); its\n"
       "          self_collision_ignore is merged after checking every link name against the URDF\n"
+      "  xrdf    an XRDF (cuRobo / Isaac Sim): the geometry group its collision section names,\n"
+      "          and self_collision.ignore, merged as for curobo\n"
       "  urdf    a URDF whose links carry <sphere> collision elements\n"
-      "In both, spheres with radius <= 0 (cuRobo's placeholders) are skipped and counted in a\n"
+      "In all, spheres with radius <= 0 (cuRobo's placeholders) are skipped and counted in a\n"
       "warning, as compare and report do.\n"
       "The arms come from --config, or are proposed from the URDF when it is absent.\n\n"
       "Example:\n"
       "  sphereguard import --format curobo --urdf panda/franka_panda.urdf panda/curobo_franka.yml \\\n"
       "      --out out/panda-curobo/spheres.yaml");
-  cmd->add_option("--format", options->format, "curobo | urdf")->required()->check(CLI::IsMember({"curobo", "urdf"}));
+  cmd->add_option("--format", options->format, "curobo | xrdf | urdf")->required()->check(CLI::IsMember({"curobo", "xrdf", "urdf"}));
   cmd->add_option("file", options->file, "The sphere set to import")->required()->check(CLI::ExistingFile);
   cmd->add_option("--out", options->out, "Control-point YAML to write (atomically)")->required();
   cmd->add_option("--urdf", options->robot.urdf, "The robot's URDF (default: the config's urdf)");

@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "cli/commands.h"
+#include "cli/provenance.h"
 #include "common/error.h"
 
 namespace sg::cli {
@@ -18,6 +19,7 @@ int main(int argc, char** argv) {
       "Fit spheres to a URDF's link meshes, export the control-point YAML, validate it in\n"
       "simulation against the real meshes, and link the runtime controller into your loop."};
   app.require_subcommand(1);
+  sg::cli::recordCommandLine(argc, argv);
   app.footer("\nRun 'sphereguard COMMAND --help' for the options of one command.\n\n" + sg::exitCodeTable());
 
   sg::cli::registerInspectCommand(app);

@@ -61,7 +61,8 @@ void runReport(ReportOptions options) {
   if (!options.compare.empty()) {
     const fit::SphereSetFormat format = fit::parseSphereSetFormat(options.compare_format);
     compare = fit::readSphereSet(options.compare, format);
-    if (compare_label.empty()) compare_label = options.compare_format == "curobo" ? "cuRobo" : options.compare_format;
+    if (compare_label.empty())
+      compare_label = options.compare_format == "curobo" ? "cuRobo" : options.compare_format == "xrdf" ? "XRDF" : options.compare_format;
   }
 
   FitReportRequest request;
@@ -75,6 +76,7 @@ void runReport(ReportOptions options) {
   request.seed = options.seed;
   request.threads = options.threads;
   request.out = options.out;
+  request.spheres = options.spheres;
   writeFitReportFor(request);
 }
 
@@ -104,8 +106,8 @@ void registerReportCommand(CLI::App& app) {
   cmd->add_option("--out", options->out, "Output folder; the report goes to OUT/report/")->required();
   cmd->add_option("--compare", options->compare, "Another tool's sphere set to draw and measure beside ours")
       ->check(CLI::ExistingFile);
-  cmd->add_option("--compare-format", options->compare_format, "Format of --compare: curobo (default), urdf, ours")
-      ->check(CLI::IsMember({"curobo", "urdf", "ours"}));
+  cmd->add_option("--compare-format", options->compare_format, "Format of --compare: curobo (default), xrdf, urdf, ours")
+      ->check(CLI::IsMember({"curobo", "xrdf", "urdf", "ours"}));
   cmd->add_option("--compare-label", options->compare_label, "Name of the compared set in the pictures (default: cuRobo)");
   cmd->add_option("--geometry", options->geometry, "Geometry the spheres must cover: collision (default) or visual")
       ->check(CLI::IsMember({"collision", "visual"}));

@@ -6,7 +6,9 @@
 #include <map>
 #include <thread>
 
+#include "cli/provenance.h"
 #include "common/error.h"
+#include "report/viewer.h"
 #include "sim/simulation_config.h"
 
 namespace sg::cli {
@@ -43,6 +45,14 @@ std::map<std::string, double> pictureJoints(const FitReportRequest& request, std
   return joints;
 }
 
+void printReportFiles(const report::ReportFiles& files) {
+  std::cout << "report: wrote " << files.images.size() << " images and " << files.index.string() << "\n";
+  if (!files.viewer.empty())
+    std::cout << "report: 3D viewer " << files.viewer.string() << "\n";
+  else
+    std::cerr << "warning: report: no 3D viewer: " << report::viewerUnavailableReason() << "\n";
+}
+
 }  // namespace
 
 report::ReportFiles writeFitReportFor(const FitReportRequest& request) {
@@ -54,15 +64,41 @@ report::ReportFiles writeFitReportFor(const FitReportRequest& request) {
                                                           request.threads);
   input.joint_values = pictureJoints(request, input.configuration_label);
   if (request.config != nullptr && !request.config->robot.empty()) input.title = request.config->robot + " sphere model";
+  report::Provenance& provenance = input.provenance;
+  provenance = runProvenance();
+  addUrdf(provenance, request.model->urdfPath());
+  provenance.seed = std::to_string(request.seed);
+  provenance.spheres = request.spheres.string();
+  if (request.config != nullptr) provenance.config = request.config->file.string();
+  if (const auto& record = input.spheres.robot) {
+    if (provenance.config.empty()) provenance.config = record->config;
+    for (const auto& arm : record->arms)
+      provenance.arms.push_back(arm.name + ": " + arm.base + " → " + arm.tip + (arm.tool.empty() ? "" : " (tool " + arm.tool + ")"));
+    provenance.arms_proposed = record->config.empty();
+  }
+  provenance.warnings = request.warnings;
+  for (auto& w : sphereSetWarnings(input.spheres)) provenance.warnings.push_back(std::move(w));
   const report::ReportFiles files = report::writeFitReport(input, request.out / "report");
-  std::cout << "report: wrote " << files.images.size() << " images and " << files.index.string() << "\n";
+  printReportFiles(files);
   return files;
+}
+
+report::Provenance simProvenance(const sim::SimSetup& setup, const std::filesystem::path& spheres,
+                                 const std::string& seed) {
+  report::Provenance provenance = runProvenance();
+  addUrdf(provenance, setup.robot.urdfPath());
+  provenance.seed = seed;
+  provenance.spheres = spheres.string();
+  if (setup.robot_config) provenance.config = setup.robot_config->file.string();
+  for (const auto& arm : setup.model.arms)
+    provenance.arms.push_back(arm.name + ": " + arm.chain.baseLink() + " → " + arm.chain.tipLink());
+  return provenance;
 }
 
 report::ReportFiles writeSimReportFor(const sim::SimSetup& setup, const std::vector<sim::Scenario>& scenarios,
                                       const std::vector<sim::ControllerKind>& controllers,
                                       const sim::SimulationOptions& options, const std::filesystem::path& out,
-                                      const sim::ValidationResult* validation) {
+                                      const sim::ValidationResult* validation, const report::Provenance& provenance) {
   const sim::Simulator simulator(setup.model, setup.truth.get());
   std::vector<sim::Trace> traces(scenarios.size() * controllers.size());
   // Two workers over the runs; each run is independent and deterministic.
@@ -93,8 +129,9 @@ report::ReportFiles writeSimReportFor(const sim::SimSetup& setup, const std::vec
   input.traces = std::move(traces);
   input.title = setup.model.robot_name + " simulation";
   input.validation = validation;
+  input.provenance = provenance;
   const report::ReportFiles files = report::writeSimReport(input, out / "report");
-  std::cout << "report: wrote " << files.images.size() << " images and " << files.index.string() << "\n";
+  printReportFiles(files);
   return files;
 }
 

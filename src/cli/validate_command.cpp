@@ -75,7 +75,8 @@ void runValidate(const ValidateOptions& options) {
   if (!options.no_report) {
     // The pictures of the standard scenarios for every controller, beside any fit section.
     const std::filesystem::path out = options.out.empty() ? defaultReportOut(options.setup.spheres) : std::filesystem::path(options.out);
-    writeSimReportFor(setup, set.standardSet(), v.controllers, v.simulation, out, &result);
+    writeSimReportFor(setup, set.standardSet(), v.controllers, v.simulation, out, &result,
+                      simProvenance(setup, options.setup.spheres, std::to_string(options.seed)));
   }
   const sim::ControllerSummary* guarded = result.find(sim::ControllerKind::Guarded);
   if (guarded != nullptr && guarded->collisions > 0) {

@@ -13,6 +13,7 @@ add_library(sphereguard_config
   source_hash.cpp
   link_spheres.cpp
   curobo_spheres.cpp
+  xrdf.cpp
   xml_text.cpp
   spherized_urdf.cpp
   srdf.cpp)

@@ -7,18 +7,18 @@
 
 #include "common/atomic_file.h"
 #include "common/error.h"
+#include "config/curobo_sphere_nodes.h"
 #include "config/number_text.h"
 #include "config/strict_yaml.h"
 #include "config/yaml_text.h"
 
 namespace sg::config {
-namespace {
 
 using strict::fail;
 using strict::indexPath;
 using strict::Source;
 
-YAML::Node loadYaml(const Source& source, const std::string& text) {
+YAML::Node loadCuroboYaml(const Source& source, const std::string& text) {
   try {
     return YAML::Load(text);
   } catch (const YAML::Exception& e) {
@@ -35,7 +35,7 @@ double curoboNumber(const Source& source, const YAML::Node& node, const std::str
   return *value;
 }
 
-void readSphereMap(const Source& source, const YAML::Node map, const std::string& path, CuroboSpheres& out) {
+void readCuroboSphereMap(const Source& source, const YAML::Node& map, const std::string& path, CuroboSpheres& out) {
   if (!map.IsMap()) fail(source, map.Mark(), path, "must be a map link → list of {center, radius}");
   for (auto it = map.begin(); it != map.end(); ++it) {
     const std::string link = it->first.Scalar();
@@ -74,7 +74,7 @@ void readSphereMap(const Source& source, const YAML::Node map, const std::string
   }
 }
 
-void readIgnore(const Source& source, const YAML::Node& map, const std::string& path, CuroboSpheres& out) {
+void readCuroboIgnoreMap(const Source& source, const YAML::Node& map, const std::string& path, CuroboSpheres& out) {
   if (!map.IsMap()) fail(source, map.Mark(), path, "must be a map link → list of links");
   for (auto it = map.begin(); it != map.end(); ++it) {
     const std::string link = it->first.Scalar();
@@ -87,8 +87,6 @@ void readIgnore(const Source& source, const YAML::Node& map, const std::string& 
     }
   }
 }
-
-}  // namespace
 
 std::string toCuroboSpheresYaml(const std::vector<LinkSphereList>& links, const std::string& robot_name) {
   std::string out;
@@ -110,28 +108,6 @@ CuroboVersion parseCuroboVersion(const std::string& text) {
   throw Error(ErrorKind::Usage, "--curobo-version", text, "expected 2 or 0.7");
 }
 
-namespace {
-
-// A YAML float: cuRobo checks isinstance(x, float), and PyYAML reads "0" or "15" as ints.
-std::string yamlFloat(double value) {
-  std::string text = formatDouble(value);
-  if (text.find_first_of(".eEn") == std::string::npos) text += ".0";
-  return text;
-}
-
-std::string yamlList(const std::vector<std::string>& items) {
-  std::string out = "[";
-  for (size_t i = 0; i < items.size(); ++i) out += (i ? ", " : "") + yamlString(items[i]);
-  return out + "]";
-}
-
-std::string yamlFloatList(const std::vector<double>& values) {
-  std::string out = "[";
-  for (size_t i = 0; i < values.size(); ++i) out += (i ? ", " : "") + yamlFloat(values[i]);
-  return out + "]";
-}
-
-}  // namespace
 
 std::string toCuroboRobotConfigYaml(const CuroboRobotConfig& c, CuroboVersion version) {
   const bool v2 = version == CuroboVersion::V2;
@@ -180,7 +156,7 @@ std::string toCuroboRobotConfigYaml(const CuroboRobotConfig& c, CuroboVersion ve
 
 CuroboSpheres readCuroboSpheres(const std::filesystem::path& path) {
   const Source source{path.string()};
-  const YAML::Node root = loadYaml(source, readFile(path));
+  const YAML::Node root = loadCuroboYaml(source, readFile(path));
   if (!root.IsMap()) fail(source, root.Mark(), "", "must be a cuRobo robot config (a map)");
   CuroboSpheres out;
   // Lookups on const nodes only: yaml-cpp's operator[] on a mutable node inserts keys.
@@ -206,12 +182,12 @@ CuroboSpheres readCuroboSpheres(const std::filesystem::path& path) {
     out.links = inner.links;
     out.warnings = inner.warnings;
   } else {
-    readSphereMap(source, spheres, spheres_path, out);
+    readCuroboSphereMap(source, spheres, spheres_path, out);
   }
   if (kinematics) {
     const YAML::Node kin = *kinematics;
     if (kin["self_collision_ignore"].IsDefined())
-      readIgnore(source, kin["self_collision_ignore"], "robot_cfg.kinematics.self_collision_ignore", out);
+      readCuroboIgnoreMap(source, kin["self_collision_ignore"], "robot_cfg.kinematics.self_collision_ignore", out);
   }
   return out;
 }

@@ -58,4 +58,22 @@ std::string yamlVector(const Eigen::Vector3d& v) {
   return "[" + formatDouble(v.x()) + ", " + formatDouble(v.y()) + ", " + formatDouble(v.z()) + "]";
 }
 
+std::string yamlFloat(double value) {
+  std::string text = formatDouble(value);
+  if (text.find_first_of(".eEn") == std::string::npos) text += ".0";
+  return text;
+}
+
+std::string yamlList(const std::vector<std::string>& items) {
+  std::string out = "[";
+  for (size_t i = 0; i < items.size(); ++i) out += (i ? ", " : "") + yamlString(items[i]);
+  return out + "]";
+}
+
+std::string yamlFloatList(const std::vector<double>& values) {
+  std::string out = "[";
+  for (size_t i = 0; i < values.size(); ++i) out += (i ? ", " : "") + yamlFloat(values[i]);
+  return out + "]";
+}
+
 }  // namespace sg::config

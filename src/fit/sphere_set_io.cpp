@@ -11,6 +11,7 @@
 #include "common/error.h"
 #include "common/sha256.h"
 #include "config/curobo_spheres.h"
+#include "config/xrdf.h"
 #include "robot/robot_model.h"
 
 namespace sg::fit {
@@ -166,7 +167,8 @@ SphereSetFormat parseSphereSetFormat(const std::string& name) {
   if (name == "ours") return SphereSetFormat::Ours;
   if (name == "curobo") return SphereSetFormat::Curobo;
   if (name == "urdf") return SphereSetFormat::Urdf;
-  throw Error(ErrorKind::Usage, "--format", name, "unknown sphere set format (expected curobo, urdf or ours)");
+  if (name == "xrdf") return SphereSetFormat::Xrdf;
+  throw Error(ErrorKind::Usage, "--format", name, "unknown sphere set format (expected curobo, xrdf, urdf or ours)");
 }
 
 std::string sphereSetYaml(const SphereSet& set) {
@@ -215,21 +217,33 @@ SphereSet readOurSpheresText(const std::string& text, const std::string& file) {
   return set;
 }
 
-SphereSet readCuroboSpheres(const std::filesystem::path& path) {
-  // One reader of cuRobo's files for every command (import, compare, report): its rules for
-  // robot configs, bare spheres files and referenced ones, and for radius <= 0 placeholders.
-  const config::CuroboSpheres curobo = config::readCuroboSpheres(path);
+namespace {
+
+// cuRobo's spheres (from a robot config, a spheres file or an XRDF) as a sphere set.
+SphereSet fromCuroboSpheres(const config::CuroboSpheres& curobo, const std::string& format, const std::filesystem::path& path) {
   SphereSet set;
-  set.source = "curobo: " + path.string();
+  set.source = format + ": " + path.string();
   for (const auto& list : curobo.links) {
     LinkSpheres link;
     link.link = list.link;
-    link.method = "imported curobo";
+    link.method = "imported " + format;
     for (const auto& sphere : list.spheres) link.spheres.push_back({sphere.center, sphere.radius});
     set.links.push_back(std::move(link));
   }
   for (const auto& warning : curobo.warnings) set.note += (set.note.empty() ? "" : "; ") + warning;
   return set;
+}
+
+}  // namespace
+
+SphereSet readCuroboSpheres(const std::filesystem::path& path) {
+  // One reader of cuRobo's files for every command (import, compare, report): its rules for
+  // robot configs, bare spheres files and referenced ones, and for radius <= 0 placeholders.
+  return fromCuroboSpheres(config::readCuroboSpheres(path), "curobo", path);
+}
+
+SphereSet readXrdfSpheres(const std::filesystem::path& path) {
+  return fromCuroboSpheres(config::readXrdf(path), "xrdf", path);
 }
 
 SphereSet readUrdfSpheres(const std::filesystem::path& path) {
@@ -268,6 +282,7 @@ SphereSet readSphereSet(const std::filesystem::path& path, SphereSetFormat forma
     case SphereSetFormat::Ours: return readOurSpheres(path);
     case SphereSetFormat::Curobo: return readCuroboSpheres(path);
     case SphereSetFormat::Urdf: return readUrdfSpheres(path);
+    case SphereSetFormat::Xrdf: return readXrdfSpheres(path);
   }
   return {};
 }

@@ -10,8 +10,8 @@
 
 namespace sg::fit {
 
-enum class SphereSetFormat { Ours, Curobo, Urdf };
-SphereSetFormat parseSphereSetFormat(const std::string& name);  // "ours" | "curobo" | "urdf"; throws Usage
+enum class SphereSetFormat { Ours, Curobo, Urdf, Xrdf };
+SphereSetFormat parseSphereSetFormat(const std::string& name);  // "ours" | "curobo" | "urdf" | "xrdf"; throws Usage
 
 // Our spheres.yaml text: deterministic (fixed precision; radii rounded up so that what
 // was covered stays covered).
@@ -22,6 +22,8 @@ SphereSet readOurSpheresText(const std::string& text, const std::string& file);
 // cuRobo robot config (robot_cfg.kinematics.collision_spheres, inline or as a path to a
 // spheres file) or a bare spheres file (collision_spheres at the top). Centers in link frames.
 SphereSet readCuroboSpheres(const std::filesystem::path& path);
+// An XRDF (cuRobo / Isaac Sim): the spheres of the geometry group its collision section names.
+SphereSet readXrdfSpheres(const std::filesystem::path& path);
 // A URDF whose links carry <collision><geometry><sphere/></geometry></collision> elements.
 SphereSet readUrdfSpheres(const std::filesystem::path& path);
 SphereSet readSphereSet(const std::filesystem::path& path, SphereSetFormat format);

@@ -15,6 +15,11 @@ else()
   endforeach()
   message(STATUS "report: OpenCV modules from ${SG_OPENCV_INCLUDE_DIRS}: ${SG_OPENCV_LIBS}")
 endif()
+# The 3D viewer's script (viewer.js) compiled in as one string; viewer.cpp inlines it into
+# viewer.html beside three.js. Editing the script re-runs this configure step.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/viewer.js)
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/viewer.js SG_VIEWER_SCRIPT)
+configure_file(viewer_script.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/viewer_script.cpp @ONLY)
 add_library(sphereguard_report
   canvas.cpp
   style.cpp
@@ -27,6 +32,11 @@ add_library(sphereguard_report
   robot_figure.cpp
   sim_figures.cpp
   html.cpp
+  arm_spheres.cpp
+  display_mesh.cpp
+  viewer.cpp
+  provenance.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/viewer_script.cpp
   report.cpp
   tuning_report.cpp)
 add_library(sphereguard::report ALIAS sphereguard_report)

@@ -60,13 +60,13 @@ Image renderRowView(const robot::Mesh& mesh, const LinkFigureRow& row, const Ort
     const Eigen::Vector2d b = camera.toPixel(row.findings.protrusion_foot);
     drawLine(view, a, b, style::kProblem, 2);
     drawMarker(view, a, Marker::Circle, 7, style::kProblem);
-    drawTag(view, a, "+" + formatMillimeters(row.findings.protrusion), style::kProblem);
+    drawTag(view, a, protrusionTag(row), style::kProblem);
   }
   if (row.findings.uncovered()) {
     const Eigen::Vector2d p = camera.toPixel(row.findings.worst_gap_point);
     drawCircle(view, p, 9, style::kHighlight, 2);
     drawMarker(view, p, Marker::Cross, 9, style::kHighlight);
-    drawTag(view, p, "gap " + formatMillimeters(row.findings.worst_gap), style::kHighlight);
+    drawTag(view, p, gapTag(row), style::kHighlight);
   }
   drawRect(view, 0, 0, view.width - 1, view.height - 1, style::kPanelBorder, 1);
   return view;
@@ -121,6 +121,14 @@ void drawRowSummary(Image& image, const LinkFigureRow& row, int x, int y, int he
 }
 
 }  // namespace
+
+std::string protrusionTag(const LinkFigureRow& row) {
+  return "+" + formatMillimeters(row.has_metrics ? row.metrics.protrusion_max : row.findings.protrusion);
+}
+
+std::string gapTag(const LinkFigureRow& row) {
+  return "gap " + formatMillimeters(row.has_metrics ? row.metrics.gap_max : row.findings.worst_gap);
+}
 
 Image renderLinkFigure(const LinkFigure& figure, int view_px) {
   static const robot::Mesh kEmpty;

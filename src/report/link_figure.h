@@ -29,6 +29,12 @@ struct LinkFigure {
   std::vector<LinkFigureRow> rows;
 };
 
+// The texts of the marks in the views. They give the panel's figures (the evaluated metrics)
+// when the row has them, so that a label and its panel never disagree; the findings, which
+// sample the same quantities less densely, only place the marks.
+std::string protrusionTag(const LinkFigureRow& row);  // "+66.8 mm"
+std::string gapTag(const LinkFigureRow& row);         // "gap 1.2 mm"
+
 // About 220 + 3·(view_px + 12) pixels wide.
 Image renderLinkFigure(const LinkFigure& figure, int view_px = 330);
 

@@ -1,5 +1,6 @@
 #include "report/link_findings.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -36,6 +37,7 @@ LinkFindings findLinkFindings(const geometry::MeshShape& shape, const std::vecto
     }
   }
 
+  findings.sphere_protrusion.assign(spheres.size(), 0.0);
   const auto dirs = fibonacciDirections(points_per_sphere, static_cast<double>(seed % 97) * 0.01);
   for (size_t i = 0; i < spheres.size(); ++i) {
     for (const auto& d : dirs) {
@@ -47,6 +49,7 @@ LinkFindings findLinkFindings(const geometry::MeshShape& shape, const std::vecto
         buried = j != i && (p - spheres[j].center).norm() < spheres[j].radius - 1e-9;
       if (buried) continue;
       const double sd = shape.signedDistance(p);
+      findings.sphere_protrusion[i] = std::max(findings.sphere_protrusion[i], sd);
       if (sd > findings.protrusion) {
         findings.protrusion = sd;
         findings.protrusion_point = p;

@@ -21,6 +21,8 @@ struct LinkFindings {
   double protrusion = 0;                             // [m] distance of that cap point to the surface
   Eigen::Vector3d protrusion_point = Eigen::Vector3d::Zero();   // on the sphere, outside the geometry
   Eigen::Vector3d protrusion_foot = Eigen::Vector3d::Zero();    // nearest surface point
+  // Per sphere: how far its uncovered cap reaches outside the geometry [m] (0: inside).
+  std::vector<double> sphere_protrusion;
 
   static constexpr double kCoverageTolerance = 1e-4;  // 0.1 mm, as surface_coverage counts it
 };

@@ -20,6 +20,7 @@
 #include "report/robot_scene.h"
 #include "report/sim_figures.h"
 #include "report/style.h"
+#include "report/viewer.h"
 #include "sim/metrics.h"
 
 namespace sg::report {
@@ -71,6 +72,52 @@ void forEachIndex(size_t count, int threads, const std::function<void(size_t)>& 
 
 std::string relativeLink(const std::filesystem::path& file, const std::filesystem::path& dir) {
   return file.lexically_relative(dir).generic_string();
+}
+
+// The fit's lines of the verdict box: coverage pass or fail, and the links to look at first.
+std::string fitVerdictHtml(const fit::SphereSet& spheres) {
+  std::vector<std::string> uncovered, uncertified;
+  const fit::LinkSpheres* worst_excess = nullptr;
+  const fit::LinkSpheres* worst_protrusion = nullptr;
+  size_t fitted = 0;
+  for (const auto& link : spheres.links) {
+    if (link.spheres.empty() || !hasMetrics(link)) continue;
+    ++fitted;
+    if (link.metrics.surface_coverage < 1.0) uncovered.push_back(link.link);
+    if (link.metrics.certified_gap_bound > 0) uncertified.push_back(link.link);
+    if (worst_excess == nullptr || link.metrics.excess_ratio > worst_excess->metrics.excess_ratio) worst_excess = &link;
+    if (worst_protrusion == nullptr || link.metrics.protrusion_max > worst_protrusion->metrics.protrusion_max)
+      worst_protrusion = &link;
+  }
+  auto linkTo = [](const fit::LinkSpheres& link) {
+    return "<a href=\"#link-" + htmlEscape(safeFileName(link.link)) + "\">" + htmlEscape(link.link) + "</a>";
+  };
+  auto names = [](const std::vector<std::string>& list) {
+    std::string out;
+    for (const auto& n : list) out += (out.empty() ? "" : ", ") + n;
+    return htmlEscape(out);
+  };
+  std::string html = "<h3>Sphere model</h3>\n<ul>\n";
+  if (fitted == 0) {
+    html += "<li>" + badCell("no link has evaluated spheres") + "</li>\n";
+  } else if (uncovered.empty()) {
+    html += "<li>Coverage: " + goodCell("pass") + ", every surface sample of all " + std::to_string(fitted) +
+            " links lies inside a sphere" +
+            (uncertified.empty() ? std::string(", and the certification found no gap anywhere on the surface")
+                                 : "; not certified on " + names(uncertified)) +
+            ".</li>\n";
+  } else {
+    html += "<li>Coverage: " + badCell("fail") + " on " + std::to_string(uncovered.size()) + " of " +
+            std::to_string(fitted) + " links: " + names(uncovered) + ".</li>\n";
+  }
+  if (worst_excess != nullptr)
+    html += "<li>Largest excess ratio: " + linkTo(*worst_excess) + ", " +
+            htmlEscape(formatFixed(worst_excess->metrics.excess_ratio, 3)) + " (whole robot " +
+            htmlEscape(formatFixed(totalOf(spheres).excess_ratio, 3)) + ").</li>\n";
+  if (worst_protrusion != nullptr)
+    html += "<li>Largest protrusion past the surface: " + linkTo(*worst_protrusion) + ", " +
+            htmlEscape(formatMillimeters(worst_protrusion->metrics.protrusion_max)) + ".</li>\n";
+  return html + "</ul>\n";
 }
 
 }  // namespace
@@ -148,6 +195,8 @@ ReportFiles writeFitReport(const FitReportInput& input, const std::filesystem::p
   // One figure per link.
   std::vector<std::filesystem::path> link_pngs(input.spheres.links.size());
   std::vector<LinkFindings> link_findings(input.spheres.links.size());
+  // Every set's findings per link, for the 3D viewer's marks and protrusion colours.
+  std::vector<LinkFindings> cylinder_findings(input.spheres.links.size()), compare_findings(input.spheres.links.size());
   std::vector<std::string> link_solids(input.spheres.links.size(), "unusable");
   forEachIndex(input.spheres.links.size(), input.threads, [&](size_t i) {
     const fit::LinkSpheres& link = input.spheres.links[i];
@@ -175,11 +224,17 @@ ReportFiles writeFitReport(const FitReportInput& input, const std::filesystem::p
     figure.subtitle = geometry_name + " geometry in the link frame; all views at one scale";
     figure.mesh = &mesh;
     const fit::LinkSpheres* c = input.cylinder ? input.cylinder->find(link.link) : nullptr;
-    if (c != nullptr && !c->spheres.empty()) figure.rows.push_back(makeRow(*c, "cylinder model", style::kCylinder));
+    if (c != nullptr && !c->spheres.empty()) {
+      figure.rows.push_back(makeRow(*c, "cylinder model", style::kCylinder));
+      cylinder_findings[i] = figure.rows.back().findings;
+    }
     figure.rows.push_back(makeRow(link, "optimized", style::kOurs));
     link_findings[i] = figure.rows.back().findings;
     const fit::LinkSpheres* o = input.compare ? input.compare->find(link.link) : nullptr;
-    if (o != nullptr && !o->spheres.empty()) figure.rows.push_back(makeRow(*o, input.compare_label, style::kOther));
+    if (o != nullptr && !o->spheres.empty()) {
+      figure.rows.push_back(makeRow(*o, input.compare_label, style::kOther));
+      compare_findings[i] = figure.rows.back().findings;
+    }
     link_pngs[i] = fit_dir / ("link_" + safeFileName(link.link) + ".png");
     writePng(link_pngs[i], renderLinkFigure(figure));
   });
@@ -214,12 +269,17 @@ ReportFiles writeFitReport(const FitReportInput& input, const std::filesystem::p
   html += "</section>\n<section id=\"links\">\n<h2>Links</h2>\n";
 
   HtmlTable table;
-  table.caption = "Per link (sphereguard's fit); click a link for its figure";
+  table.caption = "Per link (sphereguard's fit), ranked by excess ratio, worst first; click a link for its figure";
   table.header = {"link", "spheres", "surface coverage", "gap max", "gap p95", "excess ratio", "volume ratio",
                   "protrusion max", "worst gap found", "solid"};
   if (input.cylinder) table.header.push_back("cylinder excess");
   if (input.compare) table.header.push_back(input.compare_label + " excess");
-  for (size_t i = 0; i < input.spheres.links.size(); ++i) {
+  std::vector<size_t> ranked(input.spheres.links.size());
+  for (size_t i = 0; i < ranked.size(); ++i) ranked[i] = i;
+  std::stable_sort(ranked.begin(), ranked.end(), [&](size_t a, size_t b) {
+    return input.spheres.links[a].metrics.excess_ratio > input.spheres.links[b].metrics.excess_ratio;
+  });
+  for (const size_t i : ranked) {
     const auto& link = input.spheres.links[i];
     std::vector<std::string> row{"<a href=\"#link-" + htmlEscape(safeFileName(link.link)) + "\">" +
                                  htmlEscape(link.link) + "</a>"};
@@ -237,7 +297,13 @@ ReportFiles writeFitReport(const FitReportInput& input, const std::filesystem::p
     }
     table.rows.push_back(row);
   }
+  const std::vector<std::string> zero_columns = table.dropZeroColumns(1);
   html += table.html();
+  if (!zero_columns.empty()) {
+    std::string names;
+    for (const auto& c : zero_columns) names += (names.empty() ? "" : ", ") + c;
+    html += "<p class=\"note\">Zero on every link, so left out of the table: " + htmlEscape(names) + ".</p>\n";
+  }
   html += "<p class=\"note\">In each figure: a magenta cross marks the worst uncovered surface point, a red "
           "outline the sphere whose cap sticks out of the geometry farthest (the red line runs to the nearest "
           "surface point).</p>\n";
@@ -251,7 +317,26 @@ ReportFiles writeFitReport(const FitReportInput& input, const std::filesystem::p
   }
   html += "</section>\n";
   writeFileAtomically(report_dir / kFitSectionFile, html);
-  files.index = writeIndex(report_dir, input.title.empty() ? robot_name + " sphere model" : input.title);
+  writeFileAtomically(report_dir / kFitVerdictFile, fitVerdictHtml(input.spheres));
+  writeFileAtomically(report_dir / kFitProvenanceFile, provenanceHtml("How the sphere model was made", input.provenance));
+
+  // The 3D viewer's data: every set with its findings, the meshes at the picture's pose.
+  std::vector<ViewerSphereSet> viewer_sets;
+  auto addViewerSet = [&](const std::string& name, const fit::SphereSet& set, const std::vector<LinkFindings>& found) {
+    ViewerSphereSet v{name, &set, {}};
+    for (size_t i = 0; i < input.spheres.links.size(); ++i) v.findings[input.spheres.links[i].link] = found[i];
+    viewer_sets.push_back(std::move(v));
+  };
+  addViewerSet("sphereguard (optimized)", input.spheres, link_findings);
+  if (input.cylinder) addViewerSet("cylinder model (paper)", *input.cylinder, cylinder_findings);
+  if (input.compare) addViewerSet(input.compare_label, *input.compare, compare_findings);
+  // With a simulation section beside it the page is the robot's whole report.
+  std::string title = input.title.empty() ? robot_name + " sphere model" : input.title;
+  if (std::filesystem::exists(report_dir / kSimSectionFile)) title = robot_name + " report";
+  writeFileAtomically(report_dir / kViewerFitData,
+                      viewerFitData(bodies, poses, viewer_sets, title, input.configuration_label));
+  files.viewer = writeViewer(report_dir, title);
+  files.index = writeIndex(report_dir, title);
   return files;
 }
 
@@ -284,6 +369,84 @@ std::string smoothnessSection(const sim::ValidationResult& validation, const std
   return html;
 }
 
+// The simulation's lines of the verdict box: the batch summary of `validate` when there is
+// one (what the log prints), else the runs of the page's scenarios per controller.
+std::string simVerdictHtml(const SimReportInput& input) {
+  std::string html = "<h3>Simulation</h3>\n";
+  if (input.validation != nullptr) {
+    const sim::ValidationResult& v = *input.validation;
+    const bool sequential = !v.sequential.empty();
+    size_t solvable = 0;
+    for (const auto o : v.sequential) solvable += o != sim::SequentialOrder::Neither ? 1 : 0;
+    HtmlTable table;
+    table.caption = "Validation batch: " + std::to_string(v.scenarios.size()) + " scenarios per controller" +
+                    (sequential ? ", " + std::to_string(solvable) +
+                                      " of them sequentially solvable (one arm, then the other, gets there without contact)"
+                                : std::string());
+    table.header = {"controller", "runs", "collisions", "success"};
+    if (sequential) table.header.push_back("success, sequentially solvable");
+    for (const char* h : {"min mesh distance", "mean time to target", "oscillations", "stalls", "min beta"})
+      table.header.push_back(h);
+    for (const auto& s : v.summaries) {
+      std::vector<std::string> row{htmlEscape(s.controller), std::to_string(s.runs),
+                                   s.collisions > 0 ? badCell(std::to_string(s.collisions)) : goodCell("0"),
+                                   htmlEscape(formatPercent(s.success_rate))};
+      if (sequential)
+        row.push_back(htmlEscape(std::isnan(s.sequential_success_rate) ? std::string("n/a")
+                                                                       : formatPercent(s.sequential_success_rate)));
+      row.push_back(htmlEscape(formatMillimeters(s.min_distance)));
+      row.push_back(htmlEscape(std::isfinite(s.mean_time_to_target) ? formatSeconds(s.mean_time_to_target) : "n/a"));
+      row.push_back(std::to_string(s.oscillations));
+      row.push_back(std::to_string(s.stalls));
+      row.push_back(htmlEscape(formatFixed(s.min_beta, 2)));
+      table.rows.push_back(std::move(row));
+    }
+    html += table.html();
+    return html;
+  }
+  HtmlTable table;
+  table.caption = "The scenarios on this page, per controller";
+  table.header = {"controller", "runs", "collisions", "reached"};
+  std::vector<std::string> controllers;
+  for (const auto& t : input.traces)
+    if (std::find(controllers.begin(), controllers.end(), t.controller) == controllers.end()) controllers.push_back(t.controller);
+  for (const auto& c : controllers) {
+    int runs = 0, collisions = 0, reached = 0;
+    for (const auto& t : input.traces) {
+      if (t.controller != c) continue;
+      const sim::RunMetrics m = sim::computeMetrics(t);
+      ++runs;
+      collisions += m.collision_ticks > 0 ? 1 : 0;
+      reached += m.success ? 1 : 0;
+    }
+    table.rows.push_back({htmlEscape(c), std::to_string(runs),
+                          collisions > 0 ? badCell(std::to_string(collisions)) : goodCell("0"), std::to_string(reached)});
+  }
+  return html + table.html();
+}
+
+// What the simulation tables' words mean.
+std::string simTermsHtml(const sim::MetricsParameters& options, double rate_hz) {
+  return "<dl class=\"terms\">\n"
+         "<dt>result</dt><dd>reached: both arms ended within " + htmlEscape(formatMillimeters(options.tolerance)) +
+         " of their targets and the meshes never touched; collision: the real meshes touched at least once.</dd>\n"
+         "<dt>collision ticks</dt><dd>control ticks (" + htmlEscape(formatFixed(rate_hz, 0)) +
+         " per second) at which the true mesh distance was zero or less.</dd>\n"
+         "<dt>min mesh distance</dt><dd>the smallest true distance between the two arms' link meshes over the run.</dd>\n"
+         "<dt>min sphere gap</dt><dd>the smallest surface-to-surface gap between a sphere of one arm and one of the "
+         "other.</dd>\n"
+         "<dt>beta</dt><dd>sensitivity index of a sphere pair: gap divided by the pair's summed margins; repulsion acts "
+         "below 1, at 0 the spheres touch.</dd>\n"
+         "<dt>oscillations</dt><dd>direction reversals, summed over both arms: how often an arm's progress toward its "
+         "target changed sign, ignoring progress slower than " +
+         htmlEscape(formatFixed(options.oscillation_threshold * 1000, 0)) + " mm/s.</dd>\n"
+         "<dt>stalls</dt><dd>episodes, summed over both arms, in which an arm away from its target got less than " +
+         htmlEscape(formatMillimeters(options.stall_progress)) + " closer in " +
+         htmlEscape(formatSeconds(options.stall_window)) + ".</dd>\n"
+         "<dt>time to target</dt><dd>when both arms had reached their targets.</dd>\n"
+         "</dl>\n";
+}
+
 ReportFiles writeSimReport(const SimReportInput& input, const std::filesystem::path& report_dir) {
   if (input.model == nullptr) throw Error(ErrorKind::Internal, "writeSimReport: no control model");
   const std::filesystem::path sim_dir = report_dir / "sim";
@@ -310,6 +473,7 @@ ReportFiles writeSimReport(const SimReportInput& input, const std::filesystem::p
             " (dashed in the distance row), for the tick and one late tick, and under acceleration limits along the "
             "path on which both arms would brake.";
   html += "</p>\n";
+  html += simTermsHtml(sim::MetricsParameters{}, input.model->controller.rate_hz);
   if (input.validation != nullptr) html += smoothnessSection(*input.validation, report_dir, sim_dir, files);
   for (const auto& scenario : scenarios) {
     std::vector<const sim::Trace*> runs;
@@ -357,11 +521,14 @@ ReportFiles writeSimReport(const SimReportInput& input, const std::filesystem::p
   }
   html += "</section>\n";
   writeFileAtomically(report_dir / kSimSectionFile, html);
-  std::string title = input.title;
-  if (title.empty()) title = (input.model->robot_name.empty() ? "robot" : input.model->robot_name) + " report";
-  // A fit section written before names the page; keep its title then.
-  if (std::filesystem::exists(report_dir / kFitSectionFile) && input.title.empty())
-    title = (input.model->robot_name.empty() ? "robot" : input.model->robot_name) + " sphere model";
+  writeFileAtomically(report_dir / kSimVerdictFile, simVerdictHtml(input));
+  writeFileAtomically(report_dir / kSimProvenanceFile, provenanceHtml("How the simulation was run", input.provenance));
+  writeFileAtomically(report_dir / kViewerSimData, viewerSimData(*input.model, bodies ? &*bodies : nullptr, input.traces));
+  const std::string robot_name = input.model->robot_name.empty() ? "robot" : input.model->robot_name;
+  std::string title = input.title.empty() ? robot_name + " report" : input.title;
+  // With a fit section beside it the page is the robot's whole report.
+  if (std::filesystem::exists(report_dir / kFitSectionFile)) title = robot_name + " report";
+  files.viewer = writeViewer(report_dir, title);
   files.index = writeIndex(report_dir, title);
   return files;
 }

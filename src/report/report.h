@@ -3,7 +3,8 @@
 // `fit` and `validate`: they write the PNGs and REPORT_DIR/index.html, a self-contained
 // page (inline CSS, relative image links, metric tables as HTML tables).
 //
-//   REPORT_DIR/index.html            the page (fit section, then simulation section)
+//   REPORT_DIR/index.html            the page: verdict, provenance, fit section, simulation section
+//   REPORT_DIR/viewer.html           the 3D viewer (report/viewer.h), linked from the page
 //   REPORT_DIR/fit/robot.png         whole robot at the chosen configuration, all spheres
 //   REPORT_DIR/fit/excess_ratio.png  excess ratio per link: ours vs cylinder model vs compared set
 //   REPORT_DIR/fit/link_NAME.png     per link: 3 views × (cylinder model, optimized[, compared])
@@ -19,6 +20,7 @@
 
 #include "config/control_model.h"
 #include "fit/sphere_set.h"
+#include "report/provenance.h"
 #include "robot/robot_model.h"
 #include "sim/trace.h"
 #include "sim/validation.h"
@@ -27,6 +29,7 @@ namespace sg::report {
 
 struct ReportFiles {
   std::filesystem::path index;                 // REPORT_DIR/index.html
+  std::filesystem::path viewer;                // REPORT_DIR/viewer.html; empty when not written (no three.js)
   std::vector<std::filesystem::path> images;   // every PNG written, absolute
 };
 
@@ -41,6 +44,7 @@ struct FitReportInput {
   std::string configuration_label = "zero configuration";
   std::string title;                           // page title; default "ROBOT sphere model"
   int threads = 0;                             // link figures in parallel (0: hardware)
+  Provenance provenance;
 };
 
 // Evaluates `ours` (when its metrics are missing) and `compare` on the robot's geometry and
@@ -63,6 +67,7 @@ struct SimReportInput {
   int snapshots = 5;
   // A validation batch (optional): its smoothness table and reversal histogram.
   const sim::ValidationResult* validation = nullptr;
+  Provenance provenance;
 };
 
 // Writes REPORT_DIR/sim/*.png and the simulation section, then REPORT_DIR/index.html

@@ -5,6 +5,7 @@
 #include <limits>
 #include <set>
 
+#include "report/arm_spheres.h"
 #include "report/format.h"
 #include "report/style.h"
 
@@ -93,26 +94,6 @@ Image gridImage(const std::vector<std::vector<Image>>& rows, const std::vector<c
     y += row.front().height;
   }
   return image;
-}
-
-struct ArmSpheres {
-  std::vector<Eigen::Vector3d> centers;
-  std::vector<double> radii, margins;
-  std::vector<std::string> links;
-};
-
-ArmSpheres placeSpheres(const config::ArmModel& arm, const Eigen::VectorXd& q) {
-  ArmSpheres out;
-  kin::ChainPose pose(arm.chain.dof());
-  if (q.size() == arm.chain.dof()) arm.chain.forward(q, pose);
-  for (const auto& s : arm.spheres) {
-    const int frame = std::clamp(s.frame, 0, arm.chain.dof());
-    out.centers.push_back(pose.frames[frame] * s.center);
-    out.radii.push_back(s.radius);
-    out.margins.push_back(s.margin);
-    out.links.push_back(s.link);
-  }
-  return out;
 }
 
 }  // namespace
@@ -283,11 +264,7 @@ Image renderSnapshotStrip(const sim::Trace& trace, const config::ControlModel& m
     std::sort(ticks.begin(), ticks.end());
     ticks.erase(std::unique(ticks.begin(), ticks.end()), ticks.end());
   }
-  std::set<std::pair<std::string, std::string>> ignored;
-  for (const auto& p : model.ignored_pairs) {
-    ignored.insert({p.link_a, p.link_b});
-    ignored.insert({p.link_b, p.link_a});
-  }
+  const auto ignored = ignoredLinkPairs(model);
 
   struct Snapshot {
     Scene scene;
@@ -312,17 +289,10 @@ Image renderSnapshotStrip(const sim::Trace& trace, const config::ControlModel& m
     }
     const ArmSpheres left = placeSpheres(model.arms[0], sample.q[0]);
     const ArmSpheres right = placeSpheres(model.arms[1], sample.q[1]);
-    for (size_t i = 0; i < left.centers.size(); ++i)
-      for (size_t j = 0; j < right.centers.size(); ++j) {
-        if (ignored.count({left.links[i], right.links[j]})) continue;
-        const double m = std::max(left.margins[i] + right.margins[j], 1e-9);
-        const double beta = ((left.centers[i] - right.centers[j]).norm() - left.radii[i] - right.radii[j]) / m;
-        if (beta < shot.beta) {
-          shot.beta = beta;
-          shot.a = static_cast<int>(i);
-          shot.b = static_cast<int>(j);
-        }
-      }
+    const SpherePair pair = closestSpherePair(left, right, ignored);
+    shot.beta = pair.beta;
+    shot.a = pair.a;
+    shot.b = pair.b;
     auto addArm = [&](const ArmSpheres& arm, int side, int active) {
       for (size_t i = 0; i < arm.centers.size(); ++i) {
         SceneSphere s;

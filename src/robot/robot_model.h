@@ -28,6 +28,8 @@ struct Joint {
   Eigen::Vector3d axis = Eigen::Vector3d::UnitX();
   double lower = 0, upper = 0, max_velocity = 0, max_effort = 0;
   std::string mimic;  // <mimic joint="..."/>: the joint this one follows ("" = none)
+  int file_order = 0; // position among the file's <joint> elements (joints() is in tree order);
+                      // cuRobo's XRDF reader pairs values by this order
   bool movable() const { return kind == JointKind::Revolute || kind == JointKind::Continuous || kind == JointKind::Prismatic; }
 };
 

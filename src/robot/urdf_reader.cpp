@@ -30,6 +30,7 @@ struct XmlTree {
   std::map<std::string, int> link_line;
   std::map<std::string, std::string> parent_joint_of_link;  // child link → joint
   std::map<std::string, std::vector<std::string>> child_joints_of_link;  // document order
+  std::map<std::string, int> joint_file_order;
   std::map<std::string, std::string> child_of_joint;
   std::string root;
   // Per link, its <collision> and <visual> elements as the file has them, and what is wrong
@@ -99,6 +100,8 @@ XmlTree checkStructure(const std::string& xml, const std::string& file) {
 
   std::set<std::string> joint_names;
   for (const auto* e = robot->FirstChildElement("joint"); e != nullptr; e = e->NextSiblingElement("joint")) {
+    const int file_order = static_cast<int>(tree.joint_file_order.size());
+    if (const char* n = e->Attribute("name")) tree.joint_file_order.emplace(n, file_order);
     const char* name_attr = e->Attribute("name");
     if (name_attr == nullptr || *name_attr == '\0') throw Error(ErrorKind::Urdf, file, "<joint>" + lineOf(e), "has no name");
     const std::string name = name_attr;
@@ -307,6 +310,7 @@ UrdfDescription parseUrdf(const std::string& xml, const std::string& file) {
                     "urdfdom reads this joint differently (check the names for '&', '<' or entities)");
       Joint joint;
       joint.name = joint_name;
+      joint.file_order = tree.joint_file_order.at(joint_name);
       joint.kind = toJointKind(urdf_joint->type);
       if (urdf_joint->mimic) joint.mimic = urdf_joint->mimic->joint_name;
       joint.parent_link = urdf_joint->parent_link_name;

@@ -187,6 +187,12 @@ std::vector<std::string> curoboLoadErrors(const std::string& yaml_text, CuroboLo
         tree_joints.insert(j);
     }
   }
+  // v2 tolerates a locked joint outside the tree when the c-space lists it (kinematics_loader
+  // _get_validated_cspace_lock_joints: "cspace lock joints"), which is what its XRDF
+  // converter writes for every actuated joint it does not drive.
+  std::set<std::string> cspace_names;
+  if (k["cspace"] && k["cspace"].IsMap() && isStringList(k["cspace"]["joint_names"]))
+    for (const auto& n : k["cspace"]["joint_names"]) cspace_names.insert(n.Scalar());
   std::set<std::string> locked;
   if (k["lock_joints"] && !k["lock_joints"].IsNull()) {
     if (!k["lock_joints"].IsMap()) {
@@ -195,7 +201,10 @@ std::vector<std::string> curoboLoadErrors(const std::string& yaml_text, CuroboLo
       for (const auto& entry : k["lock_joints"]) {
         const std::string j = entry.first.Scalar();
         locked.insert(j);
-        if (!tree_joints.count(j)) errors.push_back("KeyError/ValueError: lock joint " + j + " is not in the kinematic tree");
+        const bool tolerated = v2 && cspace_names.count(j) && all_joints.count(j) &&
+                               model->getJoint(j)->type != urdf::Joint::FIXED;
+        if (!tree_joints.count(j) && !tolerated)
+          errors.push_back("KeyError/ValueError: lock joint " + j + " is not in the kinematic tree");
         if (v2 && mimic.count(j)) errors.push_back("ValueError: lock_joints contains mimic joint names (" + j + ")");
         if (!isYamlFloat(entry.second) && !isYamlInt(entry.second)) errors.push_back("lock_joints values must be numbers");
       }

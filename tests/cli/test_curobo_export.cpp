@@ -10,6 +10,7 @@
 
 #include "common/atomic_file.h"
 #include "curobo_loader_emulation.h"
+#include "xrdf_converter_emulation.h"
 #include "reliability/cli_runner.h"
 #include "support/test_support.h"
 
@@ -32,7 +33,8 @@ void replaceOnce(std::string& text, const std::string& from, const std::string& 
 
 // fit (small budget) then export in both cuRobo versions and as a spheres file.
 struct Exported {
-  std::string v2, v07, spheres;
+  std::string v2, v07, spheres, xrdf;
+  fs::path xrdf_file, spheres_yaml;
 };
 Exported fitAndExport(const fs::path& urdf, const fs::path& dir) {
   Exported out;
@@ -50,9 +52,16 @@ Exported fitAndExport(const fs::path& urdf, const fs::path& dir) {
   const CliResult s = runCli({"export", "--spheres", spheres, "--format", "curobo-spheres", "--out", (dir / "spheres.yml").string()},
                              dir / "export_spheres");
   EXPECT_EQ(s.exit_code, 0) << s.stderr_text;
+  const CliResult x = runCli({"export", "--spheres", spheres, "--format", "xrdf", "--out", (dir / "robot.xrdf").string()},
+                             dir / "export_xrdf");
+  EXPECT_EQ(x.exit_code, 0) << x.stderr_text;
+  EXPECT_EQ(x.stderr_text.find("warning"), std::string::npos) << x.stderr_text;
   out.v2 = readFile(dir / "v2.yml");
   out.v07 = readFile(dir / "v07.yml");
   out.spheres = readFile(dir / "spheres.yml");
+  out.xrdf = readFile(dir / "robot.xrdf");
+  out.xrdf_file = dir / "robot.xrdf";
+  out.spheres_yaml = spheres;
   return out;
 }
 
@@ -70,6 +79,23 @@ void expectSpheresOnLinksWithGeometry(const Exported& exported, const fs::path& 
     ASSERT_NE(urdf_link, nullptr) << link;
     EXPECT_NE(urdf_link->collision, nullptr) << link << " has no collision geometry but got spheres";
     EXPECT_EQ(bare["collision_spheres"][link].size(), entry.second.size()) << link;
+  }
+}
+
+// The XRDF converts, in both versions, into a robot config the loader takes; every c-space
+// joint gets the default the file gives it (the converter pairs them by URDF order); the
+// spheres are those of the cuRobo config, link for link.
+void expectXrdfLoads(const Exported& exported, const fs::path& urdf) {
+  for (const CuroboLoader loader : {CuroboLoader::V2, CuroboLoader::V07}) {
+    const XrdfConversion c = convertXrdfLikeCurobo(exported.xrdf, "robot.xrdf", fs::absolute(urdf).string(), loader);
+    ASSERT_TRUE(c.errors.empty()) << joined(c.errors);
+    EXPECT_TRUE(curoboLoadErrors(c.robot_config, loader).empty()) << joined(curoboLoadErrors(c.robot_config, loader));
+    const YAML::Node defaults = YAML::Load(exported.xrdf)["default_joint_positions"];
+    for (const auto& [joint, value] : c.active_defaults) EXPECT_DOUBLE_EQ(value, defaults[joint].as<double>()) << joint;
+    const YAML::Node converted = YAML::Load(c.robot_config)["robot_cfg"]["kinematics"]["collision_spheres"];
+    const YAML::Node config = YAML::Load(exported.v2)["robot_cfg"]["kinematics"]["collision_spheres"];
+    ASSERT_EQ(converted.size(), config.size());
+    for (const auto& entry : config) EXPECT_EQ(converted[entry.first.Scalar()].size(), entry.second.size()) << entry.first.Scalar();
   }
 }
 
@@ -103,10 +129,62 @@ TEST(CuroboExport, DemoLoadsInBothVersionsAndTheEmulationRejectsWhatCuroboReject
   ASSERT_NE(start, std::string::npos);
   no_buffer.erase(start, end - start);
   EXPECT_NE(joined(curoboLoadErrors(no_buffer, CuroboLoader::V2)).find("self_collision_buffer must be a dict"), std::string::npos);
+
+  // The XRDF: it converts and loads, and the converter emulation rejects what cuRobo's does.
+  expectXrdfLoads(exported, demoUrdf());
+  const std::string urdf = fs::absolute(demoUrdf()).string();
+  auto xrdfRejected = [&](const std::string& from, const std::string& to, const std::string& expected) {
+    std::string text = exported.xrdf;
+    replaceOnce(text, from, to);
+    const auto c = convertXrdfLikeCurobo(text, "robot.xrdf", urdf, CuroboLoader::V2);
+    EXPECT_NE(joined(c.errors).find(expected), std::string::npos) << from << " -> " << to << ":\n" << joined(c.errors);
+  };
+  xrdfRejected("format_version: 1.0", "format_version: \"1.0\"", "must be a number");
+  xrdfRejected("format: xrdf", "format: urdf", "format is not xrdf");
+  xrdfRejected("default_joint_positions:", "default_positions:", "default_joint_positions key not found");
+  xrdfRejected("tool_frames:", "tool_framez:", "tool_frames key not found");
+  xrdfRejected("  ignore:", "  ignorez:", "ignore key not found");
+  EXPECT_NE(joined(convertXrdfLikeCurobo(exported.xrdf, "robot.yml", urdf, CuroboLoader::V2).errors).find("does not end in .xrdf"),
+            std::string::npos);
+  // A c-space out of the URDF's joint order converts without an error, with the defaults on
+  // the wrong joints: the exporter writes file order, and this is why.
+  const YAML::Node x = YAML::Load(exported.xrdf);
+  std::vector<std::string> names = x["cspace"]["joint_names"].as<std::vector<std::string>>();
+  ASSERT_GE(names.size(), 2u);
+  std::string reordered = exported.xrdf;
+  std::string joined_names, swapped_names;
+  for (size_t i = 0; i < names.size(); ++i) joined_names += (i ? ", " : "") + names[i];
+  std::swap(names[0], names[1]);
+  for (size_t i = 0; i < names.size(); ++i) swapped_names += (i ? ", " : "") + names[i];
+  replaceOnce(reordered, "joint_names: [" + joined_names + "]", "joint_names: [" + swapped_names + "]");
+  std::string with_defaults = reordered;
+  replaceOnce(with_defaults, "  " + names[1] + ": ", "  " + names[1] + ": 0.25 #");
+  const XrdfConversion shifted = convertXrdfLikeCurobo(with_defaults, "robot.xrdf", urdf, CuroboLoader::V2);
+  ASSERT_TRUE(shifted.errors.empty()) << joined(shifted.errors);
+  EXPECT_EQ(shifted.active_defaults[0].first, names[0]);
+  EXPECT_DOUBLE_EQ(shifted.active_defaults[0].second, 0.25);  // names[1]'s default, on names[0]
+
+  // import and compare read the XRDF back: the same spheres as the cuRobo spheres file.
+  TempDir back;
+  const CliResult imported = runCli({"import", "--format", "xrdf", exported.xrdf_file.string(), "--urdf", demoUrdf().string(),
+                                     "--out", (back.path() / "cp.yaml").string()},
+                                    back.path() / "import");
+  EXPECT_EQ(imported.exit_code, 0) << imported.stderr_text;
+  std::string tables[2];
+  for (int k = 0; k < 2; ++k) {
+    const fs::path file = k == 0 ? exported.xrdf_file : dir.path() / "spheres.yml";
+    const CliResult compared = runCli({"compare", "--urdf", demoUrdf().string(), "--spheres", file.string(), "--format",
+                                       k == 0 ? "xrdf" : "curobo", "--threads", "1"},
+                                      back.path() / ("compare" + std::to_string(k)));
+    EXPECT_EQ(compared.exit_code, 0) << compared.stderr_text;
+    tables[k] = compared.stdout_text.substr(compared.stdout_text.find('\n'));
+  }
+  EXPECT_EQ(tables[0], tables[1]);
 }
 
 Exported expectRobotLoads(const fs::path& urdf, const fs::path& dir) {
   const Exported exported = fitAndExport(urdf, dir);
+  expectXrdfLoads(exported, urdf);
   EXPECT_TRUE(curoboLoadErrors(exported.v2, CuroboLoader::V2).empty()) << joined(curoboLoadErrors(exported.v2, CuroboLoader::V2));
   EXPECT_TRUE(curoboLoadErrors(exported.v07, CuroboLoader::V07).empty())
       << joined(curoboLoadErrors(exported.v07, CuroboLoader::V07));

@@ -40,6 +40,10 @@ TEST(LinkFindings, ProtrusionOfTheCapBeyondTheFaces) {
   EXPECT_NEAR(f.protrusion, 0.03, 0.0015);
   EXPECT_NEAR(f.protrusion_point.norm(), 0.08, 1e-9);
   EXPECT_NEAR((f.protrusion_point - f.protrusion_foot).norm(), f.protrusion, 1e-6);
+  // Per sphere: the first one's cap reaches the farthest, the second stays inside.
+  ASSERT_EQ(f.sphere_protrusion.size(), 2u);
+  EXPECT_DOUBLE_EQ(f.sphere_protrusion[0], f.protrusion);
+  EXPECT_LE(f.sphere_protrusion[1], 1e-9);
 }
 
 TEST(LinkFindings, CoveredAndTightSetHasNoMarks) {
