@@ -153,24 +153,10 @@ FitReportInput prepareFitReport(const robot::RobotModel& robot, robot::GeometryK
   return input;
 }
 
-ReportFiles writeFitReport(const FitReportInput& input, const std::filesystem::path& report_dir) {
-  if (input.robot == nullptr) throw Error(ErrorKind::Internal, "writeFitReport: no robot model");
-  const robot::RobotModel& robot = *input.robot;
-  const std::filesystem::path fit_dir = report_dir / "fit";
-  ReportFiles files;
-  const std::string geometry_name = robot::geometryKindName(input.geometry);
-  const std::string robot_name = robot.name().empty() ? "robot" : robot.name();
+namespace {
 
-  // Whole robot.
-  const RobotBodies bodies(robot, input.geometry);
-  const auto poses = linkPoses(robot, input.joint_values);
-  const auto robot_png = fit_dir / "robot.png";
-  writePng(robot_png, renderRobotFigure(bodies, poses, &input.spheres, robot_name + ": all spheres",
-                                        input.configuration_label + ", " + geometry_name +
-                                            " geometry, spheres coloured by link"));
-  files.images.push_back(robot_png);
-
-  // Excess ratio per link, every set side by side.
+// Excess ratio per link, every set side by side.
+Image renderExcessChart(const FitReportInput& input) {
   BarChart chart;
   chart.title = "Approximation error per link (lower is tighter)";
   chart.value_label = "excess ratio = vol(spheres outside the geometry) / vol(geometry)";
@@ -188,28 +174,39 @@ ReportFiles writeFitReport(const FitReportInput& input, const std::filesystem::p
   if (input.cylinder) chart.series.push_back(cylinder);
   chart.series.push_back(ours);
   if (input.compare) chart.series.push_back(compared);
-  const auto chart_png = fit_dir / "excess_ratio.png";
-  writePng(chart_png, renderBarChart(chart, 1100));
-  files.images.push_back(chart_png);
+  return renderBarChart(chart, 1100);
+}
 
-  // One figure per link.
-  std::vector<std::filesystem::path> link_pngs(input.spheres.links.size());
-  std::vector<LinkFindings> link_findings(input.spheres.links.size());
-  // Every set's findings per link, for the 3D viewer's marks and protrusion colours.
-  std::vector<LinkFindings> cylinder_findings(input.spheres.links.size()), compare_findings(input.spheres.links.size());
-  std::vector<std::string> link_solids(input.spheres.links.size(), "unusable");
-  forEachIndex(input.spheres.links.size(), input.threads, [&](size_t i) {
+// The per-link figures and what they found, index by index of input.spheres.links.
+struct LinkFigureResults {
+  std::vector<std::filesystem::path> pngs;
+  std::vector<LinkFindings> ours, cylinder, compare;  // each set's findings (empty where it has no spheres)
+  std::vector<std::string> solids;                    // "closed", "holes filled (2)", "convex hull", "unusable"
+};
+
+LinkFigureResults writeLinkFigures(const FitReportInput& input, const std::filesystem::path& fit_dir) {
+  const robot::RobotModel& robot = *input.robot;
+  const std::string geometry_name = robot::geometryKindName(input.geometry);
+  const size_t count = input.spheres.links.size();
+  LinkFigureResults out{std::vector<std::filesystem::path>(count), std::vector<LinkFindings>(count),
+                        std::vector<LinkFindings>(count), std::vector<LinkFindings>(count),
+                        std::vector<std::string>(count, "unusable")};
+  forEachIndex(count, input.threads, [&](size_t i) {
     const fit::LinkSpheres& link = input.spheres.links[i];
     const robot::Mesh mesh = robot.rigidBodyMesh(link.link, input.geometry);
     std::optional<geometry::MeshShape> shape;
     try {
       shape.emplace(fit::linkShape(robot, link.link, input.geometry));
-      link_solids[i] = shape->solidKind();
-      if (shape->repair().filled_holes > 0) link_solids[i] += " (" + std::to_string(shape->repair().filled_holes) + ")";
+      out.solids[i] = shape->solidKind();
+      if (shape->repair().filled_holes > 0) out.solids[i] += " (" + std::to_string(shape->repair().filled_holes) + ")";
     } catch (const Error&) {
       // No usable solid: the figure still shows the mesh and spheres, without the marks.
     }
-    auto makeRow = [&](const fit::LinkSpheres& set, const std::string& label, Color accent) {
+    LinkFigure figure;
+    figure.link = link.link;
+    figure.subtitle = geometry_name + " geometry in the link frame; all views at one scale";
+    figure.mesh = &mesh;
+    auto addRow = [&](const fit::LinkSpheres& set, const std::string& label, Color accent, LinkFindings& findings) {
       LinkFigureRow row;
       row.label = label;
       row.accent = accent;
@@ -217,37 +214,31 @@ ReportFiles writeFitReport(const FitReportInput& input, const std::filesystem::p
       row.metrics = set.metrics;
       row.has_metrics = hasMetrics(set) && !set.spheres.empty();
       if (shape) row.findings = findLinkFindings(*shape, set.spheres);
-      return row;
+      findings = row.findings;
+      figure.rows.push_back(std::move(row));
     };
-    LinkFigure figure;
-    figure.link = link.link;
-    figure.subtitle = geometry_name + " geometry in the link frame; all views at one scale";
-    figure.mesh = &mesh;
     const fit::LinkSpheres* c = input.cylinder ? input.cylinder->find(link.link) : nullptr;
-    if (c != nullptr && !c->spheres.empty()) {
-      figure.rows.push_back(makeRow(*c, "cylinder model", style::kCylinder));
-      cylinder_findings[i] = figure.rows.back().findings;
-    }
-    figure.rows.push_back(makeRow(link, "optimized", style::kOurs));
-    link_findings[i] = figure.rows.back().findings;
+    if (c != nullptr && !c->spheres.empty()) addRow(*c, "cylinder model", style::kCylinder, out.cylinder[i]);
+    addRow(link, "optimized", style::kOurs, out.ours[i]);
     const fit::LinkSpheres* o = input.compare ? input.compare->find(link.link) : nullptr;
-    if (o != nullptr && !o->spheres.empty()) {
-      figure.rows.push_back(makeRow(*o, input.compare_label, style::kOther));
-      compare_findings[i] = figure.rows.back().findings;
-    }
-    link_pngs[i] = fit_dir / ("link_" + safeFileName(link.link) + ".png");
-    writePng(link_pngs[i], renderLinkFigure(figure));
+    if (o != nullptr && !o->spheres.empty()) addRow(*o, input.compare_label, style::kOther, out.compare[i]);
+    out.pngs[i] = fit_dir / ("link_" + safeFileName(link.link) + ".png");
+    writePng(out.pngs[i], renderLinkFigure(figure));
   });
-  files.images.insert(files.images.end(), link_pngs.begin(), link_pngs.end());
+  return out;
+}
 
-  // The section.
-  std::string html = "<section id=\"fit-summary\">\n<h2>Sphere model</h2>\n";
-  html += "<p class=\"note\">Spheres of " + htmlEscape(robot_name) + " (" + htmlEscape(geometry_name) +
-          " geometry, URDF " + htmlEscape(robot.urdfPath().filename().string()) +
-          "). Coverage counts surface samples within 0.1 mm of a sphere; the excess ratio is the volume the "
-          "spheres add outside the geometry, relative to the geometry's volume. The solid is the link's own "
-          "closed surface; an open one is closed by filling its holes (how many in brackets) when that makes "
-          "it watertight and not a thin skin, else its convex hull stands in for inside tests.</p>\n";
+// Whole-robot totals of every set.
+std::string fitSummaryHtml(const FitReportInput& input) {
+  const robot::RobotModel& robot = *input.robot;
+  const std::string robot_name = robot.name().empty() ? "robot" : robot.name();
+  std::string html = "<p class=\"note\">Spheres of " + htmlEscape(robot_name) + " (" +
+                     htmlEscape(robot::geometryKindName(input.geometry)) + " geometry, URDF " +
+                     htmlEscape(robot.urdfPath().filename().string()) +
+                     "). Coverage counts surface samples within 0.1 mm of a sphere; the excess ratio is the volume the "
+                     "spheres add outside the geometry, relative to the geometry's volume. The solid is the link's own "
+                     "closed surface; an open one is closed by filling its holes (how many in brackets) when that makes "
+                     "it watertight and not a thin skin, else its convex hull stands in for inside tests.</p>\n";
   HtmlTable summary;
   summary.caption = "Whole robot (volumes summed over links, worst cases as maxima)";
   summary.header = {"set", "spheres", "surface coverage", "gap max", "gap p95", "excess ratio", "volume ratio",
@@ -262,12 +253,11 @@ ReportFiles writeFitReport(const FitReportInput& input, const std::filesystem::p
              input.spheres);
   if (input.cylinder) addSummary("cylinder model (paper)", *input.cylinder);
   if (input.compare) addSummary(input.compare_label, *input.compare);
-  html += summary.html();
-  html += "</section>\n<section id=\"robot\">\n<h2>Robot</h2>\n";
-  html += htmlFigure(relativeLink(robot_png, report_dir), "All spheres at the " + input.configuration_label + ".");
-  html += htmlFigure(relativeLink(chart_png, report_dir), "Excess ratio per link, every set on the same geometry.");
-  html += "</section>\n<section id=\"links\">\n<h2>Links</h2>\n";
+  return html + summary.html();
+}
 
+// The per-link table, ranked by excess ratio, without the columns that are zero throughout.
+std::string linkTableHtml(const FitReportInput& input, const LinkFigureResults& figures) {
   HtmlTable table;
   table.caption = "Per link (sphereguard's fit), ranked by excess ratio, worst first; click a link for its figure";
   table.header = {"link", "spheres", "surface coverage", "gap max", "gap p95", "excess ratio", "volume ratio",
@@ -279,40 +269,83 @@ ReportFiles writeFitReport(const FitReportInput& input, const std::filesystem::p
   std::stable_sort(ranked.begin(), ranked.end(), [&](size_t a, size_t b) {
     return input.spheres.links[a].metrics.excess_ratio > input.spheres.links[b].metrics.excess_ratio;
   });
+  auto excessOf = [](const std::optional<fit::SphereSet>& set, const std::string& link) {
+    const fit::LinkSpheres* l = set ? set->find(link) : nullptr;
+    return htmlEscape(l != nullptr && !l->spheres.empty() ? formatFixed(l->metrics.excess_ratio, 3) : "n/a");
+  };
   for (const size_t i : ranked) {
     const auto& link = input.spheres.links[i];
     std::vector<std::string> row{"<a href=\"#link-" + htmlEscape(safeFileName(link.link)) + "\">" +
                                  htmlEscape(link.link) + "</a>"};
     const auto cells = metricCells(link.metrics);
     row.insert(row.end(), cells.begin(), cells.end());
-    row.push_back(gapCell(link_findings[i].worst_gap));
-    row.push_back(htmlEscape(link_solids[i]));
-    if (input.cylinder) {
-      const auto* c = input.cylinder->find(link.link);
-      row.push_back(htmlEscape(c && !c->spheres.empty() ? formatFixed(c->metrics.excess_ratio, 3) : "n/a"));
-    }
-    if (input.compare) {
-      const auto* o = input.compare->find(link.link);
-      row.push_back(htmlEscape(o && !o->spheres.empty() ? formatFixed(o->metrics.excess_ratio, 3) : "n/a"));
-    }
+    row.push_back(gapCell(figures.ours[i].worst_gap));
+    row.push_back(htmlEscape(figures.solids[i]));
+    if (input.cylinder) row.push_back(excessOf(input.cylinder, link.link));
+    if (input.compare) row.push_back(excessOf(input.compare, link.link));
     table.rows.push_back(row);
   }
   const std::vector<std::string> zero_columns = table.dropZeroColumns(1);
-  html += table.html();
+  std::string html = table.html();
   if (!zero_columns.empty()) {
     std::string names;
     for (const auto& c : zero_columns) names += (names.empty() ? "" : ", ") + c;
     html += "<p class=\"note\">Zero on every link, so left out of the table: " + htmlEscape(names) + ".</p>\n";
   }
+  return html;
+}
+
+// Every set with its findings, for the 3D viewer.
+std::vector<ViewerSphereSet> viewerSets(const FitReportInput& input, const LinkFigureResults& figures) {
+  std::vector<ViewerSphereSet> sets;
+  auto add = [&](const std::string& name, const fit::SphereSet& set, const std::vector<LinkFindings>& found) {
+    ViewerSphereSet v{name, &set, {}};
+    for (size_t i = 0; i < input.spheres.links.size(); ++i) v.findings[input.spheres.links[i].link] = found[i];
+    sets.push_back(std::move(v));
+  };
+  add("sphereguard (optimized)", input.spheres, figures.ours);
+  if (input.cylinder) add("cylinder model (paper)", *input.cylinder, figures.cylinder);
+  if (input.compare) add(input.compare_label, *input.compare, figures.compare);
+  return sets;
+}
+
+}  // namespace
+
+ReportFiles writeFitReport(const FitReportInput& input, const std::filesystem::path& report_dir) {
+  if (input.robot == nullptr) throw Error(ErrorKind::Internal, "writeFitReport: no robot model");
+  const robot::RobotModel& robot = *input.robot;
+  const std::filesystem::path fit_dir = report_dir / "fit";
+  ReportFiles files;
+  const std::string robot_name = robot.name().empty() ? "robot" : robot.name();
+
+  // The figures: whole robot, excess per link, one per link.
+  const RobotBodies bodies(robot, input.geometry);
+  const auto poses = linkPoses(robot, input.joint_values);
+  const auto robot_png = fit_dir / "robot.png";
+  writePng(robot_png, renderRobotFigure(bodies, poses, &input.spheres, robot_name + ": all spheres",
+                                        input.configuration_label + ", " + robot::geometryKindName(input.geometry) +
+                                            " geometry, spheres coloured by link"));
+  const auto chart_png = fit_dir / "excess_ratio.png";
+  writePng(chart_png, renderExcessChart(input));
+  const LinkFigureResults figures = writeLinkFigures(input, fit_dir);
+  files.images = {robot_png, chart_png};
+  files.images.insert(files.images.end(), figures.pngs.begin(), figures.pngs.end());
+
+  // The section, the verdict and the provenance.
+  std::string html = "<section id=\"fit-summary\">\n<h2>Sphere model</h2>\n" + fitSummaryHtml(input);
+  html += "</section>\n<section id=\"robot\">\n<h2>Robot</h2>\n";
+  html += htmlFigure(relativeLink(robot_png, report_dir), "All spheres at the " + input.configuration_label + ".");
+  html += htmlFigure(relativeLink(chart_png, report_dir), "Excess ratio per link, every set on the same geometry.");
+  html += "</section>\n<section id=\"links\">\n<h2>Links</h2>\n" + linkTableHtml(input, figures);
   html += "<p class=\"note\">In each figure: a magenta cross marks the worst uncovered surface point, a red "
           "outline the sphere whose cap sticks out of the geometry farthest (the red line runs to the nearest "
           "surface point).</p>\n";
   for (size_t i = 0; i < input.spheres.links.size(); ++i) {
     const auto& link = input.spheres.links[i];
     html += "<h3>" + htmlEscape(link.link) + "</h3>\n";
-    html += htmlFigure(relativeLink(link_pngs[i], report_dir), link.link + ": " + std::to_string(link.spheres.size()) +
-                                                               " spheres" +
-                                                               (link.method.empty() ? "" : ", " + link.method),
+    html += htmlFigure(relativeLink(figures.pngs[i], report_dir),
+                       link.link + ": " + std::to_string(link.spheres.size()) + " spheres" +
+                           (link.method.empty() ? "" : ", " + link.method),
                        "link-" + safeFileName(link.link));
   }
   html += "</section>\n";
@@ -320,21 +353,11 @@ ReportFiles writeFitReport(const FitReportInput& input, const std::filesystem::p
   writeFileAtomically(report_dir / kFitVerdictFile, fitVerdictHtml(input.spheres));
   writeFileAtomically(report_dir / kFitProvenanceFile, provenanceHtml("How the sphere model was made", input.provenance));
 
-  // The 3D viewer's data: every set with its findings, the meshes at the picture's pose.
-  std::vector<ViewerSphereSet> viewer_sets;
-  auto addViewerSet = [&](const std::string& name, const fit::SphereSet& set, const std::vector<LinkFindings>& found) {
-    ViewerSphereSet v{name, &set, {}};
-    for (size_t i = 0; i < input.spheres.links.size(); ++i) v.findings[input.spheres.links[i].link] = found[i];
-    viewer_sets.push_back(std::move(v));
-  };
-  addViewerSet("sphereguard (optimized)", input.spheres, link_findings);
-  if (input.cylinder) addViewerSet("cylinder model (paper)", *input.cylinder, cylinder_findings);
-  if (input.compare) addViewerSet(input.compare_label, *input.compare, compare_findings);
   // With a simulation section beside it the page is the robot's whole report.
   std::string title = input.title.empty() ? robot_name + " sphere model" : input.title;
   if (std::filesystem::exists(report_dir / kSimSectionFile)) title = robot_name + " report";
   writeFileAtomically(report_dir / kViewerFitData,
-                      viewerFitData(bodies, poses, viewer_sets, title, input.configuration_label));
+                      viewerFitData(bodies, poses, viewerSets(input, figures), title, input.configuration_label));
   files.viewer = writeViewer(report_dir, title);
   files.index = writeIndex(report_dir, title);
   return files;
