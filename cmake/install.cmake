@@ -12,7 +12,7 @@ install(TARGETS ${_sg_runtime_targets} EXPORT sphereguardTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT runtime)
 foreach(dir common kinematics config runtime)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/src/${dir} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/sphereguard
-    COMPONENT runtime FILES_MATCHING PATTERN "*.h")
+    COMPONENT runtime FILES_MATCHING PATTERN "*.h" PATTERN "parallel_for.h" EXCLUDE)
 endforeach()
 install(EXPORT sphereguardTargets NAMESPACE sphereguard:: DESTINATION ${_sg_package_dir} COMPONENT runtime)
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/sphereguardConfig.cmake.in

@@ -8,7 +8,7 @@ packages=(
   build-essential cmake pkg-config ninja-build git ca-certificates
   # libraries the tool links
   libeigen3-dev liburdfdom-dev libtinyxml2-dev libconsole-bridge-dev libassimp-dev libnlopt-cxx-dev libcgal-dev libgmp-dev libmpfr-dev
-  libboost-dev libyaml-cpp-dev libcli11-dev libfcl-dev nlohmann-json3-dev
+  libboost-dev libyaml-cpp-dev libcli11-dev libfcl-dev nlohmann-json3-dev libtbb-dev
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev
   # the report's 3D viewer inlines three.js from here
   libjs-three

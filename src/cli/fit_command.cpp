@@ -20,6 +20,7 @@
 #include "cli/report_writer.h"
 #include "common/atomic_file.h"
 #include "common/error.h"
+#include "common/parallel_for.h"
 #include "fit/robot_fitter.h"
 #include "fit/sphere_set_io.h"
 #include "common/sha256.h"
@@ -202,7 +203,7 @@ fit::RobotFitOptions robotFitOptions(const FitCommandOptions& cmd, const robot::
     throw Error(ErrorKind::Usage, "fit", "sphere budget", "must be positive");
   if (config) options.link_spheres = config->fit.link_spheres;
   options.seed = cmd.seed.value_or(config ? static_cast<uint64_t>(config->fit.seed) : 1);
-  options.threads = cmd.threads > 0 ? cmd.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  options.threads = workerCount(cmd.threads);
   options.mirror = cmd.mirror || (config && config->fit.mirror);
   return options;
 }

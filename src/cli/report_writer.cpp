@@ -1,13 +1,11 @@
 #include "cli/report_writer.h"
 
-#include <array>
-#include <exception>
 #include <iostream>
 #include <map>
-#include <thread>
 
 #include "cli/provenance.h"
 #include "common/error.h"
+#include "common/parallel_for.h"
 #include "report/viewer.h"
 #include "sim/simulation_config.h"
 
@@ -102,25 +100,10 @@ report::ReportFiles writeSimReportFor(const sim::SimSetup& setup, const std::vec
   const sim::Simulator simulator(setup.model, setup.truth.get());
   std::vector<sim::Trace> traces(scenarios.size() * controllers.size());
   // Two workers over the runs; each run is independent and deterministic.
-  auto work = [&](size_t first) {
-    for (size_t job = first; job < traces.size(); job += 2) {
-      auto controller = sim::makeController(controllers[job % controllers.size()], setup.model);
-      traces[job] = simulator.run(scenarios[job / controllers.size()], *controller, options).trace;
-    }
-  };
-  std::array<std::exception_ptr, 2> failures;
-  auto guarded = [&](size_t first) {
-    try {
-      work(first);
-    } catch (...) {
-      failures[first] = std::current_exception();
-    }
-  };
-  std::thread second(guarded, 1);
-  guarded(0);
-  second.join();
-  for (const auto& failure : failures)
-    if (failure) std::rethrow_exception(failure);
+  parallelFor(traces.size(), 2, [&](size_t job) {
+    auto controller = sim::makeController(controllers[job % controllers.size()], setup.model);
+    traces[job] = simulator.run(scenarios[job / controllers.size()], *controller, options).trace;
+  });
 
   report::SimReportInput input;
   input.model = &setup.model;

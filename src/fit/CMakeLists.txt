@@ -13,7 +13,7 @@ add_library(sphereguard_fit
   sphere_set_io.cpp)
 add_library(sphereguard::fit ALIAS sphereguard_fit)
 target_link_libraries(sphereguard_fit PUBLIC sphereguard::geometry sphereguard::robot sphereguard::common
-  Eigen3::Eigen PRIVATE ${SG_NLOPT_TARGET} yaml-cpp Threads::Threads)
+  Eigen3::Eigen sphereguard::parallel PRIVATE ${SG_NLOPT_TARGET} yaml-cpp Threads::Threads)
 target_include_directories(sphereguard_fit PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/sphereguard>)

@@ -18,6 +18,7 @@
 #include "fit/coverage_samples.h"
 #include "fit/joint_sweep.h"
 #include "fit/mirror.h"
+#include "common/parallel_for.h"
 
 namespace sg::fit {
 namespace {
@@ -173,31 +174,6 @@ void allocateByNeed(std::vector<LinkJob*> group, int budget, int threads) {
 
 }  // namespace
 
-void parallelFor(size_t count, int threads, const std::function<void(size_t)>& task) {
-  const size_t workers = std::min<size_t>(
-      count, static_cast<size_t>(threads > 0 ? threads : std::max(1u, std::thread::hardware_concurrency())));
-  if (workers <= 1) {
-    for (size_t i = 0; i < count; ++i) task(i);
-    return;
-  }
-  std::atomic<size_t> next{0};
-  std::exception_ptr failure;
-  std::mutex failure_mutex;
-  std::vector<std::thread> pool;
-  for (size_t w = 0; w < workers; ++w)
-    pool.emplace_back([&] {
-      for (size_t i = next++; i < count; i = next++) {
-        try {
-          task(i);
-        } catch (...) {
-          std::lock_guard<std::mutex> lock(failure_mutex);
-          if (!failure) failure = std::current_exception();
-        }
-      }
-    });
-  for (auto& t : pool) t.join();
-  if (failure) std::rethrow_exception(failure);
-}
 
 std::vector<std::string> armBodies(const robot::RobotModel& model, const std::string& base, const std::string& tip) {
   std::vector<std::string> bodies;
@@ -380,7 +356,7 @@ SphereSet fitRobot(const robot::RobotModel& model, const RobotFitOptions& option
       if (auto body = fittedOfArm(-1); !body.empty()) groups.push_back(std::move(body));
       // The groups are allocated side by side, the workers shared among them: one arm's
       // allocation alone keeps two workers busy only part of the time.
-      const int workers = options.threads > 0 ? options.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+      const int workers = workerCount(options.threads);
       const int per_group = std::max(1, workers / std::max(1, static_cast<int>(groups.size())));
       parallelFor(groups.size(), workers, [&](size_t g) {
         int budget = options.count;

@@ -67,7 +67,5 @@ geometry::MeshShape linkShape(const robot::RobotModel& model, const std::string&
 SphereSet evaluateSphereSet(const robot::RobotModel& model, const SphereSet& set, robot::GeometryKind kind,
                             uint64_t seed, const EvaluationOptions& options = {}, int threads = 0);
 
-// Runs task(i) for i in [0, count) on `threads` workers (0: hardware concurrency).
-void parallelFor(size_t count, int threads, const std::function<void(size_t)>& task);
 
 }  // namespace sg::fit

@@ -2,13 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <exception>
-#include <mutex>
 
 #include "common/atomic_file.h"
 #include "common/error.h"
 #include "fit/cylinder_model.h"
 #include "fit/metrics.h"
+#include "common/parallel_for.h"
 #include "fit/robot_fitter.h"
 #include "report/canvas.h"
 #include "report/format.h"
@@ -52,22 +51,6 @@ std::vector<std::string> metricCells(const fit::Metrics& m) {
           htmlEscape(formatFixed(m.excess_ratio, 3)),
           htmlEscape(formatFixed(m.volume_ratio, 3)),
           htmlEscape(formatMillimeters(m.protrusion_max))};
-}
-
-// Runs `task` for every index on the fit library's pool, collecting the first error so that
-// it is rethrown on the caller's thread.
-void forEachIndex(size_t count, int threads, const std::function<void(size_t)>& task) {
-  std::mutex mutex;
-  std::exception_ptr first_error;
-  fit::parallelFor(count, threads, [&](size_t i) {
-    try {
-      task(i);
-    } catch (...) {
-      std::lock_guard<std::mutex> lock(mutex);
-      if (!first_error) first_error = std::current_exception();
-    }
-  });
-  if (first_error) std::rethrow_exception(first_error);
 }
 
 std::string relativeLink(const std::filesystem::path& file, const std::filesystem::path& dir) {
@@ -137,7 +120,7 @@ FitReportInput prepareFitReport(const robot::RobotModel& robot, robot::GeometryK
   fit::SphereSet cylinder;
   cylinder.source = "cylinder model (DESIGN 2.1)";
   cylinder.links.resize(input.spheres.links.size());
-  forEachIndex(input.spheres.links.size(), threads, [&](size_t i) {
+  parallelFor(input.spheres.links.size(), threads, [&](size_t i) {
     const fit::LinkSpheres& link = input.spheres.links[i];
     fit::LinkSpheres& out = cylinder.links[i];
     out.link = link.link;
@@ -191,7 +174,7 @@ LinkFigureResults writeLinkFigures(const FitReportInput& input, const std::files
   LinkFigureResults out{std::vector<std::filesystem::path>(count), std::vector<LinkFindings>(count),
                         std::vector<LinkFindings>(count), std::vector<LinkFindings>(count),
                         std::vector<std::string>(count, "unusable")};
-  forEachIndex(count, input.threads, [&](size_t i) {
+  parallelFor(count, input.threads, [&](size_t i) {
     const fit::LinkSpheres& link = input.spheres.links[i];
     const robot::Mesh mesh = robot.rigidBodyMesh(link.link, input.geometry);
     std::optional<geometry::MeshShape> shape;

@@ -7,9 +7,9 @@
 #include <cmath>
 #include <random>
 #include <sstream>
-#include <thread>
 #include <vector>
 
+#include "common/parallel_for.h"
 #include "sim/joint_sampling.h"
 #include "sim/sphere_gap.h"
 #include <Eigen/Cholesky>
@@ -29,7 +29,9 @@ AuditResult auditConservativeness(const config::ControlModel& model, const MeshG
   const int n = std::max(0, options.configurations);
   std::vector<Sample> samples(static_cast<size_t>(n));
   const SphereGapEvaluator spheres(model);
-  auto work = [&](int first, int stride) {
+  // Each configuration draws from its own seed: the samples do not depend on the threads.
+  parallelFor(static_cast<size_t>(n), std::max(1, options.threads), [&](size_t index) {
+    const int i = static_cast<int>(index);
     std::array<kin::ChainPose, 2> pose;
     std::array<Eigen::VectorXd, 2> q;
     Eigen::MatrixXd jacobian;
@@ -37,59 +39,52 @@ AuditResult auditConservativeness(const config::ControlModel& model, const MeshG
       pose[a].resize(model.arms[static_cast<size_t>(a)].chain.dof());
       q[a].resize(model.arms[static_cast<size_t>(a)].chain.dof());
     }
-    for (int i = first; i < n; i += stride) {
-      std::mt19937_64 rng(options.seed * 0x9E3779B97F4A7C15ULL + static_cast<uint64_t>(i) + 7);
-      for (int a = 0; a < 2; ++a) {
-        const kin::Chain& chain = model.arms[static_cast<size_t>(a)].chain;
-        for (int k = 0; k < chain.dof(); ++k) {
-          const auto& joint = chain.joints()[static_cast<size_t>(k)];
-          const bool bounded = hasFiniteRange(joint);
-          const double lo = bounded ? joint.lower : -M_PI, hi = bounded ? joint.upper : M_PI;
-          q[a][k] = lo + (hi - lo) * unitUniform(rng);
-        }
-        chain.forward(q[a], pose[a]);
+    std::mt19937_64 rng(options.seed * 0x9E3779B97F4A7C15ULL + static_cast<uint64_t>(i) + 7);
+    for (int a = 0; a < 2; ++a) {
+      const kin::Chain& chain = model.arms[static_cast<size_t>(a)].chain;
+      for (int k = 0; k < chain.dof(); ++k) {
+        const auto& joint = chain.joints()[static_cast<size_t>(k)];
+        const bool bounded = hasFiniteRange(joint);
+        const double lo = bounded ? joint.lower : -M_PI, hi = bounded ? joint.upper : M_PI;
+        q[a][k] = lo + (hi - lo) * unitUniform(rng);
       }
-      if (i % 2 == 1 && options.near_bias_steps > 0) {
-        // Pull a random left sphere and a random right sphere toward each other (damped least
-        // squares on their point Jacobians) until their gap falls below a random goal.
-        const auto& left = model.arms[0];
-        const auto& right = model.arms[1];
-        if (!left.spheres.empty() && !right.spheres.empty()) {
-          const auto& si = left.spheres[static_cast<size_t>(rng() % left.spheres.size())];
-          const auto& sj = right.spheres[static_cast<size_t>(rng() % right.spheres.size())];
-          const double goal = -0.01 + 0.07 * unitUniform(rng);
-          for (int step = 0; step < options.near_bias_steps; ++step) {
-            const Eigen::Vector3d pi = pose[0].frames[static_cast<size_t>(si.frame)] * si.center;
-            const Eigen::Vector3d pj = pose[1].frames[static_cast<size_t>(sj.frame)] * sj.center;
-            const double gap = (pi - pj).norm() - si.radius - sj.radius;
-            if (gap < goal) break;
-            // Both spheres move toward each other, each by half the step.
-            const Eigen::Vector3d move = (pj - pi).normalized() * 0.5 * std::min(0.02, gap - goal + 1e-3);
-            for (int a = 0; a < 2; ++a) {
-              const auto& sphere = a == 0 ? si : sj;
-              if (sphere.frame == 0) continue;
-              const kin::Chain& chain = model.arms[static_cast<size_t>(a)].chain;
-              jacobian.resize(3, sphere.frame);
-              chain.pointJacobian(pose[a], sphere.frame, a == 0 ? pi : pj, jacobian);
-              Eigen::Matrix3d gram = jacobian * jacobian.transpose();
-              gram.diagonal().array() += 1e-4;
-              q[a].head(sphere.frame) += jacobian.transpose() * gram.ldlt().solve(a == 0 ? move : Eigen::Vector3d(-move));
-              q[a] = clampToLimits(chain, q[a]);
-              chain.forward(q[a], pose[a]);
-            }
+      chain.forward(q[a], pose[a]);
+    }
+    if (i % 2 == 1 && options.near_bias_steps > 0) {
+      // Pull a random left sphere and a random right sphere toward each other (damped least
+      // squares on their point Jacobians) until their gap falls below a random goal.
+      const auto& left = model.arms[0];
+      const auto& right = model.arms[1];
+      if (!left.spheres.empty() && !right.spheres.empty()) {
+        const auto& si = left.spheres[static_cast<size_t>(rng() % left.spheres.size())];
+        const auto& sj = right.spheres[static_cast<size_t>(rng() % right.spheres.size())];
+        const double goal = -0.01 + 0.07 * unitUniform(rng);
+        for (int step = 0; step < options.near_bias_steps; ++step) {
+          const Eigen::Vector3d pi = pose[0].frames[static_cast<size_t>(si.frame)] * si.center;
+          const Eigen::Vector3d pj = pose[1].frames[static_cast<size_t>(sj.frame)] * sj.center;
+          const double gap = (pi - pj).norm() - si.radius - sj.radius;
+          if (gap < goal) break;
+          // Both spheres move toward each other, each by half the step.
+          const Eigen::Vector3d move = (pj - pi).normalized() * 0.5 * std::min(0.02, gap - goal + 1e-3);
+          for (int a = 0; a < 2; ++a) {
+            const auto& sphere = a == 0 ? si : sj;
+            if (sphere.frame == 0) continue;
+            const kin::Chain& chain = model.arms[static_cast<size_t>(a)].chain;
+            jacobian.resize(3, sphere.frame);
+            chain.pointJacobian(pose[a], sphere.frame, a == 0 ? pi : pj, jacobian);
+            Eigen::Matrix3d gram = jacobian * jacobian.transpose();
+            gram.diagonal().array() += 1e-4;
+            q[a].head(sphere.frame) += jacobian.transpose() * gram.ldlt().solve(a == 0 ? move : Eigen::Vector3d(-move));
+            q[a] = clampToLimits(chain, q[a]);
+            chain.forward(q[a], pose[a]);
           }
         }
       }
-      for (int a = 0; a < 2; ++a) model.arms[static_cast<size_t>(a)].chain.forward(q[a], pose[a]);
-      samples[static_cast<size_t>(i)] = {spheres.evaluate(pose[0], pose[1]).gap,
-                                         truth.minimumDistance(pose[0], pose[1]).distance};
     }
-  };
-  const int threads = std::max(1, options.threads);
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(work, t, threads);
-  work(0, threads);
-  for (auto& t : pool) t.join();
+    for (int a = 0; a < 2; ++a) model.arms[static_cast<size_t>(a)].chain.forward(q[a], pose[a]);
+    samples[static_cast<size_t>(i)] = {spheres.evaluate(pose[0], pose[1]).gap,
+                                       truth.minimumDistance(pose[0], pose[1]).distance};
+  });
 
   AuditResult r;
   r.configurations = n;

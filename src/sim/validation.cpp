@@ -13,6 +13,8 @@
 #include <sstream>
 #include <thread>
 
+#include "common/parallel_for.h"
+
 namespace sg::sim {
 namespace {
 
@@ -120,50 +122,31 @@ ValidationResult runValidation(const config::ControlModel& model, const MeshGrou
   // Only the metrics are kept: the mesh distance is needed at the ticks that decide them.
   SimulationOptions simulation = options.simulation;
   simulation.trace_every_distance = false;
-  std::atomic<size_t> next{0};
   std::atomic<size_t> done{0};
   std::mutex report_mutex;
-  std::exception_ptr failure;
   size_t reported_decile = 0;
-  auto worker = [&] {
-    while (true) {
-      const size_t job = next.fetch_add(1);
-      if (job >= total) return;
-      try {
-        if (job >= run_jobs) {
-          result.sequential[job - run_jobs] = sequentialOrder(simulator, model, scenarios[job - run_jobs], simulation);
-        } else {
-          const Scenario& scenario = scenarios[job / n_controllers];
-          const ControllerKind kind = options.controllers[job % n_controllers];
-          auto controller = makeController(kind, model, options.apf);
-          result.runs[job] = simulator.run(scenario, *controller, simulation).metrics;
-        }
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(report_mutex);
-        if (!failure) failure = std::current_exception();
-        next.store(total);
-        return;
-      }
-      const size_t finished = done.fetch_add(1) + 1;
-      if (options.progress) {
-        std::lock_guard<std::mutex> lock(report_mutex);
-        const size_t decile = finished * 10 / total;
-        if (decile > reported_decile) {
-          reported_decile = decile;
-          char line[128];
-          std::snprintf(line, sizeof line, "validate: %zu/%zu jobs (%zu%%), %.1f s", finished, total, decile * 10,
-                        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-          options.progress(line);
-        }
+  parallelFor(total, std::max(1, options.threads), [&](size_t job) {
+    if (job >= run_jobs) {
+      result.sequential[job - run_jobs] = sequentialOrder(simulator, model, scenarios[job - run_jobs], simulation);
+    } else {
+      const Scenario& scenario = scenarios[job / n_controllers];
+      const ControllerKind kind = options.controllers[job % n_controllers];
+      auto controller = makeController(kind, model, options.apf);
+      result.runs[job] = simulator.run(scenario, *controller, simulation).metrics;
+    }
+    const size_t finished = done.fetch_add(1) + 1;
+    if (options.progress) {
+      std::lock_guard<std::mutex> lock(report_mutex);
+      const size_t decile = finished * 10 / total;
+      if (decile > reported_decile) {
+        reported_decile = decile;
+        char line[128];
+        std::snprintf(line, sizeof line, "validate: %zu/%zu jobs (%zu%%), %.1f s", finished, total, decile * 10,
+                      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+        options.progress(line);
       }
     }
-  };
-  const int threads = std::max(1, std::min<int>(options.threads, static_cast<int>(std::max<size_t>(1, total))));
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
-  if (failure) std::rethrow_exception(failure);
+  });
   for (size_t c = 0; c < n_controllers; ++c) {
     std::vector<const RunMetrics*> runs;
     std::vector<const RunMetrics*> sequential_runs;
