@@ -167,9 +167,9 @@ fit::RobotFitOptions robotFitOptions(const FitCommandOptions& cmd, const robot::
       if (!kept.count(l)) options.body_links.push_back(l);
   }
 
-  std::string method = cmd.method;
-  if (method.empty()) method = config && config->fit.method == robot::FitMethod::Cylinder ? "cylinder" : "optimized";
-  options.method = fit::parseFitMethod(method);
+  options.method = !cmd.method.empty() ? robot::parseFitMethod(cmd.method)
+                   : config                ? config->fit.method
+                                           : robot::FitMethod::Optimized;
 
   const int given = (cmd.spheres_per_arm ? 1 : 0) + (cmd.spheres_per_link ? 1 : 0) + (cmd.spheres_total ? 1 : 0) +
                     (cmd.tolerance ? 1 : 0);

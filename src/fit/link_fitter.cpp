@@ -14,39 +14,10 @@
 #include "fit/coverage_samples.h"
 #include "fit/cylinder_model.h"
 
-// Choice of the method, on evidence (runs of the whole Panda, collision meshes, 8 spheres per
-// link, every body with geometry; total excess ratio after certification, independent
-// evaluation; "mean" over seeds 1-4 where the differences were within one seed's spread):
-//   - before: a derivative-free center search (LN_SBPLX; BOBYQA, Nelder-Mead, COBYLA and
-//     PRAXIS within 5% of it) with radii from the coverage requirement, then one LD_MMA joint
-//     refinement (LD_LBFGS 3% worse): 0.486, of which 0.05 was the certification's growth.
-//   - the joint refinement's last rounds on a lattice of the surface (every vertex, every
-//     edge) and a penalty continued to μ = 1e7: the joint result had left 1.5-2 mm gaps that
-//     the final cover closed at 0.05 of excess, now 0.2-0.4 mm (40,000 random samples instead
-//     of the lattice left holes, and gaps of up to 0.5 mm next to the edges). An augmented
-//     Lagrangian on the same points did worse (0.415 vs 0.403): single points pin a radius,
-//     their multipliers grow slowly, and MMA stops on the kinks.
-//   - the joint refinement from every start (cylinder model, k-means++) instead of from the
-//     center search's best: 0.416 vs 0.453; the center search as one more start cost three
-//     times the time for no gain, so it is off.
-//   - screening the starts with the coarse rounds and refining the best on the lattice: the
-//     same result as refining all, at half the time; then two swaps (move the smallest
-//     sphere to where the surface is most spread out, refine): mean 0.419 -> 0.414; 8 k-means
-//     starts, 3 refined and a 40,000-point grid: mean 0.405 (12 starts: 0.405; an 80,000-point
-//     grid: 0.423; the coarse rounds on a grid of a quarter of the points: 0.406 at 30% less
-//     time, an eighth: 0.413).
-// Default: 8 k-means++ starts + the cylinder model, LD_MMA, best 3 refined, 2 swaps.
+// The method: k-means++ starts and the cylinder model, screened by coarse LD_MMA rounds; the
+// best 3 refined jointly (centers and radii) with the last rounds on a lattice of the
+// surface; then 2 swaps of the smallest sphere. The runs that chose it: docs/fit_experiments.md.
 namespace sg::fit {
-
-const char* fitMethodName(FitMethod method) {
-  return method == FitMethod::Cylinder ? "cylinder" : "optimized";
-}
-
-FitMethod parseFitMethod(const std::string& name) {
-  if (name == "optimized") return FitMethod::Optimized;
-  if (name == "cylinder") return FitMethod::Cylinder;
-  throw Error(ErrorKind::Usage, "--method", name, "unknown fit method (expected optimized or cylinder)");
-}
 
 const char* centerOptimizerName(CenterOptimizer optimizer) {
   switch (optimizer) {

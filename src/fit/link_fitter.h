@@ -11,16 +11,17 @@
 
 #include "fit/sphere_set.h"
 #include "geometry/mesh_shape.h"
+#include "robot/robot_config.h"
 
 namespace sg::fit {
 
-enum class FitMethod { Optimized, Cylinder };
-const char* fitMethodName(FitMethod method);
-FitMethod parseFitMethod(const std::string& name);  // "optimized" | "cylinder"; throws Usage
+using robot::FitMethod;
+using robot::fitMethodName;
+using robot::parseFitMethod;
 
 // Derivative-free search of the centers (radii set by the coverage requirement) that can
 // add one more start to the joint refinement; None (the default) skips it. See
-// link_fitter.cpp for the comparison that chose the defaults.
+// docs/fit_experiments.md for the comparison that chose the defaults.
 enum class CenterOptimizer { Sbplx, Bobyqa, NelderMead, Cobyla, Praxis, None };
 const char* centerOptimizerName(CenterOptimizer optimizer);
 // Gradient-based joint refinement of centers and radii (penalty on uncovered samples, with

@@ -29,9 +29,8 @@ double secondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-// Budget share of the cheap fits that compare sphere counts (allocation by need, tolerance).
-// Panda, 88 spheres: 0.25 gave a total excess of 0.371, 0.5 gave 0.354 (both after the
-// exchange on full fits); the cheap fits' ranking of counts is what limits the allocation.
+// Budget share of the cheap fits that compare sphere counts (allocation by need, tolerance):
+// their ranking of the counts is what limits the allocation (docs/fit_experiments.md).
 constexpr double kTrialEffort = 0.5;
 
 // Everything known about one link while the robot is fitted.

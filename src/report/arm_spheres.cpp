@@ -18,6 +18,16 @@ ArmSpheres placeSpheres(const config::ArmModel& arm, const Eigen::VectorXd& q) {
   return out;
 }
 
+std::map<std::string, double> armJointValues(const config::ControlModel& model, const std::array<Eigen::VectorXd, 2>& q) {
+  std::map<std::string, double> joints;
+  for (size_t arm = 0; arm < 2 && arm < model.arms.size(); ++arm) {
+    const auto& chain_joints = model.arms[arm].chain.joints();
+    for (size_t j = 0; j < chain_joints.size() && static_cast<Eigen::Index>(j) < q[arm].size(); ++j)
+      joints[chain_joints[j].name] = q[arm][static_cast<Eigen::Index>(j)];
+  }
+  return joints;
+}
+
 std::set<std::pair<std::string, std::string>> ignoredLinkPairs(const config::ControlModel& model) {
   std::set<std::pair<std::string, std::string>> ignored;
   for (const auto& p : model.ignored_pairs) {

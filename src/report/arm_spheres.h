@@ -3,6 +3,8 @@
 // pair of the two arms whose sensitivity index β is smallest: what the snapshots and the 3D
 // viewer's replay draw.
 #include <Eigen/Core>
+#include <array>
+#include <map>
 #include <set>
 #include <string>
 #include <utility>
@@ -20,6 +22,10 @@ struct ArmSpheres {
 
 // The arm's spheres at `q` (at the zero pose when q has the wrong size).
 ArmSpheres placeSpheres(const config::ArmModel& arm, const Eigen::VectorXd& q);
+
+// Joint name → position of both arms' chains at `q` (per arm; entries past a vector's end are
+// left out), as robot-tree poses (linkPoses) take them.
+std::map<std::string, double> armJointValues(const config::ControlModel& model, const std::array<Eigen::VectorXd, 2>& q);
 
 // Ignored link pairs of the model, both orders.
 std::set<std::pair<std::string, std::string>> ignoredLinkPairs(const config::ControlModel& model);

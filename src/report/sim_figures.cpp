@@ -279,13 +279,7 @@ Image renderSnapshotStrip(const sim::Trace& trace, const config::ControlModel& m
     Snapshot shot;
     shot.tick = tick;
     if (bodies != nullptr) {
-      std::map<std::string, double> joints;
-      for (int arm = 0; arm < 2; ++arm) {
-        const auto& chain_joints = model.arms[arm].chain.joints();
-        for (size_t j = 0; j < chain_joints.size() && static_cast<Eigen::Index>(j) < sample.q[arm].size(); ++j)
-          joints[chain_joints[j].name] = sample.q[arm][static_cast<Eigen::Index>(j)];
-      }
-      shot.scene = bodies->scene(linkPoses(bodies->robot(), joints), nullptr);
+      shot.scene = bodies->scene(linkPoses(bodies->robot(), armJointValues(model, sample.q)), nullptr);
     }
     const ArmSpheres left = placeSpheres(model.arms[0], sample.q[0]);
     const ArmSpheres right = placeSpheres(model.arms[1], sample.q[1]);

@@ -199,16 +199,11 @@ std::string viewerSimData(const config::ControlModel& model, const RobotBodies* 
       out += std::string(k > 0 ? ",\n" : "") + "{\"t\":" + number(sample.t, 3) + ",\"c\":[[" + centers[0] + "],[" +
              centers[1] + "]],\"pair\":[" + std::to_string(pair.a) + "," + std::to_string(pair.b) +
              "],\"beta\":" + number(pair.beta, 3) + ",\"gap\":" + number(sample.sphere_gap, kPositionDecimals) +
-             ",\"distance\":" + number(sample.true_distance, kPositionDecimals) + ",\"status\":" + quoted(sample.status) +
+             ",\"distance\":" + number(sample.true_distance, kPositionDecimals) +
+             ",\"status\":" + quoted(sample.final_state ? "end" : runtime::statusName(sample.status)) +
              ",\"closest\":" + (static_cast<int>(ticks[k]) == closest ? "true" : "false");
       if (bodies != nullptr) {
-        std::map<std::string, double> joints;
-        for (int arm = 0; arm < 2; ++arm) {
-          const auto& chain_joints = model.arms[arm].chain.joints();
-          for (size_t j = 0; j < chain_joints.size() && static_cast<Eigen::Index>(j) < sample.q[arm].size(); ++j)
-            joints[chain_joints[j].name] = sample.q[arm][static_cast<Eigen::Index>(j)];
-        }
-        const auto poses = linkPoses(bodies->robot(), joints);
+        const auto poses = linkPoses(bodies->robot(), armJointValues(model, sample.q));
         std::string flat;
         for (const auto& body : bodies->bodies()) {
           const auto it = poses.find(body.link);

@@ -14,6 +14,17 @@
 
 namespace sg::robot {
 
+const char* fitMethodName(FitMethod method) {
+  return method == FitMethod::Cylinder ? "cylinder" : "optimized";
+}
+
+FitMethod parseFitMethod(const std::string& name) {
+  if (name == "optimized") return FitMethod::Optimized;
+  if (name == "cylinder") return FitMethod::Cylinder;
+  throw Error(ErrorKind::Usage, "--method", name, "unknown fit method (expected optimized or cylinder)");
+}
+
+
 namespace {
 
 class Reader {

@@ -66,7 +66,11 @@ struct ArmSpec {
   std::string tool;         // tool frame link, "" when the tip is the tool
 };
 
+// How a link's spheres are made: the optimized fit (fit/link_fitter.h) or the paper's
+// cylinder model. The one type of the concept; fit uses it as fit::FitMethod.
 enum class FitMethod { Optimized, Cylinder };
+const char* fitMethodName(FitMethod method);        // "optimized" | "cylinder"
+FitMethod parseFitMethod(const std::string& name);  // the same; throws sg::Error(Usage) naming --method
 
 struct FitSettings {
   FitMethod method = FitMethod::Optimized;

@@ -14,7 +14,7 @@ Eigen::VectorXd dampedPseudoInverseSolve(const Eigen::MatrixXd& jacobian, const 
 
 void NominalController::step(const std::array<ArmTickState, 2>& arms, ControllerOutput& out) {
   for (int a = 0; a < 2; ++a) out.qdot[a] = dampedPseudoInverseSolve(arms[a].tip_jacobian, arms[a].planned, damping_);
-  out.status = "free";
+  out.status = runtime::Status::Ok;
 }
 
 PotentialFieldController::PotentialFieldController(const config::ControlModel& model, ApfParameters parameters)
@@ -59,7 +59,7 @@ void PotentialFieldController::step(const std::array<ArmTickState, 2>& arms, Con
       }
     }
   }
-  out.status = active > 0 ? "repulsion" : "free";
+  out.status = active > 0 ? runtime::Status::Repulsing : runtime::Status::Ok;
 }
 
 }  // namespace sg::sim

@@ -40,7 +40,7 @@ void RuntimeController::step(const std::array<ArmTickState, 2>& arms, Controller
   out.beta_min = o.diagnostics.beta_min;
   out.repulsive_speed = o.diagnostics.repulsive_speed;
   out.gamma = std::max(o.diagnostics.arms[0].gamma, o.diagnostics.arms[1].gamma);
-  out.status = runtime::statusName(status);
+  out.status = status;
 }
 
 }  // namespace sg::sim

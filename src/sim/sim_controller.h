@@ -10,6 +10,7 @@
 
 #include "config/control_model.h"
 #include "kinematics/chain.h"
+#include "runtime/controller_io.h"
 #include "sim/planner.h"
 
 namespace sg::sim {
@@ -35,7 +36,9 @@ struct ControllerOutput {
   double repulsive_speed = std::numeric_limits<double>::quiet_NaN();
   double gamma = std::numeric_limits<double>::quiet_NaN();
   std::array<double, 2> scale{std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
-  std::string status;
+  // What the controller did this tick, in the runtime's words for every controller (the
+  // baselines say Ok or Repulsing).
+  runtime::Status status = runtime::Status::Ok;
 };
 
 class SimController {

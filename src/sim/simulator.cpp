@@ -121,14 +121,14 @@ RunResult Simulator::run(const Scenario& scenario, SimController& controller, co
     if (last || settled) {
       // The final state: recorded, not commanded.
       for (int a = 0; a < 2; ++a) sample.qdot[a].setZero(arms[a].q.size());
-      sample.status = "end";
+      sample.final_state = true;
       trace.samples.push_back(std::move(sample));
       break;
     }
     for (int a = 0; a < 2; ++a) out.qdot[a].setZero();
     out.beta_min = out.repulsive_speed = out.gamma = kNotApplicable;
     out.scale = {kNotApplicable, kNotApplicable};
-    out.status.clear();
+    out.status = runtime::Status::Ok;
     controller.step(arms, out);
     for (int a = 0; a < 2; ++a) {
       const kin::Chain& chain = model_->arms[static_cast<size_t>(a)].chain;

@@ -48,7 +48,7 @@ std::string traceCsv(const Trace& trace) {
       out << ",";
       number(out, v);
     }
-    out << "," << s.status << "\n";
+    out << "," << (s.final_state ? "end" : runtime::statusName(s.status)) << "\n";
   }
   return out.str();
 }

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "runtime/controller_io.h"
+
 namespace sg::sim {
 
 inline constexpr double kNotApplicable = std::numeric_limits<double>::quiet_NaN();
@@ -25,7 +27,8 @@ struct TraceSample {
   double gamma = kNotApplicable;                   // [rad] γ of DESIGN 2.6 (paper/guarded only)
   double true_distance = std::numeric_limits<double>::infinity();  // [m] mesh ground truth, 0 = touching
   double sphere_gap = std::numeric_limits<double>::infinity();     // [m] min ‖p_i−p_j‖−r_i−r_j
-  std::string status;                              // controller status this tick ("free", "repulsion", ...)
+  runtime::Status status = runtime::Status::Ok;    // what the controller did this tick
+  bool final_state = false;                        // the last sample: the state reached, nothing commanded
 };
 
 struct Trace {
@@ -40,7 +43,8 @@ struct Trace {
 };
 
 // The trace as CSV, one row per tick: t, q per arm, EE positions, planned/commanded speeds,
-// β_min, true distance, sphere gap, status (header row names every column).
+// β_min, true distance, sphere gap, status (runtime::statusName; "end" on the final state)
+// (header row names every column).
 std::string traceCsv(const Trace& trace);
 
 }  // namespace sg::sim

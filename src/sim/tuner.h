@@ -7,8 +7,8 @@
 // sooner both lower it). Constraint: no mesh collision and a minimum true clearance over the
 // whole batch (the config's search clearance). The search: the config's own setting, then a
 // seeded Latin-hypercube screening of the bounds, then a local NLopt search from the best
-// point so far (a local search from the defaults alone stays in their basin: on Baxter it
-// found 36/68 arms where a start near the lower bounds of rho and the margins found 48/68).
+// point so far (a local search from the defaults alone stays in their basin:
+// docs/fit_experiments.md).
 // The best feasible setting seen is kept, so the result is never worse on the training
 // batch than the starting point when that was feasible.
 #include <cstdint>

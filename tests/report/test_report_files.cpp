@@ -158,7 +158,7 @@ sim::Trace syntheticTrace(const std::string& controller, double swing) {
     s.sphere_gap = (s.ee[0] - s.ee[1]).norm() - 0.08;
     s.true_distance = s.sphere_gap + 0.01;
     s.beta_min = s.sphere_gap / 0.05;
-    s.status = "free";
+    s.status = runtime::Status::Ok;
     trace.samples.push_back(s);
   }
   return trace;

@@ -137,7 +137,7 @@ TEST(Controllers, PotentialFieldOpensTheGap) {
   ControllerOutput out;
   out.qdot = {Eigen::VectorXd::Zero(7), Eigen::VectorXd::Zero(7)};
   apf.step(arms, out);
-  EXPECT_EQ(out.status, "repulsion");
+  EXPECT_EQ(out.status, runtime::Status::Repulsing);
   std::array<kin::ChainPose, 2> after{kin::ChainPose(7), kin::ChainPose(7)};
   for (int a = 0; a < 2; ++a) {
     const Eigen::VectorXd q_next = arms[a].q + 1e-3 * out.qdot[a];
