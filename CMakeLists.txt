@@ -20,14 +20,19 @@ option(SPHEREGUARD_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 option(SPHEREGUARD_RUNTIME_ONLY "Build only the runtime library (kinematics, config, runtime)" OFF)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+# The checking builds (sanitizers, fuzzing) compile at -O1 with line tables only, which the
+# sanitizers' reports need and which takes 40% of the time -O2 -g does: the CI builds the
+# project three times on two cores. They also keep assert() and Eigen's index checks on
+# (-UNDEBUG), so that an out-of-range read fails where it happens, not as a NaN later.
 if(SPHEREGUARD_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_compile_options(-O1 -g1 -UNDEBUG -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(SPHEREGUARD_FUZZ)
   # libFuzzer's coverage instrumentation (and the sanitizers) in every library the fuzz
   # targets link, not only in the targets themselves; fuzz/ adds -fsanitize=fuzzer's main.
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_compile_options(-O1 -g1 -UNDEBUG -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -65,6 +65,7 @@ struct GuardProblem {
   std::array<GuardConstraint, kMaxGuardPairs> constraints{};
   // Row c: ḋ_c = rows.row(c) · q̇.
   Eigen::Matrix<double, kMaxGuardPairs, Eigen::Dynamic, Eigen::RowMajor, kMaxGuardPairs, 2 * kMaxDof> rows;
+  // Every vector below has `size` entries.
   BothArmsVector lower, upper;    // joint command box (contains `anchor`)
   // The command the safety net falls back to: zero, or with acceleration limits the braking
   // command (every joint decelerating to reach zero together), which the previous tick's

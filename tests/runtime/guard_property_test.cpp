@@ -18,9 +18,18 @@
 namespace sg::runtime {
 namespace {
 
+// Under the sanitizers the property is checked on an eighth of the ticks: that build looks
+// for memory and undefined-behaviour errors, which the first ticks already exercise, and
+// the full count (the statistics) is the plain build's job.
+#if defined(__SANITIZE_ADDRESS__) || (defined(__has_feature) && __has_feature(address_sanitizer))
+constexpr long kTickDivisor = 8;
+#else
+constexpr long kTickDivisor = 1;
+#endif
+
 long propertyTicks() {
   if (const char* text = std::getenv("SPHEREGUARD_PROPERTY_TICKS")) return std::max(1L, std::atol(text));
-  return 1'000'000;
+  return 1'000'000 / kTickDivisor;
 }
 
 struct ArmCenters {
@@ -184,7 +193,7 @@ TEST(RuntimeGuardProperty, NoPairGoesFromAboveTheClearanceToContact) {
 // the limits.
 long brakingTicks() {
   if (const char* text = std::getenv("SPHEREGUARD_PROPERTY_TICKS")) return std::max(1L, std::atol(text) / 2);
-  return 500'000;
+  return 500'000 / kTickDivisor;
 }
 
 TEST(RuntimeGuardProperty, BrakingPathsStayClearUnderAccelerationLimits) {

@@ -23,6 +23,7 @@ GuardProblem twoVariableProblem() {
   problem.constraints[0].gap = 0.04;  // k·d/dt = 1: x₁ + x₂ ≥ −1
   problem.lower = BothArmsVector::Constant(2, -10.0);
   problem.upper = BothArmsVector::Constant(2, 10.0);
+  problem.anchor = BothArmsVector::Zero(2);  // every vector of the problem has `size` entries
   return problem;
 }
 
