@@ -227,22 +227,33 @@ config::ControlModel buildControlModel(const robot::RobotModel& robot, const rob
     model.arms.push_back(std::move(arm));
   }
 
-  // Where each link's spheres go: the arm frame it is, or the arm frame it hangs from.
+  // Where each link's spheres go: the arm frame it is, or the arm frame it hangs from, even
+  // when the config lists it among body_links (links fitted outside the arms' chains): a
+  // gripper finger moves with the hand, and as a static sphere at its zero-pose place it
+  // would be an obstacle the hand can never leave. Links that hang from no moving arm frame
+  // are the static body, and so is a listed link that is an arm's base (a torso both arms
+  // stand on belongs to neither).
   const std::set<std::string> body_links(config.body_links.begin(), config.body_links.end());
   auto place = [&](const std::string& link_name) {
     Placement placement;
-    if (body_links.count(link_name) > 0) return placement;
+    const bool listed = body_links.count(link_name) > 0;
     Eigen::Isometry3d ancestor_to_link = Eigen::Isometry3d::Identity();
     std::vector<std::string> frozen_joints;
     for (const robot::Link* current = &robot.link(link_name);;) {
       for (size_t a = 0; a < model.arms.size(); ++a) {
         const int frame = model.arms[a].chain.frameOfLink(current->name);
-        if (frame > 0 || (frame == 0 && current->name == link_name)) {
+        if (frame > 0 || (frame == 0 && current->name == link_name && !listed)) {
           placement.arm = static_cast<int>(a);
           placement.frame = frame;
           placement.attached = current->name != link_name;
           placement.offset = ancestor_to_link;
-          if (!frozen_joints.empty())
+          // A link on a prismatic joint of its own (a finger) was fitted over that joint's whole
+          // travel (fit/joint_sweep.h): at 0 its spheres still cover it. Any other frozen joint
+          // moves the link away from them.
+          const robot::Joint* own = robot.findJoint(robot.link(link_name).parent_joint);
+          const bool swept = frozen_joints.size() == 1 && own != nullptr && own->name == frozen_joints.front() &&
+                             own->kind == robot::JointKind::Prismatic;
+          if (!frozen_joints.empty() && !swept)
             warn(options, "link " + link_name + " moves with joint(s) outside every arm (" + frozen_joints.front() +
                               (frozen_joints.size() > 1 ? ", ..." : "") + "): its spheres ride on arm " +
                               model.arms[a].name + " frame " + std::to_string(frame) + " with those joints at 0");
@@ -296,6 +307,9 @@ config::ControlModel buildControlModel(const robot::RobotModel& robot, const rob
     if (arm.spheres.empty()) warn(options, "arm " + arm.name + " has no spheres: the controller cannot protect it");
 
   model.controller = config.controller;
+  // A one-arm robot can hit only its body and itself: unless the config says otherwise its
+  // controller compares its own links too (two joints apart or more, not ignored).
+  if (model.arms.size() == 1 && !config.intra_arm_pairs_given) model.controller.intra_arm_pairs = true;
 
   for (const auto& link : spheres.links) {
     if (link.spheres.empty()) continue;

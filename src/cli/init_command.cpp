@@ -65,8 +65,9 @@ std::string configText(const InitOptions& options, const robot::RobotModel& mode
     out += "  " + arm.spec.name + ": {base: " + arm.spec.base + ", tip: " + arm.spec.tip +
            (arm.spec.tool.empty() ? "" : ", tool: " + arm.spec.tool) + "}\n";
   }
-  out += "\n# Links with geometry outside the arms, fitted as static body spheres. Move one to\n";
-  out += "# exclude_links to leave it unfitted (a pedestal the arms cannot reach).\n";
+  out += "\n# Links with geometry outside the arms' chains, fitted on their own: static body spheres,\n";
+  out += "# or riding on the arm frame they hang from (fingers). Move one to exclude_links to leave\n";
+  out += "# it unfitted (a pedestal the arms cannot reach).\n";
   out += "body_links: " + list(body_links) + "\n";
   out += "exclude_links: []\n\n";
   out += "repulsion_threshold: 0.05      # rho [m]: repulsion starts at this surface distance\n";

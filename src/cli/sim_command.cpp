@@ -20,7 +20,7 @@ namespace {
 
 struct SimOptions {
   sim::SimSetupOptions setup;
-  std::string scenario = "same_target";
+  std::string scenario;  // "" = same_target (two arms) or sweep (one arm)
   std::string controller = "guarded";
   std::string csv;
   double duration = 0;  // 0 = the config's
@@ -31,7 +31,8 @@ void runSim(const SimOptions& options) {
   const sim::SimSetup setup = loadRecordedSimSetup(options.setup);
   const sim::ScenarioSet scenarios(setup.model, setup.simulation);
   warnIfRepulsingAtHome(setup.model, scenarios);
-  const sim::Scenario scenario = scenarios.parse(options.scenario);
+  const sim::Scenario scenario =
+      scenarios.parse(!options.scenario.empty() ? options.scenario : scenarios.oneArm() ? "sweep" : "same_target");
   sim::SimulationOptions sim_options;
   sim_options.duration = options.duration > 0 ? options.duration : setup.simulation.duration;
   sim_options.planner = setup.simulation.planner;
@@ -52,9 +53,9 @@ void runSim(const SimOptions& options) {
 
 void registerSimCommand(CLI::App& app) {
   auto options = std::make_shared<SimOptions>();
-  auto* cmd = app.add_subcommand("sim", "Simulate both arms on one scenario with one controller");
+  auto* cmd = app.add_subcommand("sim", "Simulate the arms on one scenario with one controller");
   cmd->description(
-      "Simulate both arms kinematically (q <- q + qdot*dt at the control rate) on one scenario with one\n"
+      "Simulate the arms kinematically (q <- q + qdot*dt at the control rate) on one scenario with one\n"
       "controller, and judge the run against the robot's real link meshes (exact distance, FCL):\n"
       "collisions, minimum distance, minimum beta, whether each arm reached its target, time, path\n"
       "length, oscillations, stalls, jerk.\n\n"
@@ -63,12 +64,19 @@ void registerSimCommand(CLI::App& app) {
       "straight paths conflict), random:SEED#INDEX (run INDEX of validate's or tune's batch SEED, as\n"
       "their tables name it). Targets and home poses come from the config's simulation: section,\n"
       "or are derived from the arms' home end-effector positions.\n"
+      "A one-arm robot is simulated against its own body and links (the ground truth: its link meshes\n"
+      "against the body's and against each other's, two joints apart or more). Its scenarios: sweep\n"
+      "(home to its mirror image across the x-z plane), toward_body (the tool aimed at the nearest\n"
+      "body sphere: the guard must stop it), random[:SEED] and random:SEED#INDEX (targets whose\n"
+      "nominal path passes the body or the arm itself).\n"
       "Controllers: none (nominal tracking), paper, guarded (the runtime's two modes), apf (potential field).\n\n"
       "Example:\n"
       "  sphereguard sim --spheres output/demo/spheres.yaml --scenario crossing:2 --controller guarded --csv crossing2.csv\n"
       "  (the URDF and config are the ones the spheres file records; --urdf / --config override them)");
   addSetupOptions(cmd, options->setup, "home poses, targets", false);
-  cmd->add_option("--scenario", options->scenario, "same_target | crossing[:1-3] | random[:SEED] | random:SEED#INDEX")->capture_default_str();
+  cmd->add_option("--scenario", options->scenario,
+                  "same_target | crossing[:1-3] | random[:SEED] | random:SEED#INDEX; one arm: sweep | toward_body | "
+                  "random... (default: same_target, one arm: sweep)");
   cmd->add_option("--controller", options->controller, "none | paper | guarded | apf")->capture_default_str();
   cmd->add_option("--csv", options->csv, "Write the per-tick trace as CSV to this file");
   cmd->add_option("--duration", options->duration, "Simulated seconds (default: the config's, 20)");

@@ -110,8 +110,9 @@ void registerValidateCommand(CLI::App& app) {
   auto options = std::make_shared<ValidateOptions>();
   auto* cmd = app.add_subcommand("validate", "Compare all controllers in simulation against the real meshes");
   cmd->description(
-      "Run the standard scenarios (same_target, crossing 1-3) and a seeded batch of random conflicting\n"
-      "target pairs for every controller (none, paper, guarded, apf), on a pool of threads with results\n"
+      "Run the standard scenarios (same_target, crossing 1-3; one arm: sweep, toward_body) and a seeded\n"
+      "batch of random conflicting target pairs (one arm: targets whose path passes its body or itself)\n"
+      "for every controller (none, paper, guarded, apf), on a pool of threads with results\n"
       "independent of the thread count, and judge each run against the robot's real link meshes.\n"
       "Prints the comparison table (one row per controller) and exits with code 12 when the guarded\n"
       "controller let the real meshes touch in any run. Draws the standard scenarios into the report\n"
@@ -120,7 +121,9 @@ void registerValidateCommand(CLI::App& app) {
       "speed along its planned path can at best let one arm pass before the other. Each scenario is\n"
       "also run in that order with no avoidance (one arm to its target while the other waits at home,\n"
       "then the other); where neither order is free of contact the paths block each other, and the\n"
-      "column success(seq) gives each controller's success rate on the scenarios that have an order.\n\n"
+      "column success(seq) gives each controller's success rate on the scenarios that have an order.\n"
+      "A one-arm robot's scenario counts as solvable when its arm, with no avoidance, gets there\n"
+      "without touching its body or itself.\n\n"
       "Example:\n"
       "  sphereguard validate --spheres output/demo/spheres.yaml --batch 200 --json output/demo/validate.json\n"
       "  (the URDF and config are the ones the spheres file records; --urdf / --config override them)");

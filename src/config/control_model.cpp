@@ -19,4 +19,22 @@ const char* yieldRuleName(YieldRule rule) {
   return "frees_sooner";
 }
 
+ArmModel placeholderArm() {
+  ArmModel arm;
+  arm.name = kPlaceholderArmName;
+  return arm;
+}
+
+bool isPlaceholderArm(const ArmModel& arm) { return arm.chain.dof() == 0 && arm.spheres.empty(); }
+
+void padToTwoArms(ControlModel& model) {
+  if (model.arms.size() == 1) model.arms.push_back(placeholderArm());
+}
+
+int realArmCount(const ControlModel& model) {
+  int count = 0;
+  for (const ArmModel& arm : model.arms) count += isPlaceholderArm(arm) ? 0 : 1;
+  return count;
+}
+
 }  // namespace sg::config

@@ -96,7 +96,8 @@ struct ControllerParameters {
   bool all_active_pairs = false;     // DESIGN 2.6 option: sum over all pairs with β < 1
   bool intra_arm_pairs = false;      // also compare spheres within one arm (non-ignored pairs)
   // Also compare arm spheres with body spheres. Unset: on in guarded mode, off in paper mode
-  // (the paper's B matrix is left × right only); set, it holds in both modes.
+  // (the paper's B matrix is left × right only) except for a one-arm robot, whose body is
+  // all it is guarded from; set, it holds in both modes.
   std::optional<bool> body_pairs;
   // Yielding (DESIGN 2.6b, guarded mode only): after a mutual block of `yield_after` seconds
   // one arm, picked by `yield_rule`, backs off along its own path at `yield_speed` until the
@@ -107,7 +108,7 @@ struct ControllerParameters {
   double yield_after = 1.0;          // [s]
   double yield_speed = 0.1;          // [m/s] of the yielding arm's tool frame
 
-  bool bodyPairsOn() const { return body_pairs.value_or(mode == ControllerMode::Guarded); }
+  bool bodyPairsOn(int arm_count = 2) const { return body_pairs.value_or(mode == ControllerMode::Guarded || arm_count == 1); }
 };
 
 struct LinkMetrics {
@@ -149,5 +150,16 @@ struct ControlModel {
   std::vector<RpyAsRead> rpy_as_read;    // filled by the reader, used by the writer (exact round trips)
   std::vector<AxisAsRead> axes_as_read;  // same
 };
+
+// The simulation drives two arms. A one-arm robot's model gets a placeholder as its second
+// arm: no joints, no spheres, its tool at the root, named kPlaceholderArmName. The runtime
+// treats such an arm as absent (one-arm mode), the scenarios give it no motion.
+inline constexpr const char* kPlaceholderArmName = "(none)";
+ArmModel placeholderArm();
+bool isPlaceholderArm(const ArmModel& arm);  // no joints and no spheres
+// Appends the placeholder to a model with one arm; other models are left as they are.
+void padToTwoArms(ControlModel& model);
+// The model's real arms (placeholders not counted).
+int realArmCount(const ControlModel& model);
 
 }  // namespace sg::config

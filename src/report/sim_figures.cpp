@@ -32,6 +32,10 @@ std::string armName(const sim::Trace& trace, int arm) {
 
 Color armColor(int arm) { return arm == 0 ? style::kLeftArm : style::kRightArm; }
 
+// The arms a figure draws: a one-arm robot's placeholder (config::kPlaceholderArmName) has
+// no path, speed or tool to show.
+int armsShown(const sim::Trace& trace) { return trace.arm_names[1] == config::kPlaceholderArmName ? 1 : 2; }
+
 // Smallest and largest finite value a plot shows (series and threshold lines).
 std::pair<double, double> dataRange(const LinePlot& plot, bool y_axis) {
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
@@ -137,10 +141,10 @@ LinePlot speedPlot(const sim::Trace& trace) {
   // Colour says the arm, the dash says planned or commanded: four legend entries that
   // fit one row instead of one per line.
   plot.series.push_back({armName(trace, 0), {}, {}, armColor(0), 2, LineStyle::Solid});
-  plot.series.push_back({armName(trace, 1), {}, {}, armColor(1), 2, LineStyle::Solid});
+  if (armsShown(trace) == 2) plot.series.push_back({armName(trace, 1), {}, {}, armColor(1), 2, LineStyle::Solid});
   plot.series.push_back({"planned", {}, {}, style::kMutedInk, 2, LineStyle::Dashed});
   plot.series.push_back({"commanded", {}, {}, style::kMutedInk, 2, LineStyle::Solid});
-  for (int arm = 0; arm < 2; ++arm) {
+  for (int arm = 0; arm < armsShown(trace); ++arm) {
     Series planned{"", t, {}, armColor(arm), 2, LineStyle::Dashed};
     Series commanded{"", t, {}, armColor(arm), 2, LineStyle::Solid};
     for (const auto& sample : trace.samples) {
@@ -155,7 +159,7 @@ LinePlot speedPlot(const sim::Trace& trace) {
 
 LinePlot distancePlot(const sim::Trace& trace, double guard_clearance) {
   LinePlot plot;
-  plot.title = "distance between the arms";
+  plot.title = armsShown(trace) == 2 ? "distance between the arms" : "distance to its body and itself";
   plot.x_label = "time [s]";
   plot.y_label = "distance [mm]";
   plot.y_include_zero = true;
@@ -186,7 +190,7 @@ LinePlot pathPlot(const sim::Trace& trace, View view) {
   plot.x_label = std::string(axes.right_name) + " [m]";
   plot.y_label = std::string(axes.up_name) + " [m]";
   plot.equal_aspect = true;
-  for (int arm = 0; arm < 2; ++arm) {
+  for (int arm = 0; arm < armsShown(trace); ++arm) {
     Series path{armName(trace, arm), {}, {}, armColor(arm), 2, LineStyle::Solid};
     for (const auto& sample : trace.samples) {
       path.x.push_back(axes.right.dot(sample.ee[arm]));
@@ -202,7 +206,7 @@ LinePlot pathPlot(const sim::Trace& trace, View view) {
   const int tick = closestApproachTick(trace);
   if (tick >= 0) {
     const auto& s = trace.samples[tick];
-    for (int arm = 0; arm < 2; ++arm)
+    for (int arm = 0; arm < armsShown(trace); ++arm)
       plot.points.push_back({axes.right.dot(s.ee[arm]), axes.up.dot(s.ee[arm]), Marker::Diamond, style::kHighlight, 12,
                              "closest approach", arm == 0 ? "t = " + formatSeconds(s.t) : ""});
   }
@@ -312,8 +316,8 @@ Image renderSnapshotStrip(const sim::Trace& trace, const config::ControlModel& m
   Eigen::AlignedBox3d bounds;
   for (const auto& shot : shots) bounds.extend(shot.scene.bounds());
   for (const auto& s : trace.samples)
-    for (int arm = 0; arm < 2; ++arm) bounds.extend(s.ee[arm]);
-  for (int arm = 0; arm < 2; ++arm) bounds.extend(trace.targets[arm]);
+    for (int arm = 0; arm < armsShown(trace); ++arm) bounds.extend(s.ee[arm]);
+  for (int arm = 0; arm < armsShown(trace); ++arm) bounds.extend(trace.targets[arm]);
   const View views[] = {View::Top, View::Front};
   double scale = std::numeric_limits<double>::infinity();
   for (View v : views) scale = std::min(scale, OrthoCamera::fitScale(v, bounds, panel_px, panel_px, 14));
@@ -338,7 +342,7 @@ Image renderSnapshotStrip(const sim::Trace& trace, const config::ControlModel& m
       options.axis_triad = c == 0;
       options.scale_bar = c == 0;
       Image view = renderView(shot.scene, camera, options);
-      for (int arm = 0; arm < 2; ++arm) {
+      for (int arm = 0; arm < armsShown(trace); ++arm) {
         std::vector<Eigen::Vector2d> trail;
         for (int t = 0; t <= shot.tick; ++t) trail.push_back(camera.toPixel(trace.samples[t].ee[arm]));
         drawPolyline(view, trail, armColor(arm), 2);

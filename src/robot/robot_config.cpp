@@ -236,8 +236,10 @@ RobotConfig parseRobotConfig(const std::string& yaml, const std::filesystem::pat
   config::ControllerYamlContext controller_context;
   controller_context.rho_key = false;
   for (const auto& arm : config.arms) controller_context.arm_names.push_back(arm.name);
-  if (const YAML::Node c = root["controller"])
+  if (const YAML::Node c = root["controller"]) {
     config.controller = config::readControllerParameters(controller_source, c, "controller", controller_context);
+    config.intra_arm_pairs_given = c.IsMap() && c["intra_arm_pairs"];
+  }
   config.controller.rho = config.repulsion_threshold;
 
   if (const YAML::Node s = root["simulation"]) {

@@ -12,7 +12,8 @@
 //   arms:                        # name → base link, tip link, optional tool frame
 //     left:  {base: torso, tip: left_hand, tool: left_gripper}
 //     right: {base: torso, tip: right_hand}
-//   body_links: [head]           # static (non-arm) links covered by body spheres
+//   body_links: [head]           # links outside the arms' chains fitted on their own: static body
+//                                # spheres, or riding on the arm frame they hang from (fingers)
 //   exclude_links: [pedestal]    # links with geometry left unfitted (all others are fitted)
 //   repulsion_threshold: 0.05    # rho [m]: surface distance where repulsion starts
 //   margin: 0.025                # default sphere margin [m]; rho/2 when absent
@@ -39,7 +40,7 @@
 //     guard_clearance: 0.0       # [m]
 //     nullspace: false           # older name null_space_repulsion (one of the two)
 //     all_active_pairs: false
-//     intra_arm_pairs: false
+//     intra_arm_pairs: false     # default absent: on for a one-arm robot, off for two arms
 //     body_pairs: true           # default absent: on in guarded mode, off in paper mode
 //     yielding: true
 //     yield_rule: frees_sooner   # priority | nearer_target | frees_sooner
@@ -105,6 +106,9 @@ struct RobotConfig {
   std::map<std::string, double> joint_accelerations;
   FitSettings fit;
   config::ControllerParameters controller;   // controller.rho = repulsion_threshold
+  // Whether the config sets controller.intra_arm_pairs: unset, a one-arm robot compares its
+  // own links (its body and itself are all it can hit), a two-arm robot does not.
+  bool intra_arm_pairs_given = false;
   std::string simulation_yaml;                // "" when absent
   std::string tuning_yaml;
 

@@ -1,5 +1,7 @@
 #pragma once
-// The runtime self-collision avoidance controller (DESIGN.md 2.3-2.6c) for two arms.
+// The runtime self-collision avoidance controller (DESIGN.md 2.3-2.6c) for two arms, or for
+// one arm against its body and its own links (ControllerModel: then kRight is an empty arm,
+// its q empty and its command empty; docs/runtime.md "One-arm robots").
 //
 //   sg::runtime::Controller controller(sg::runtime::ControllerModel::fromYaml("robot.yaml"));
 //   sg::runtime::Input input = controller.makeInput();

@@ -28,7 +28,7 @@ struct ArmInput {
 };
 
 struct Input {
-  std::array<ArmInput, kArmCount> arms;  // [kLeft], [kRight]
+  std::array<ArmInput, kArmCount> arms;  // [kLeft], [kRight] (one-arm model: [kRight].q empty)
 };
 
 struct ArmDiagnostics {

@@ -41,8 +41,14 @@ ControllerModel::ControllerModel(const config::ControlModel& model, RuntimeOptio
   auto fail = [&](const std::string& element, const std::string& what) {
     throw Error(ErrorKind::ControlYaml, source, element, what);
   };
-  if (model.arms.size() != 2)
-    fail("arms", "the runtime controller needs exactly two arms, got " + std::to_string(model.arms.size()));
+  // A placeholder arm (config::isPlaceholderArm, the simulation's second arm of a one-arm
+  // robot) is no arm.
+  std::vector<const config::ArmModel*> given;
+  for (const config::ArmModel& arm : model.arms)
+    if (!config::isPlaceholderArm(arm)) given.push_back(&arm);
+  if (given.empty() || given.size() > 2)
+    fail("arms", "the runtime controller needs one or two arms, got " + std::to_string(given.size()));
+  arm_count_ = static_cast<int>(given.size());
   if (!(parameters_.rate_hz > 0.0) || !std::isfinite(parameters_.rate_hz)) fail("controller.rate_hz", "must be > 0");
   if (!(parameters_.v_max >= 0.0) || !std::isfinite(parameters_.v_max)) fail("controller.v_max", "must be >= 0");
   if (!(parameters_.damping > 0.0) || !std::isfinite(parameters_.damping))
@@ -61,10 +67,13 @@ ControllerModel::ControllerModel(const config::ControlModel& model, RuntimeOptio
   if (!(options_.pair_blend >= 0.0)) fail("pair_blend", "must be >= 0");
   if (options_.history_capacity < 2) fail("history_capacity", "must be >= 2");
 
-  // Left is the arm named "left" when there is one, otherwise the first arm.
+  // Left is the arm named "left" when there is one, otherwise the first arm. A one-arm
+  // robot's arm is kLeft, and kRight is an empty arm (no joints, no spheres).
   int left = 0;
-  if (model.arms[1].name == "left" || (model.arms[0].name != "left" && model.arms[0].name == "right")) left = 1;
-  const config::ArmModel* ordered[2] = {&model.arms[static_cast<size_t>(left)], &model.arms[static_cast<size_t>(1 - left)]};
+  if (arm_count_ == 2 && (given[1]->name == "left" || (given[0]->name != "left" && given[0]->name == "right")))
+    left = 1;
+  std::vector<const config::ArmModel*> ordered = {given[static_cast<size_t>(left)]};
+  if (arm_count_ == 2) ordered.push_back(given[static_cast<size_t>(1 - left)]);
 
   for (const config::ArmModel* source_arm : ordered) {
     const std::string element = "arms." + source_arm->name;
@@ -108,6 +117,7 @@ ControllerModel::ControllerModel(const config::ControlModel& model, RuntimeOptio
     }
     arms_.push_back(std::move(arm));
   }
+  if (arm_count_ == 1) arms_.emplace_back();  // the empty right arm: dof 0, its mount the root
   for (const config::BodySphere& sphere : model.body) {
     ModelBodySphere body_sphere;
     body_sphere.link = sphere.link;
@@ -117,17 +127,23 @@ ControllerModel::ControllerModel(const config::ControlModel& model, RuntimeOptio
     body_.push_back(body_sphere);
   }
 
+  // One arm: coinciding centers (an arm sphere on a body sphere) are pushed up, away from
+  // a base below.
   const Eigen::Vector3d mounts = arms_[0].chain.mount().translation() - arms_[1].chain.mount().translation();
-  if (mounts.norm() > 1e-9) fallback_direction_ = mounts.normalized();
+  if (arm_count_ == 1)
+    fallback_direction_ = Eigen::Vector3d::UnitZ();
+  else if (mounts.norm() > 1e-9)
+    fallback_direction_ = mounts.normalized();
   yield_arm_ = -1;
-  for (int a = 0; a < kArmCount; ++a)
+  for (int a = 0; a < arm_count_; ++a)
     if (arms_[static_cast<size_t>(a)].name == parameters_.yield_arm) yield_arm_ = a;
   if (yield_arm_ < 0) {
-    // The default names the right arm; a robot whose arms have other names yields with its second arm.
+    // The default names the right arm; a robot whose arms have other names yields with its
+    // second arm (a one-arm robot never yields: there is no other arm to let pass).
     if (parameters_.yield_arm != config::ControllerParameters{}.yield_arm)
-      fail("controller.yield_arm", "'" + parameters_.yield_arm + "' is not one of the arms (" + arms_[0].name + ", " +
-                                       arms_[1].name + ")");
-    yield_arm_ = kRight;
+      fail("controller.yield_arm", "'" + parameters_.yield_arm + "' is not one of the arms (" + arms_[0].name +
+                                       (arm_count_ == 2 ? ", " + arms_[1].name : std::string()) + ")");
+    yield_arm_ = arm_count_ == 2 ? kRight : kLeft;
   }
   buildPairs(model, source);
 }
@@ -257,7 +273,7 @@ void ControllerModel::buildPairs(const config::ControlModel& model, const std::s
         const int count = a.arm == kLeft ? left_count : right_count;
         addBlock(ga, gb, PairKind::IntraArm, a.arm, count, a.arm, count,
                  [](int, int, const End& x, const End& y) { return *x.link != *y.link; });
-      } else if (parameters_.bodyPairsOn() && a.arm != kBodyArm && b.arm == kBodyArm && a.frame > 0) {
+      } else if (parameters_.bodyPairsOn(arm_count_) && a.arm != kBodyArm && b.arm == kBodyArm && a.frame > 0) {
         addBlock(ga, gb, PairKind::Body, a.arm, a.arm == kLeft ? left_count : right_count, kBodyArm, body_count,
                  [](int, int, const End&, const End&) { return true; });
       }

@@ -121,7 +121,11 @@ struct PairBlock {
 class ControllerModel {
  public:
   // `source` names the model in error messages (the YAML path when read from a file).
-  // Throws sg::Error(ControlYaml) when the model cannot drive the controller: not two
+  // A model of one arm (a single-arm robot guarding against its own body and links) puts
+  // that arm at kLeft and an empty arm (no joints, no spheres) at kRight: the caller gives
+  // it an empty q and gets an empty command back; cross pairs vanish, and the body and
+  // intra-arm pairs do the work.
+  // Throws sg::Error(ControlYaml) when the model cannot drive the controller: not one or two
   // arms, more than kMaxDof joints, a sphere on a frame the chain does not have,
   // non-positive margins or velocity limits, a yield_arm that is not an arm.
   explicit ControllerModel(const config::ControlModel& model, RuntimeOptions options = {},
@@ -130,6 +134,8 @@ class ControllerModel {
   // Reads a control-point YAML (config::readControlYaml) and builds the model from it.
   static ControllerModel fromYaml(const std::filesystem::path& path, RuntimeOptions options = {});
 
+  // The robot's arms: 2, or 1 (then arm(kRight) is the empty arm).
+  int armCount() const { return arm_count_; }
   const ModelArm& arm(int index) const { return arms_[static_cast<size_t>(index)]; }
   int dof(int index) const { return arm(index).chain.dof(); }
   const std::vector<ModelBodySphere>& body() const { return body_; }
@@ -138,7 +144,8 @@ class ControllerModel {
   double dt() const { return 1.0 / parameters_.rate_hz; }
   // The guard's horizon (1 + late_ticks)·dt.
   double horizon() const { return (1 + options_.late_ticks) * dt(); }
-  // Direction used when two sphere centers coincide: from the right arm's mount to the left's.
+  // Direction used when two sphere centers coincide: from the right arm's mount to the
+  // left's (one arm: up).
   const Eigen::Vector3d& fallbackDirection() const { return fallback_direction_; }
   // The arm that yields under YieldRule::Priority.
   int yieldArm() const { return yield_arm_; }
@@ -147,7 +154,7 @@ class ControllerModel {
   // Sphere indices (into the group's arm's spheres, or body()) of every group, group by group.
   const std::vector<int>& groupMembers() const { return group_members_; }
   // Every evaluated pair, block by block: left/right pairs always; pairs within one arm
-  // when parameters().intra_arm_pairs; arm/body pairs when parameters().bodyPairsOn().
+  // when parameters().intra_arm_pairs; arm/body pairs when parameters().bodyPairsOn(armCount()).
   const std::vector<EvaluatedPair>& pairs() const { return pairs_; }
   const std::vector<PairBlock>& blocks() const { return blocks_; }
   int pairCount() const { return static_cast<int>(pairs_.size()); }
@@ -156,7 +163,8 @@ class ControllerModel {
  private:
   void buildPairs(const config::ControlModel& model, const std::string& source);
 
-  std::vector<ModelArm> arms_;
+  int arm_count_ = 2;
+  std::vector<ModelArm> arms_;            // always two: [kLeft], [kRight]
   std::vector<ModelBodySphere> body_;
   config::ControllerParameters parameters_;
   RuntimeOptions options_;

@@ -145,6 +145,7 @@ ClosestPair findClosestPair(const ControllerModel& model, Workspace& workspace) 
   const PairBlock* nearest_skipped = nullptr;
   auto evaluate = [&](const PairBlock& block) {
     const bool cross = block.kind == PairKind::Cross;
+    const bool lone_arm_body = model.armCount() == 1 && block.kind == PairKind::Body;
     const SphereGroup& group_a = groupOf(model, block.group_a);
     const SphereGroup& group_b = groupOf(model, block.group_b);
     const bool sphere_level = sphereLevelPays(group_a, group_b);
@@ -166,6 +167,14 @@ ClosestPair findClosestPair(const ControllerModel& model, Workspace& workspace) 
       if (cross && beta < closest.cross_beta) {
         closest.cross_beta = beta;
         closest.cross_pair = pair.pair;
+      }
+      if (lone_arm_body) {
+        // A one-arm robot's elbow moves away from the body (there is no other arm).
+        const int frame = model.arm(kLeft).spheres[static_cast<size_t>(pair.pair.sphere_a)].frame;
+        if (frame > 0 && frame < model.dof(kLeft) && beta < closest.elbow_beta[kLeft]) {
+          closest.elbow_beta[kLeft] = beta;
+          closest.elbow_pair[kLeft] = pair.pair;
+        }
       }
       if (cross) {
         const int frame_left = model.arm(kLeft).spheres[static_cast<size_t>(pair.pair.sphere_a)].frame;

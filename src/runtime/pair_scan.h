@@ -31,7 +31,8 @@ struct ClosestPair {
   double cross_beta = std::numeric_limits<double>::infinity();  // the same over left/right pairs
   SpherePair cross_pair;
   // Per arm, the closest left/right pair whose sphere on that arm the arm's null space can
-  // move (frames 1 .. dof − 1: a sphere on the last link moves with the end effector).
+  // move (frames 1 .. dof − 1: a sphere on the last link moves with the end effector). A
+  // one-arm model takes its arm/body pairs instead.
   std::array<double, kArmCount> elbow_beta{std::numeric_limits<double>::infinity(),
                                            std::numeric_limits<double>::infinity()};
   std::array<SpherePair, kArmCount> elbow_pair{};

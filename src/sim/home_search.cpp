@@ -44,7 +44,11 @@ ArmCheck checkArm(const kin::Chain& chain, const kin::ChainPose& pose, double re
 
 }  // namespace
 
-HomeSearch searchHomePose(const config::ControlModel& model, const std::array<std::optional<Eigen::VectorXd>, 2>& configured) {
+HomeSearch searchHomePose(const config::ControlModel& model, const std::array<std::optional<Eigen::VectorXd>, 2>& given) {
+  // A one-arm robot: the placeholder arm has nothing to search and no tool to face.
+  const bool one_arm = config::isPlaceholderArm(model.arms[1]);
+  std::array<std::optional<Eigen::VectorXd>, 2> configured = given;
+  if (one_arm) configured[1] = Eigen::VectorXd();
   runtime::Controller controller{runtime::ControllerModel(model)};
   runtime::Input input = controller.makeInput();
   auto betaAt = [&](const std::array<Eigen::VectorXd, 2>& q) {
@@ -56,7 +60,7 @@ HomeSearch searchHomePose(const config::ControlModel& model, const std::array<st
   std::array<double, 2> reach{};
   std::array<Eigen::VectorXd, 2> middle;
   for (int a = 0; a < 2; ++a) {
-    reach[a] = reachOf(*chains[a]);
+    reach[a] = chains[a]->dof() > 0 ? reachOf(*chains[a]) : 0.0;
     middle[a] = configured[a] ? *configured[a] : middleOfRanges(*chains[a]);
   }
 
@@ -82,9 +86,12 @@ HomeSearch searchHomePose(const config::ControlModel& model, const std::array<st
     if (!(j.beta >= 1)) return std::nullopt;
     // Facing each other: the tools nearer each other than the shoulders are, so that the
     // arms' workspaces meet where the scenarios happen.
-    const double tools = (pose[0].tip.translation() - pose[1].tip.translation()).norm();
-    const double shoulders = std::max(1e-3, (pose[0].origins.col(0) - pose[1].origins.col(0)).norm());
-    const double apart = std::max(0.0, tools / shoulders - 1.0);
+    double apart = 0.0;
+    if (!one_arm) {
+      const double tools = (pose[0].tip.translation() - pose[1].tip.translation()).norm();
+      const double shoulders = std::max(1e-3, (pose[0].origins.col(0) - pose[1].origins.col(0)).norm());
+      apart = std::max(0.0, tools / shoulders - 1.0);
+    }
     j.in_front = j.in_front && apart == 0;
     j.badness = (j.in_front ? 0.0 : 2.0) + apart + 0.01 * radius;  // near the middle breaks ties
     return j;

@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <array>
 #include <limits>
+#include <set>
+#include <string>
 
 #include "common/error.h"
 #include "sim/coarse_sphere_model.h"
@@ -63,46 +65,48 @@ struct MeshGroundTruth::Impl {
   std::vector<ArmBody> bodies;
   std::vector<std::shared_ptr<Bvh>> bvhs;
   std::vector<std::vector<config::ControlSphere>> bounds;  // per body, link frame
-  std::vector<size_t> arm0_bodies, arm1_bodies;  // body indices per arm
+  std::vector<std::pair<size_t, size_t>> pairs;            // the body pairs checked
 
-  explicit Impl(std::vector<ArmBody> b) : bodies(std::move(b)) {
-    for (size_t i = 0; i < bodies.size(); ++i) {
-      if (bodies[i].mesh.empty()) continue;
-      bvhs.push_back(buildBvh(bodies[i].mesh));
-      bounds.push_back(enclosingSliceSpheres(bodies[i].mesh, kBoundSpheres));
-      (bodies[i].arm == 0 ? arm0_bodies : arm1_bodies).push_back(bvhs.size() - 1);
+  // `checked(a, b)`: whether bodies a and b (a < b, indices into the kept bodies) are a pair.
+  template <class Checked>
+  Impl(std::vector<ArmBody> given, Checked checked) {
+    for (auto& body : given) {
+      if (body.mesh.empty()) continue;
+      bvhs.push_back(buildBvh(body.mesh));
+      bounds.push_back(enclosingSliceSpheres(body.mesh, kBoundSpheres));
+      bodies.push_back(std::move(body));
     }
-    // Keep bodies aligned with bvhs (drop empty ones).
-    std::vector<ArmBody> kept;
-    for (auto& body : bodies)
-      if (!body.mesh.empty()) kept.push_back(std::move(body));
-    bodies = std::move(kept);
+    for (size_t a = 0; a < bodies.size(); ++a)
+      for (size_t b = a + 1; b < bodies.size(); ++b)
+        if (checked(bodies[a], bodies[b])) pairs.emplace_back(a, b);
   }
 
-  // Every arm-0 × arm-1 body pair with the lower bound of its distance from the enclosing
-  // spheres, closest first.
+  Eigen::Isometry3d poseOf(size_t body, const kin::ChainPose& arm0, const kin::ChainPose& arm1) const {
+    const ArmBody& b = bodies[body];
+    if (b.arm == kStaticBody) return b.placement;
+    return (b.arm == 0 ? arm0 : arm1).frames[static_cast<size_t>(b.frame)] * b.placement;
+  }
+
+  // Every checked pair with the lower bound of its distance from the enclosing spheres,
+  // closest first.
   std::vector<Candidate> candidatePairs(const kin::ChainPose& arm0, const kin::ChainPose& arm1) const {
-      auto poseOf = [&](size_t body) -> const Eigen::Isometry3d& {
-      const ArmBody& b = bodies[body];
-      return (b.arm == 0 ? arm0 : arm1).frames[static_cast<size_t>(b.frame)];
-    };
-    // At most 7×7 = 49 pairs for the robots we know; a small vector is fine here (the
-    // simulation is not the real-time loop).
+    // Tens of pairs for the robots we know; a small vector is fine here (the simulation is
+    // not the real-time loop).
+    std::vector<std::array<Eigen::Vector3d, kBoundSpheres>> centers(bodies.size());
+    for (size_t body = 0; body < bodies.size(); ++body) {
+      const Eigen::Isometry3d pose = poseOf(body, arm0, arm1);
+      for (size_t i = 0; i < bounds[body].size(); ++i) centers[body][i] = pose * bounds[body][i].center;
+    }
     std::vector<Candidate> candidates;
-    candidates.reserve(arm0_bodies.size() * arm1_bodies.size());
-    std::array<Eigen::Vector3d, kBoundSpheres> ca, cb;
-    for (size_t a : arm0_bodies) {
+    candidates.reserve(pairs.size());
+    for (const auto& [a, b] : pairs) {
       const auto& sa = bounds[a];
-      for (size_t i = 0; i < sa.size(); ++i) ca[i] = poseOf(a) * sa[i].center;
-      for (size_t b : arm1_bodies) {
-        const auto& sb = bounds[b];
-        for (size_t j = 0; j < sb.size(); ++j) cb[j] = poseOf(b) * sb[j].center;
-        double bound = std::numeric_limits<double>::infinity();
-        for (size_t i = 0; i < sa.size(); ++i)
-          for (size_t j = 0; j < sb.size(); ++j)
-            bound = std::min(bound, (ca[i] - cb[j]).norm() - sa[i].radius - sb[j].radius);
-        candidates.push_back({bound, a, b});
-      }
+      const auto& sb = bounds[b];
+      double bound = std::numeric_limits<double>::infinity();
+      for (size_t i = 0; i < sa.size(); ++i)
+        for (size_t j = 0; j < sb.size(); ++j)
+          bound = std::min(bound, (centers[a][i] - centers[b][j]).norm() - sa[i].radius - sb[j].radius);
+      candidates.push_back({bound, a, b});
     }
     std::sort(candidates.begin(), candidates.end(),
               [](const Candidate& x, const Candidate& y) { return x.lower_bound < y.lower_bound; });
@@ -110,11 +114,54 @@ struct MeshGroundTruth::Impl {
   }
 };
 
+namespace {
+
+bool acrossArms(const ArmBody& a, const ArmBody& b) { return a.arm != b.arm && a.arm >= 0 && b.arm >= 0; }
+
+// The bodies of a one-arm robot and the pairs its ground truth checks (see the header).
+std::vector<ArmBody> oneArmBodies(const robot::RobotModel& robot, const config::ArmModel& arm,
+                                  const config::ControlModel& model, robot::GeometryKind kind) {
+  std::vector<ArmBody> bodies;
+  const kin::Chain& chain = arm.chain;
+  for (int k = 1; k <= chain.dof(); ++k)
+    bodies.push_back({0, k, chain.joints()[static_cast<size_t>(k) - 1].link,
+                      robot.rigidBodyMesh(chain.joints()[static_cast<size_t>(k) - 1].link, kind),
+                      Eigen::Isometry3d::Identity()});
+  for (const config::AttachedLink& attached : arm.attached_links)
+    bodies.push_back({0, attached.frame, attached.link, robot.rigidBodyMesh(attached.link, kind), attached.offset});
+  for (const config::BodyLink& body : model.body_links)
+    bodies.push_back({kStaticBody, 0, body.link, robot.rigidBodyMesh(body.link, kind), body.pose});
+  if (model.body_links.empty())
+    bodies.push_back({kStaticBody, 0, chain.baseLink(), robot.rigidBodyMesh(chain.baseLink(), kind), chain.mount()});
+  return bodies;
+}
+
+}  // namespace
+
 MeshGroundTruth::MeshGroundTruth(const robot::RobotModel& robot, const config::ControlModel& model,
                                  robot::GeometryKind kind) {
-  if (model.arms.size() < 2)
-    throw Error(ErrorKind::Arm, model.urdf, "arms", "the simulation needs two arms, the model has " +
+  if (model.arms.size() != 2)
+    throw Error(ErrorKind::Arm, model.urdf, "arms", "the simulation takes two arms (or one and the placeholder), the model has " +
                                                         std::to_string(model.arms.size()));
+  if (config::isPlaceholderArm(model.arms[1])) {
+    std::set<std::pair<std::string, std::string>> touching;  // ignored by construction, both orders
+    for (const config::IgnoredPair& pair : model.ignored_pairs) {
+      if (pair.reason == "never") continue;
+      touching.insert({pair.link_a, pair.link_b});
+      touching.insert({pair.link_b, pair.link_a});
+    }
+    auto checked = [&](const ArmBody& a, const ArmBody& b) {
+      if (a.arm == kStaticBody && b.arm == kStaticBody) return false;
+      if (a.arm == b.arm && std::abs(a.frame - b.frame) <= 1) return false;  // one rigid body or one joint apart
+      return touching.count({a.link, b.link}) == 0;
+    };
+    impl_ = std::make_unique<Impl>(oneArmBodies(robot, model.arms[0], model, kind), checked);
+    if (impl_->pairs.empty())
+      throw Error(ErrorKind::Geometry, robot.urdfPath().string(), model.arms[0].name,
+                  std::string("no pair of the arm's ") + robot::geometryKindName(kind) +
+                      " bodies (with the body, or two joints apart) for the ground truth");
+    return;
+  }
   std::vector<ArmBody> bodies;
   for (int arm = 0; arm < 2; ++arm) {
     const kin::Chain& chain = model.arms[static_cast<size_t>(arm)].chain;
@@ -126,20 +173,24 @@ MeshGroundTruth::MeshGroundTruth(const robot::RobotModel& robot, const config::C
       body.mesh = robot.rigidBodyMesh(body.link, kind);
       if (!body.mesh.empty()) bodies.push_back(std::move(body));
     }
+    for (const config::AttachedLink& attached : model.arms[static_cast<size_t>(arm)].attached_links)
+      bodies.push_back({arm, attached.frame, attached.link, robot.rigidBodyMesh(attached.link, kind), attached.offset});
   }
-  impl_ = std::make_unique<Impl>(std::move(bodies));
-  if (impl_->arm0_bodies.empty() || impl_->arm1_bodies.empty())
-    throw Error(ErrorKind::Geometry, robot.urdfPath().string(), model.arms[impl_->arm0_bodies.empty() ? 0 : 1].name,
+  std::array<bool, 2> has_body{};
+  for (const ArmBody& body : bodies) has_body[static_cast<size_t>(body.arm)] = true;
+  if (!has_body[0] || !has_body[1])
+    throw Error(ErrorKind::Geometry, robot.urdfPath().string(), model.arms[has_body[0] ? 1 : 0].name,
                 std::string("the arm has no ") + robot::geometryKindName(kind) + " geometry for the ground truth");
+  impl_ = std::make_unique<Impl>(std::move(bodies), acrossArms);
 }
 
-MeshGroundTruth::MeshGroundTruth(std::vector<ArmBody> bodies) : impl_(std::make_unique<Impl>(std::move(bodies))) {}
+MeshGroundTruth::MeshGroundTruth(std::vector<ArmBody> bodies) : impl_(std::make_unique<Impl>(std::move(bodies), acrossArms)) {}
 MeshGroundTruth::~MeshGroundTruth() = default;
 MeshGroundTruth::MeshGroundTruth(MeshGroundTruth&&) noexcept = default;
 MeshGroundTruth& MeshGroundTruth::operator=(MeshGroundTruth&&) noexcept = default;
 
 const std::vector<ArmBody>& MeshGroundTruth::bodies() const { return impl_->bodies; }
-size_t MeshGroundTruth::pairCount() const { return impl_->arm0_bodies.size() * impl_->arm1_bodies.size(); }
+size_t MeshGroundTruth::pairCount() const { return impl_->pairs.size(); }
 
 double MeshGroundTruth::lowerBound(const kin::ChainPose& arm0, const kin::ChainPose& arm1) const {
   const std::vector<Candidate> candidates = impl_->candidatePairs(arm0, arm1);
@@ -149,10 +200,7 @@ double MeshGroundTruth::lowerBound(const kin::ChainPose& arm0, const kin::ChainP
 MeshDistance MeshGroundTruth::minimumDistance(const kin::ChainPose& arm0, const kin::ChainPose& arm1,
                                               double cutoff) const {
   const Impl& d = *impl_;
-  auto poseOf = [&](size_t body) -> const Eigen::Isometry3d& {
-    const ArmBody& b = d.bodies[body];
-    return (b.arm == 0 ? arm0 : arm1).frames[static_cast<size_t>(b.frame)];
-  };
+  auto poseOf = [&](size_t body) { return d.poseOf(body, arm0, arm1); };
   MeshDistance best;
   best.distance = std::numeric_limits<double>::infinity();
   for (const Candidate& c : d.candidatePairs(arm0, arm1)) {

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <optional>
 #include <random>
 
@@ -45,11 +46,14 @@ double segmentDistance(const Eigen::Vector3d& a0, const Eigen::Vector3d& a1, con
 
 ScenarioSet::ScenarioSet(const config::ControlModel& model, SimulationConfig config)
     : model_(&model), config_(std::move(config)) {
-  if (model.arms.size() < 2)
-    throw Error(ErrorKind::Arm, model.urdf, "arms", "the simulation needs two arms");
+  if (model.arms.size() != 2)
+    throw Error(ErrorKind::Arm, model.urdf, "arms", "the simulation takes two arms (or one and the placeholder)");
+  one_arm_ = config::isPlaceholderArm(model.arms[1]);
   std::array<std::optional<Eigen::VectorXd>, 2> configured;
+  if (one_arm_) configured[1] = Eigen::VectorXd();  // the placeholder: no joints, nothing to search
   for (int a = 0; a < 2; ++a) {
     const auto& arm = model.arms[static_cast<size_t>(a)];
+    if (config::isPlaceholderArm(arm)) continue;
     const kin::Chain& chain = arm.chain;
     auto it = config_.home.find(arm.name);
     if (it == config_.home.end()) continue;
@@ -79,7 +83,8 @@ ScenarioSet::ScenarioSet(const config::ControlModel& model, SimulationConfig con
 
 bool ScenarioSet::reachable(int arm, const Eigen::Vector3d& target) const { return driveAlone(arm, target, nullptr); }
 
-bool ScenarioSet::driveAlone(int arm, const Eigen::Vector3d& target, const SphereGapEvaluator* body_check) const {
+bool ScenarioSet::driveAlone(int arm, const Eigen::Vector3d& target, const SphereGapEvaluator* body_check,
+                             double* closest) const {
   const kin::Chain& chain = model_->arms[static_cast<size_t>(arm)].chain;
   PlannerGoal goal;
   goal.waypoints = {target};
@@ -90,9 +95,17 @@ bool ScenarioSet::driveAlone(int arm, const Eigen::Vector3d& target, const Spher
   Eigen::MatrixXd jacobian(6, chain.dof());
   const double dt = 1.0 / model_->controller.rate_hz;
   const double damping = model_->controller.damping;
+  const kin::ChainPose placeholder(0);
   for (int tick = 0; tick * dt < config_.duration; ++tick) {
     chain.forward(q, pose);
-    if (body_check && body_check->bodyGap(arm, pose) < 0) return false;
+    if (body_check && one_arm_) {
+      // A one-arm robot: its spheres against the body and against each other.
+      const double gap = body_check->evaluate(pose, placeholder).gap;
+      if (closest) *closest = std::min(*closest, gap);
+      if (gap < 0) return false;
+    } else if (body_check && body_check->bodyGap(arm, pose) < 0) {
+      return false;
+    }
     if ((pose.tip.translation() - target).norm() < config_.planner.tolerance) return true;
     chain.tipJacobian(pose, jacobian);
     Twist twist = planner.plan(pose.tip);
@@ -123,7 +136,50 @@ Scenario ScenarioSet::withTargets(std::string name, const Eigen::Vector3d& left,
   return s;
 }
 
+void ScenarioSet::requireTwoArms(const std::string& scenario) const {
+  if (one_arm_)
+    throw Error(ErrorKind::Usage, "--scenario", scenario,
+                "is a two-arm scenario; a one-arm robot has sweep, toward_body, random[:SEED] and random:SEED#INDEX");
+}
+
+void ScenarioSet::requireOneArm(const std::string& scenario) const {
+  if (!one_arm_)
+    throw Error(ErrorKind::Usage, "--scenario", scenario,
+                "is a one-arm scenario; a two-arm robot has same_target, crossing[:1-3], random[:SEED] and "
+                "random:SEED#INDEX");
+}
+
+Scenario ScenarioSet::sweep() const {
+  requireOneArm("sweep");
+  // From home to its mirror image across the root's x-z plane, the tool level: a side-to-side
+  // sweep in front of the body (the arm's own reach decides how deep, see crossing()).
+  const Eigen::Vector3d from = home_tool_[0].translation();
+  Eigen::Vector3d target(from.x(), -from.y(), from.z());
+  if (std::abs(from.y()) < 0.05) target.y() = from.y() + 0.3;  // home straight ahead: sweep to its left
+  for (double fraction : {1.0, 0.75, 0.5, 0.35, 0.25}) {
+    const Eigen::Vector3d t = from + fraction * (target - from);
+    if (reachable(0, t)) return withTargets("sweep", t, home_tool_[1].translation());
+  }
+  return withTargets("sweep", target, home_tool_[1].translation());
+}
+
+Scenario ScenarioSet::towardBody() const {
+  requireOneArm("toward_body");
+  // The tool aimed at the body sphere (else the arm's own base) nearest to it: a path whose
+  // end no controller may reach. The guard must stop the arm short of the body.
+  const Eigen::Vector3d from = home_tool_[0].translation();
+  Eigen::Vector3d target = model_->arms[0].chain.mount().translation();
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const auto& b : model_->body)
+    if ((b.center - from).norm() < nearest) {
+      nearest = (b.center - from).norm();
+      target = b.center;
+    }
+  return withTargets("toward_body", target, home_tool_[1].translation());
+}
+
 Scenario ScenarioSet::sameTarget() const {
+  requireTwoArms("same_target");
   const Eigen::Vector3d target =
       config_.same_target.value_or(0.5 * (home_tool_[0].translation() + home_tool_[1].translation()));
   return withTargets("same_target", target, target);
@@ -132,6 +188,7 @@ Scenario ScenarioSet::sameTarget() const {
 int ScenarioSet::crossingVariants() const { return config_.crossing.empty() ? 3 : static_cast<int>(config_.crossing.size()); }
 
 Scenario ScenarioSet::crossing(int variant) const {
+  requireTwoArms("crossing:" + std::to_string(variant));
   if (variant < 1 || variant > crossingVariants())
     throw Error(ErrorKind::Usage, "--scenario", "crossing:" + std::to_string(variant),
                 "variants are 1.." + std::to_string(crossingVariants()));
@@ -168,8 +225,63 @@ Scenario ScenarioSet::crossing(int variant) const {
 // were found within fewer draws are unchanged (each index has its own random stream).
 constexpr int kMaxDraws = 2'000'000;
 
+// A one-arm draw runs the nominal planner to the target (a millisecond or more), so a
+// one-arm robot gives up sooner.
+constexpr int kMaxOneArmDraws = 20'000;
+
+Scenario ScenarioSet::randomOneArm(uint64_t seed, int index, std::mt19937_64& rng) const {
+  const SphereGapEvaluator spheres(*model_);
+  const kin::Chain& chain = model_->arms[0].chain;
+  const kin::ChainPose placeholder(0);
+  kin::ChainPose home_pose(chain.dof()), target_pose(chain.dof());
+  chain.forward(home_[0], home_pose);
+  const double clearance = config_.random.clearance;
+  const std::string name = std::to_string(seed) + "#" + std::to_string(index);
+  char numbers[320];
+  const double home_gap = spheres.evaluate(home_pose, placeholder).gap;
+  if (home_gap < clearance) {
+    std::snprintf(numbers, sizeof numbers,
+                  "the arm's spheres are %.1f mm from the body or from each other at home, below the %.1f mm", 1000 * home_gap,
+                  1000 * clearance);
+    throw Error(ErrorKind::Usage, "random scenario", name,
+                std::string(numbers) + " every scenario needs (simulation.random.clearance): move the home pose "
+                "(simulation.home) or lower the clearance");
+  }
+  long long target_close = 0, path_through = 0, too_far = 0;
+  for (int attempt = 0; attempt < kMaxOneArmDraws; ++attempt) {
+    const Eigen::VectorXd q = drawAround(chain, home_[0], config_.random.spread, rng);
+    chain.forward(q, target_pose);
+    if (spheres.evaluate(target_pose, placeholder).gap < clearance) {
+      ++target_close;
+      continue;
+    }
+    // The nominal path must pass the body (or the arm itself) within conflict_distance, and
+    // not run into it: speed scaling keeps the path.
+    double closest = std::numeric_limits<double>::infinity();
+    if (!driveAlone(0, target_pose.tip.translation(), &spheres, &closest)) {
+      ++path_through;
+      continue;
+    }
+    if (closest > config_.random.conflict_distance) {
+      ++too_far;
+      continue;
+    }
+    Scenario s = withTargets("random:" + name, target_pose.tip.translation(), home_tool_[1].translation());
+    if (config_.hold_orientation) s.goals[0].orientation = target_pose.tip.linear();
+    return s;
+  }
+  std::snprintf(numbers, sizeof numbers,
+                "%lld had targets whose spheres are closer than %.0f mm to the body or each other, %lld paths ran into "
+                "them (or did not reach the target), %lld never came within %.0f mm of them",
+                target_close, 1000 * clearance, path_through, too_far, 1000 * config_.random.conflict_distance);
+  throw Error(ErrorKind::Usage, "random scenario", name,
+              "no target whose path passes the body, collision-free, in " + std::to_string(kMaxOneArmDraws) + " draws: " +
+                  numbers + " (raise simulation.random.conflict_distance or spread, or lower its clearance)");
+}
+
 Scenario ScenarioSet::random(uint64_t seed, int index) const {
   std::mt19937_64 rng(seed * 0x9E3779B97F4A7C15ULL + static_cast<uint64_t>(index) * 0xBF58476D1CE4E5B9ULL + 1);
+  if (one_arm_) return randomOneArm(seed, index, rng);
   const SphereGapEvaluator spheres(*model_);
   std::array<kin::ChainPose, 2> home_pose, target_pose;
   for (int a = 0; a < 2; ++a) {
@@ -237,6 +349,7 @@ Scenario ScenarioSet::random(uint64_t seed, int index) const {
 }
 
 std::vector<Scenario> ScenarioSet::standardSet() const {
+  if (one_arm_) return {sweep(), towardBody()};
   std::vector<Scenario> out{sameTarget()};
   for (int v = 1; v <= crossingVariants(); ++v) out.push_back(crossing(v));
   return out;
@@ -264,6 +377,8 @@ Scenario ScenarioSet::parse(const std::string& spec) const {
     throw Error(ErrorKind::Usage, "--scenario", spec, "'" + text + "' is not a non-negative integer");
   };
   if (kind == "same_target" && arg.empty()) return sameTarget();
+  if (kind == "sweep" && arg.empty()) return sweep();
+  if (kind == "toward_body" && arg.empty()) return towardBody();
   if (kind == "crossing") return crossing(static_cast<int>(integer(arg, 1)));
   if (kind == "random") {
     // random:SEED#INDEX is the INDEX-th scenario of the batch seeded SEED: the name validate
@@ -276,7 +391,8 @@ Scenario ScenarioSet::parse(const std::string& spec) const {
     return random(static_cast<uint64_t>(seed), static_cast<int>(index));
   }
   throw Error(ErrorKind::Usage, "--scenario", spec,
-              "expected same_target, crossing[:1-3], random[:SEED] or random:SEED#INDEX");
+              one_arm_ ? "expected sweep, toward_body, random[:SEED] or random:SEED#INDEX (a one-arm robot)"
+                       : "expected same_target, crossing[:1-3], random[:SEED] or random:SEED#INDEX");
 }
 
 }  // namespace sg::sim

@@ -2,12 +2,17 @@
 // The scenarios every controller is compared on (DESIGN 2.7): `same_target` (both arms to
 // one point between them), `crossing` (each target on the other arm's side, variants 1-3:
 // high, low, mid) and `random` (a seeded batch of target pairs whose straight
-// end-effector paths conflict). Targets come from the config's `simulation:` section or,
+// end-effector paths conflict). A one-arm robot (its model's second arm the placeholder,
+// config::isPlaceholderArm) has its own: `sweep` (home to its mirror image across the x-z
+// plane), `toward_body` (the tool aimed at the nearest body sphere: the guard must stop it)
+// and `random` (targets whose nominal path passes within conflict_distance of the body or
+// of the arm's own spheres without running into them); the placeholder stays at rest. Targets come from the config's `simulation:` section or,
 // when absent, from the arms' home end-effector positions; the home from the config or,
 // when absent, from searchHomePose (home_search.h). Everything is deterministic.
 #include <Eigen/Geometry>
 #include <array>
 #include <cstdint>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -38,9 +43,12 @@ class ScenarioSet {
   // (home_search.h) for arms the config gives none.
   const std::string& homeNote() const { return home_note_; }
 
-  Scenario sameTarget() const;
-  Scenario crossing(int variant) const;  // 1: left high / right low, 2: left low / right high, 3: level
+  bool oneArm() const { return one_arm_; }
+  Scenario sameTarget() const;           // two arms
+  Scenario crossing(int variant) const;  // two arms. 1: left high / right low, 2: left low / right high, 3: level
   int crossingVariants() const;
+  Scenario sweep() const;                // one arm
+  Scenario towardBody() const;           // one arm
   // Run `index` of the seeded random batch: target joints sampled around home, kept when the
   // two straight EE paths come within conflict_distance and both home and target poses
   // keep the sphere clearance (from each other and from the body; with body spheres, each
@@ -49,26 +57,33 @@ class ScenarioSet {
   // test and which setting to change.
   Scenario random(uint64_t seed, int index) const;
 
-  std::vector<Scenario> standardSet() const;  // same_target, crossing:1..N
+  std::vector<Scenario> standardSet() const;  // same_target, crossing:1..N (one arm: sweep, toward_body)
   std::vector<Scenario> randomBatch(uint64_t seed, int count) const;
   // Whether arm `arm`, alone, reaches `target` from home with the nominal planner within the
   // configured duration (joint limits enforced).
   bool reachable(int arm, const Eigen::Vector3d& target) const;
-  // "same_target" | "crossing" (= crossing:1) | "crossing:N" | "random" (seed 1) | "random:SEED".
+  // "same_target" | "crossing" (= crossing:1) | "crossing:N" | "random" (seed 1) | "random:SEED"
+  // (one arm: "sweep" | "toward_body" | "random...").
   // Throws sg::Error(Usage) for anything else.
   Scenario parse(const std::string& spec) const;
 
  private:
   Scenario withTargets(std::string name, const Eigen::Vector3d& left, const Eigen::Vector3d& right) const;
   // Drives arm `arm` alone from home toward `target` with the nominal planner: whether it gets
-  // there, and (with `body_check`) without its spheres entering the body's.
-  bool driveAlone(int arm, const Eigen::Vector3d& target, const SphereGapEvaluator* body_check) const;
+  // there, and (with `body_check`) without its spheres entering the body's (one arm: nor each
+  // other's), the smallest such gap on the way in `closest` when given.
+  bool driveAlone(int arm, const Eigen::Vector3d& target, const SphereGapEvaluator* body_check,
+                  double* closest = nullptr) const;
+  Scenario randomOneArm(uint64_t seed, int index, std::mt19937_64& rng) const;
+  void requireTwoArms(const std::string& scenario) const;
+  void requireOneArm(const std::string& scenario) const;
 
   const config::ControlModel* model_;
   SimulationConfig config_;
   std::array<Eigen::VectorXd, 2> home_;
   std::array<Eigen::Isometry3d, 2> home_tool_;
   std::string home_note_;
+  bool one_arm_ = false;
 };
 
 // Smallest distance between segments [a0, a1] and [b0, b1].

@@ -47,6 +47,7 @@ const char* sequentialOrderName(SequentialOrder order) {
   switch (order) {
     case SequentialOrder::LeftFirst: return "left_first";
     case SequentialOrder::RightFirst: return "right_first";
+    case SequentialOrder::Alone: return "alone";
     case SequentialOrder::Neither: return "neither";
   }
   return "neither";
@@ -56,6 +57,8 @@ SequentialOrder sequentialOrder(const Simulator& simulator, const config::Contro
                                 const SimulationOptions& options) {
   SimulationOptions quiet = options;
   quiet.trace_every_distance = false;  // contact is all that counts
+  if (config::isPlaceholderArm(model.arms[1]))
+    return leg(simulator, model, scenario, 0, quiet) ? SequentialOrder::Alone : SequentialOrder::Neither;
   if (inOrder(simulator, model, scenario, 0, quiet)) return SequentialOrder::LeftFirst;
   if (inOrder(simulator, model, scenario, 1, quiet)) return SequentialOrder::RightFirst;
   return SequentialOrder::Neither;

@@ -16,9 +16,11 @@
 
 namespace sg::sim {
 
-enum class SequentialOrder { LeftFirst, RightFirst, Neither };
+// Alone: a one-arm robot's scenario that its arm, with no avoidance, completes without
+// contact (with its body or itself): the one-arm meaning of "solvable".
+enum class SequentialOrder { LeftFirst, RightFirst, Neither, Alone };
 
-const char* sequentialOrderName(SequentialOrder order);  // "left_first" | "right_first" | "neither"
+const char* sequentialOrderName(SequentialOrder order);  // "left_first" | "right_first" | "neither" | "alone"
 
 // Tries left first, then right first. `options` as for the scenario's runs (duration, planner,
 // tolerance); the mesh distance is taken only where it decides contact.

@@ -29,9 +29,12 @@ SimSetup loadSimSetup(const SimSetupOptions& options) {
     else
       setup.model = config::readControlYaml(options.spheres);
   }
-  if (setup.model.arms.size() < 2)
+  // A one-arm robot is simulated against its own body and links: its second arm is the
+  // placeholder, which the runtime treats as absent and the scenarios leave at rest.
+  config::padToTwoArms(setup.model);
+  if (setup.model.arms.size() != 2)
     throw Error(ErrorKind::ControlYaml, options.spheres.string(), "arms",
-                "the simulation needs two arms, the model has " + std::to_string(setup.model.arms.size()));
+                "the simulation takes one or two arms, the model has " + std::to_string(setup.model.arms.size()));
   setup.geometry = options.geometry.empty() ? robot::parseGeometryKind(setup.model.geometry)
                                             : robot::parseGeometryKind(options.geometry);
   if (setup.robot_config)

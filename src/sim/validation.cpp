@@ -112,6 +112,7 @@ ValidationResult runValidation(const config::ControlModel& model, const MeshGrou
   const auto start = std::chrono::steady_clock::now();
   ValidationResult result;
   for (const auto& s : scenarios) result.scenarios.push_back(s.name);
+  result.one_arm = model.arms.size() == 2 && config::isPlaceholderArm(model.arms[1]);
   const size_t n_controllers = options.controllers.size();
   const size_t run_jobs = scenarios.size() * n_controllers;
   // The sequential checks are jobs of the same pool, after the runs.
@@ -188,6 +189,14 @@ std::string comparisonTable(const ValidationResult& result) {
   if (sequential) {
     const auto count = [&](SequentialOrder o) { return std::count(result.sequential.begin(), result.sequential.end(), o); };
     const auto solvable = result.sequential.size() - static_cast<size_t>(count(SequentialOrder::Neither));
+    if (result.one_arm) {
+      std::snprintf(line, sizeof line,
+                    "solvable: %zu of %zu scenarios (the arm, with no avoidance, gets there without touching its body "
+                    "or itself:\nsuccess(seq) is on the %zu)\n",
+                    solvable, result.sequential.size(), solvable);
+      out << line;
+      return out.str();
+    }
     std::snprintf(line, sizeof line,
                   "sequentially solvable: %zu of %zu scenarios (%ld left first, %ld right first; the others have no "
                   "order in which\none arm, then the other, gets there without contact: success(seq) is on the %zu)\n",

@@ -63,6 +63,7 @@ struct ValidationResult {
   std::vector<ControllerSummary> summaries;              // in option order
   std::vector<std::string> scenarios;
   std::vector<SequentialOrder> sequential;               // per scenario; empty without the check
+  bool one_arm = false;                                  // a one-arm robot (its second arm the placeholder)
   double wall_seconds = 0;
   const ControllerSummary* find(ControllerKind kind) const;
 };

@@ -160,6 +160,17 @@ void expectMoveItAndUrdfExports(const std::string& spheres, const fs::path& urdf
 // The real robots with no config, the newcomer's way: fit (a small budget, to keep CI short),
 // then export, validate and report from the spheres file alone. The Panda has one arm:
 // validate says so (exit 2) and the rest runs.
+// The number in `column` (0 = the name) of the table row that starts with `row`; -1 if absent.
+double tableCell(const std::string& table, const std::string& row, int column) {
+  size_t at = table.find("\n" + row + " ");
+  if (at == std::string::npos) return -1;
+  std::istringstream line(table.substr(at + 1, table.find('\n', at + 1) - at - 1));
+  std::string cell;
+  for (int k = 0; k <= column && line >> cell; ++k) {
+  }
+  return std::stod(cell);
+}
+
 void newcomerPipeline(const fs::path& urdf, bool two_arms, const std::vector<std::string>& links_with_spheres = {}) {
   TempDir dir;
   const fs::path out = dir.path() / "D";
@@ -180,8 +191,18 @@ void newcomerPipeline(const fs::path& urdf, bool two_arms, const std::vector<std
     EXPECT_EQ(r.exit_code, 0) << r.stdout_text << r.stderr_text;
     EXPECT_NE(r.stdout_text.find("home pose: "), std::string::npos) << r.stdout_text;
   } else {
+    // One arm: simulated against its own body and links. The fingers ride on the hand's
+    // frame (not static body spheres), and the arm's own link pairs are compared.
+    const std::string control = readFile(out / "control_points.yaml");
+    EXPECT_NE(control.find("intra_arm_pairs: true"), std::string::npos);
+    for (const std::string finger : {"panda_leftfinger", "panda_rightfinger"})
+      EXPECT_NE(control.find("      - {link: " + finger), std::string::npos) << finger << " not attached to the arm\n" << control;
     const CliResult r = runCli(validate, dir.path() / "validate");
-    EXPECT_NE(r.stderr_text.find("the simulation needs two arms"), std::string::npos) << r.stderr_text;
+    EXPECT_EQ(r.exit_code, 0) << r.stdout_text << r.stderr_text;
+    EXPECT_NE(r.stdout_text.find("validate: 4 scenarios (2 standard"), std::string::npos) << r.stdout_text;
+    EXPECT_NE(r.stdout_text.find("\nsolvable: "), std::string::npos) << r.stdout_text;
+    EXPECT_EQ(tableCell(r.stdout_text, "guarded", 2), 0) << r.stdout_text;  // collisions
+    expectRuns({"sim", "--spheres", spheres, "--duration", "3"}, dir.path() / "sim", "sim (default scenario: sweep)");
   }
   expectRuns({"report", "--spheres", spheres, "--out", out.string(), "--threads", "1"}, dir.path() / "report", "report");
   EXPECT_TRUE(fs::exists(out / "report" / "index.html"));
@@ -200,17 +221,6 @@ TEST(UnconfiguredRobot, DualUr10eNewcomerPipeline) {
 TEST(UnconfiguredRobot, PandaNewcomerPipelineCoversBaseAndFingers) {
   SG_REQUIRE_ROBOT_FILE(urdf, "panda/franka_panda.urdf");
   newcomerPipeline(urdf, false, {"base_link", "panda_leftfinger", "panda_rightfinger", "panda_link7"});
-}
-
-// The number in `column` (0 = the name) of the table row that starts with `row`; -1 if absent.
-double tableCell(const std::string& table, const std::string& row, int column) {
-  size_t at = table.find("\n" + row + " ");
-  if (at == std::string::npos) return -1;
-  std::istringstream line(table.substr(at + 1, table.find('\n', at + 1) - at - 1));
-  std::string cell;
-  for (int k = 0; k <= column && line >> cell; ++k) {
-  }
-  return std::stod(cell);
 }
 
 // The suite's own second robot, unlike the demo in every way issue 16 names: arms on a
@@ -255,7 +265,9 @@ TEST(UnconfiguredRobot, TorsoTwinNewcomerPipeline) {
   ASSERT_EQ(validate.exit_code, 0) << validate.stdout_text << validate.stderr_text;
   EXPECT_NE(validate.stdout_text.find("home pose: searched"), std::string::npos) << validate.stdout_text;
   EXPECT_EQ(tableCell(validate.stdout_text, "guarded", 2), 0) << validate.stdout_text;  // collisions
-  EXPECT_GE(tableCell(validate.stdout_text, "guarded", 3), 90.0) << validate.stdout_text;  // success [%]
+  // Success on the sequentially solvable runs: the fingers ride on the hands and the ground
+  // truth has their meshes, so a scenario whose hands meet has no order that avoids contact.
+  EXPECT_GE(tableCell(validate.stdout_text, "guarded", 9), 90.0) << validate.stdout_text;  // success(seq) [%]
   expectRuns({"report", "--spheres", spheres, "--out", out.string(), "--threads", "1"}, dir.path() / "report", "report");
   EXPECT_TRUE(fs::exists(out / "report" / "index.html"));
 }

@@ -36,11 +36,7 @@ struct Sliders {
   Output output;
 };
 
-Twist linear(double x, double y, double z) {
-  Twist t = Twist::Zero();
-  t.head<3>() = Eigen::Vector3d(x, y, z);
-  return t;
-}
+using test::linear;
 
 TEST(RuntimeController, IndexAndFreeMotionOnSliders) {
   Sliders s;
@@ -394,11 +390,11 @@ TEST(RuntimeModel, PairsWithoutIgnoredAndStaticOnes) {
 }
 
 TEST(RuntimeModel, RejectsModelsItCannotDrive) {
-  config::ControlModel one_arm = test::makeTwoArmModel(4);
-  one_arm.arms.pop_back();
+  config::ControlModel no_arm = test::makeTwoArmModel(4);
+  no_arm.arms.clear();
   try {
-    ControllerModel model(one_arm);
-    FAIL() << "one arm accepted";
+    ControllerModel model(no_arm);
+    FAIL() << "a model without arms accepted";
   } catch (const Error& error) {
     EXPECT_EQ(error.kind(), ErrorKind::ControlYaml);
   }

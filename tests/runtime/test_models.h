@@ -179,6 +179,13 @@ inline config::ControlModel makeCrossingSlidersModel() {
   return model;
 }
 
+// A twist with linear part (x, y, z) and no rotation.
+inline runtime::Twist linear(double x, double y, double z) {
+  runtime::Twist t = runtime::Twist::Zero();
+  t.head<3>() = Eigen::Vector3d(x, y, z);
+  return t;
+}
+
 // Uniform random joint positions inside the limits of one arm.
 inline runtime::JointVector randomConfiguration(const runtime::ModelArm& arm, std::mt19937_64& rng) {
   runtime::JointVector q(arm.chain.dof());
