@@ -141,7 +141,9 @@ void runTune(const TuneOptions& options) {
   printComparison("held-out (" + std::to_string(holdout.size()) + " scenarios, never seen by the search):",
                   holdout_default, holdout_tuned);
 
-  config::writeControlYaml(options.out, tuned);
+  config::ControlModel written = tuned;
+  config::dropPlaceholderArms(written);  // a one-arm robot's simulation placeholder is no arm of the file
+  config::writeControlYaml(options.out, written);
   std::cout << "wrote the tuned control-point YAML: " << options.out << "\n";
   if (!options.no_report) {
     report::TuningReportInput input;

@@ -31,6 +31,8 @@ void padToTwoArms(ControlModel& model) {
   if (model.arms.size() == 1) model.arms.push_back(placeholderArm());
 }
 
+void dropPlaceholderArms(ControlModel& model) { std::erase_if(model.arms, isPlaceholderArm); }
+
 int realArmCount(const ControlModel& model) {
   int count = 0;
   for (const ArmModel& arm : model.arms) count += isPlaceholderArm(arm) ? 0 : 1;

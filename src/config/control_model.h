@@ -159,6 +159,8 @@ ArmModel placeholderArm();
 bool isPlaceholderArm(const ArmModel& arm);  // no joints and no spheres
 // Appends the placeholder to a model with one arm; other models are left as they are.
 void padToTwoArms(ControlModel& model);
+// Removes placeholders again (a model written to a file names real arms only).
+void dropPlaceholderArms(ControlModel& model);
 // The model's real arms (placeholders not counted).
 int realArmCount(const ControlModel& model);
 

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "config/control_model.h"
+
 namespace sg::sim {
 
 RunMetrics computeMetrics(const Trace& trace, const MetricsParameters& parameters) {
@@ -28,6 +30,7 @@ RunMetrics computeMetrics(const Trace& trace, const MetricsParameters& parameter
   const int window = std::max(1, static_cast<int>(std::lround(parameters.stall_window / dt)));
   for (int a = 0; a < 2; ++a) {
     ArmMetrics& arm = m.arms[a];
+    arm.placeholder = trace.arm_names[a] == config::kPlaceholderArmName;
     arm.final_error = samples.back().target_error[a];
     arm.reached = arm.final_error < parameters.tolerance;
     int last_sign = 0;
@@ -111,6 +114,7 @@ std::string formatRunMetrics(const RunMetrics& m) {
       << " m, min beta: " << m.min_beta << "\n";
   for (int a = 0; a < 2; ++a) {
     const ArmMetrics& arm = m.arms[a];
+    if (arm.placeholder) continue;
     out << "  arm " << a << ": " << (arm.reached ? "reached" : "NOT reached") << ", final error " << arm.final_error
         << " m, time to target " << arm.time_to_target << " s, path " << arm.path_length << " m, oscillations "
         << arm.oscillations << ", stalls " << arm.stalls << ", rms jerk " << arm.rms_jerk << " m/s^3, max joint acceleration "

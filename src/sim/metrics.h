@@ -18,6 +18,9 @@ struct MetricsParameters {
 };
 
 struct ArmMetrics {
+  // A one-arm robot's placeholder (config::kPlaceholderArmName): always "reached", and not
+  // an arm that averages over arms count.
+  bool placeholder = false;
   bool reached = false;
   double final_error = 0;                                       // [m]
   double time_to_target = std::numeric_limits<double>::quiet_NaN();  // [s] first within tolerance

@@ -224,6 +224,7 @@ BatchScore scoreBatch(const std::vector<RunMetrics>& runs, double clearance, dou
     if (r.collision_ticks > 0) ++s.collisions;
     s.min_distance = std::min(s.min_distance, r.min_distance);
     for (const auto& arm : r.arms) {
+      if (arm.placeholder) continue;
       ++s.arms_total;
       if (arm.reached && std::isfinite(arm.time_to_target)) {
         ++s.arms_reached;

@@ -67,6 +67,7 @@ ControllerSummary summarize(const std::string& controller, const std::vector<con
   s.min_beta = std::numeric_limits<double>::infinity();
   int successes = 0, reached = 0, timed = 0;
   double time_sum = 0, path_sum = 0, jerk_sum = 0;
+  int arm_runs = 0;  // arms over all runs (a one-arm robot's placeholder not counted)
   std::vector<double> reversals, jerks;
   for (const RunMetrics* r : runs) {
     reversals.push_back(runReversals(*r));
@@ -83,6 +84,8 @@ ControllerSummary summarize(const std::string& controller, const std::vector<con
     s.min_distance = std::min(s.min_distance, r->min_distance);
     s.min_beta = std::min(s.min_beta, r->min_beta);
     for (const auto& arm : r->arms) {
+      if (arm.placeholder) continue;
+      ++arm_runs;
       s.oscillations += arm.oscillations;
       s.stalls += arm.stalls;
       path_sum += arm.path_length;
@@ -102,8 +105,8 @@ ControllerSummary summarize(const std::string& controller, const std::vector<con
   s.success_rate = successes / n;
   s.reached_rate = reached / n;
   s.mean_time_to_target = timed > 0 ? time_sum / timed : std::numeric_limits<double>::quiet_NaN();
-  s.mean_path_length = path_sum / (2 * n);
-  s.mean_rms_jerk = jerk_sum / (2 * n);
+  s.mean_path_length = path_sum / std::max(1, arm_runs);
+  s.mean_rms_jerk = jerk_sum / std::max(1, arm_runs);
   return s;
 }
 

@@ -203,6 +203,13 @@ void newcomerPipeline(const fs::path& urdf, bool two_arms, const std::vector<std
     EXPECT_NE(r.stdout_text.find("\nsolvable: "), std::string::npos) << r.stdout_text;
     EXPECT_EQ(tableCell(r.stdout_text, "guarded", 2), 0) << r.stdout_text;  // collisions
     expectRuns({"sim", "--spheres", spheres, "--duration", "3"}, dir.path() / "sim", "sim (default scenario: sweep)");
+    // tune writes the one arm only (not the simulation's placeholder), and what it writes loads.
+    const std::string tuned = (out / "tuned.yaml").string();
+    expectRuns({"tune", "--spheres", (out / "control_points.yaml").string(), "--evaluations", "2", "--batch", "1",
+                "--holdout-batch", "1", "--duration", "5", "--no-report", "--out", tuned},
+               dir.path() / "tune", "tune");
+    EXPECT_EQ(readFile(tuned).find("(none)"), std::string::npos);  // config::kPlaceholderArmName
+    expectRuns({"sim", "--spheres", tuned, "--duration", "2"}, dir.path() / "sim_tuned", "sim on the tuned YAML");
   }
   expectRuns({"report", "--spheres", spheres, "--out", out.string(), "--threads", "1"}, dir.path() / "report", "report");
   EXPECT_TRUE(fs::exists(out / "report" / "index.html"));
