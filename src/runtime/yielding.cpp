@@ -45,7 +45,7 @@ bool velocityAlongPath(const ControllerModel& model, Workspace& workspace, int a
   int size = memory.path_size;
   while (size > 0) {
     const int column = (memory.path_first + size - 1) % static_cast<int>(memory.path.cols());
-    if ((memory.path.col(column).head(dof) - q).cwiseAbs().maxCoeff() >= kPathPointReached) break;
+    if (dof > 0 && (memory.path.col(column).head(dof) - q).cwiseAbs().maxCoeff() >= kPathPointReached) break;
     --size;
   }
   if (pop) memory.path_size = size;
@@ -126,7 +126,7 @@ void observeArms(const ControllerModel& model, Workspace& workspace, const Input
       // A jump no command of ours could have made (the robot was moved, or the loop restarted):
       // the recorded path and the yielding state no longer describe this motion.
       const double allowed = (2 + options.late_ticks) * dt;
-      if (((q - memory.previous_q).cwiseAbs() - allowed * arm.max_velocity).maxCoeff() > 1e-9) {
+      if (q.size() > 0 && ((q - memory.previous_q).cwiseAbs() - allowed * arm.max_velocity).maxCoeff() > 1e-9) {
         forgetArm(memory);
         endYield(workspace.yield);
       }
