@@ -33,10 +33,6 @@ void padToTwoArms(ControlModel& model) {
 
 void dropPlaceholderArms(ControlModel& model) { std::erase_if(model.arms, isPlaceholderArm); }
 
-int realArmCount(const ControlModel& model) {
-  int count = 0;
-  for (const ArmModel& arm : model.arms) count += isPlaceholderArm(arm) ? 0 : 1;
-  return count;
-}
+bool isPaddedOneArm(const ControlModel& model) { return model.arms.size() == 2 && isPlaceholderArm(model.arms[1]); }
 
 }  // namespace sg::config

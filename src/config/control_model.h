@@ -161,7 +161,7 @@ bool isPlaceholderArm(const ArmModel& arm);  // no joints and no spheres
 void padToTwoArms(ControlModel& model);
 // Removes placeholders again (a model written to a file names real arms only).
 void dropPlaceholderArms(ControlModel& model);
-// The model's real arms (placeholders not counted).
-int realArmCount(const ControlModel& model);
+// A one-arm model padded for the simulation: two arms, the second the placeholder.
+bool isPaddedOneArm(const ControlModel& model);
 
 }  // namespace sg::config

@@ -46,7 +46,7 @@ ArmCheck checkArm(const kin::Chain& chain, const kin::ChainPose& pose, double re
 
 HomeSearch searchHomePose(const config::ControlModel& model, const std::array<std::optional<Eigen::VectorXd>, 2>& given) {
   // A one-arm robot: the placeholder arm has nothing to search and no tool to face.
-  const bool one_arm = config::isPlaceholderArm(model.arms[1]);
+  const bool one_arm = config::isPaddedOneArm(model);
   std::array<std::optional<Eigen::VectorXd>, 2> configured = given;
   if (one_arm) configured[1] = Eigen::VectorXd();
   runtime::Controller controller{runtime::ControllerModel(model)};

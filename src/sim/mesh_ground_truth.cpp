@@ -143,7 +143,7 @@ MeshGroundTruth::MeshGroundTruth(const robot::RobotModel& robot, const config::C
   if (model.arms.size() != 2)
     throw Error(ErrorKind::Arm, model.urdf, "arms", "the simulation takes two arms (or one and the placeholder), the model has " +
                                                         std::to_string(model.arms.size()));
-  if (config::isPlaceholderArm(model.arms[1])) {
+  if (config::isPaddedOneArm(model)) {
     std::set<std::pair<std::string, std::string>> touching;  // ignored by construction, both orders
     for (const config::IgnoredPair& pair : model.ignored_pairs) {
       if (pair.reason == "never") continue;

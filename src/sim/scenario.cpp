@@ -48,7 +48,7 @@ ScenarioSet::ScenarioSet(const config::ControlModel& model, SimulationConfig con
     : model_(&model), config_(std::move(config)) {
   if (model.arms.size() != 2)
     throw Error(ErrorKind::Arm, model.urdf, "arms", "the simulation takes two arms (or one and the placeholder)");
-  one_arm_ = config::isPlaceholderArm(model.arms[1]);
+  one_arm_ = config::isPaddedOneArm(model);
   std::array<std::optional<Eigen::VectorXd>, 2> configured;
   if (one_arm_) configured[1] = Eigen::VectorXd();  // the placeholder: no joints, nothing to search
   for (int a = 0; a < 2; ++a) {

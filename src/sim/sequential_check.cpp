@@ -57,7 +57,7 @@ SequentialOrder sequentialOrder(const Simulator& simulator, const config::Contro
                                 const SimulationOptions& options) {
   SimulationOptions quiet = options;
   quiet.trace_every_distance = false;  // contact is all that counts
-  if (config::isPlaceholderArm(model.arms[1]))
+  if (config::isPaddedOneArm(model))
     return leg(simulator, model, scenario, 0, quiet) ? SequentialOrder::Alone : SequentialOrder::Neither;
   if (inOrder(simulator, model, scenario, 0, quiet)) return SequentialOrder::LeftFirst;
   if (inOrder(simulator, model, scenario, 1, quiet)) return SequentialOrder::RightFirst;

@@ -13,7 +13,7 @@ SphereGapEvaluator::SphereGapEvaluator(const config::ControlModel& model) : mode
 }
 
 SphereGap SphereGapEvaluator::evaluate(const kin::ChainPose& arm0, const kin::ChainPose& arm1) const {
-  if (config::isPlaceholderArm(model_->arms[1])) return evaluateOneArm(arm0);
+  if (config::isPaddedOneArm(*model_)) return evaluateOneArm(arm0);
   SphereGap out;
   const auto& a = model_->arms[0].spheres;
   const auto& b = model_->arms[1].spheres;

@@ -115,7 +115,7 @@ ValidationResult runValidation(const config::ControlModel& model, const MeshGrou
   const auto start = std::chrono::steady_clock::now();
   ValidationResult result;
   for (const auto& s : scenarios) result.scenarios.push_back(s.name);
-  result.one_arm = model.arms.size() == 2 && config::isPlaceholderArm(model.arms[1]);
+  result.one_arm = config::isPaddedOneArm(model);
   const size_t n_controllers = options.controllers.size();
   const size_t run_jobs = scenarios.size() * n_controllers;
   // The sequential checks are jobs of the same pool, after the runs.

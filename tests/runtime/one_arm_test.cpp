@@ -68,7 +68,7 @@ TEST(OneArmRuntime, TheRightArmIsEmptyAndOnlyBodyPairsAreEvaluated) {
   config::ControlModel padded = oneSliderModel(config::ControllerMode::Paper);
   config::padToTwoArms(padded);
   ASSERT_EQ(padded.arms.size(), 2u);
-  EXPECT_EQ(config::realArmCount(padded), 1);
+  EXPECT_TRUE(config::isPaddedOneArm(padded));
   const ControllerModel from_padded(padded);
   EXPECT_EQ(from_padded.armCount(), 1);
   EXPECT_EQ(from_padded.pairCount(), model.pairCount());
