@@ -25,7 +25,7 @@ function(sg_add_test name)
 endfunction()
 
 # One folder per src/ target; each is optional while the project grows.
-foreach(area common kinematics robot geometry fit config runtime sim report cli reliability)
+foreach(area common kinematics robot geometry fit config model runtime sim report cli reliability)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

@@ -8,10 +8,8 @@ add_executable(sphereguard
   init_command.cpp
   compare_command.cpp
   export_command.cpp
-  curobo_export.cpp
   import_command.cpp
-  control_model_builder.cpp
-  control_model_source.cpp
+  console.cpp
   setup_options.cpp
   sim_command.cpp
   validate_command.cpp
@@ -20,7 +18,7 @@ add_executable(sphereguard
   provenance.cpp
   tune_command.cpp)
 target_link_libraries(sphereguard PRIVATE CLI11::CLI11 sphereguard::common sphereguard::robot sphereguard::fit
-  sphereguard::config sphereguard::sim sphereguard::report)
+  sphereguard::config sphereguard::model sphereguard::sim sphereguard::report)
 # The executable sits at build/sphereguard, where the README and scripts expect it.
 set_target_properties(sphereguard PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 

@@ -12,10 +12,11 @@
 #include <vector>
 
 #include "cli/commands.h"
-#include "cli/control_model_source.h"
+#include "cli/console.h"
 #include "common/error.h"
 #include "fit/robot_fitter.h"
 #include "fit/sphere_set_io.h"
+#include "model/robot_source.h"
 #include "robot/robot_config.h"
 #include "robot/robot_model.h"
 
@@ -46,7 +47,7 @@ void runCompare(const CompareOptions& cmd) {
   std::optional<robot::RobotConfig> config;
   if (!cmd.config.empty()) config = robot::loadRobotConfig(cmd.config);
   robot::LoadOptions load;
-  load.package_dirs = parsePackageDirs(cmd.package_dirs);
+  load.package_dirs = model::parsePackageDirs(cmd.package_dirs);
   const robot::RobotModel model = robot::RobotModel::load(cmd.urdf, load);
   robot::GeometryKind kind = config ? config->geometry : robot::GeometryKind::Collision;
   if (!cmd.geometry.empty()) kind = robot::parseGeometryKind(cmd.geometry);

@@ -8,8 +8,7 @@
 #include <memory>
 
 #include "cli/commands.h"
-#include "cli/control_model_source.h"
-#include "cli/curobo_export.h"
+#include "cli/console.h"
 #include "common/atomic_file.h"
 #include "common/error.h"
 #include "config/control_yaml.h"
@@ -18,6 +17,8 @@
 #include "config/spherized_urdf.h"
 #include "config/srdf.h"
 #include "fit/sphere_set_io.h"
+#include "model/curobo_export.h"
+#include "model/robot_source.h"
 
 namespace sg::cli {
 namespace {
@@ -26,7 +27,7 @@ struct ExportOptions {
   std::string spheres;
   std::string format = "ours";
   std::string out;
-  RobotSource robot;
+  model::RobotSource robot;
   bool strict_hash = false;
   int pair_samples = 1000;
   unsigned seed = 1;
@@ -35,7 +36,7 @@ struct ExportOptions {
 };
 
 config::ControlModel loadModel(const ExportOptions& options, std::vector<std::string>& warnings) {
-  if (isControlYaml(options.spheres)) {
+  if (model::isControlYaml(options.spheres)) {
     config::ControlModel model = config::readControlYaml(options.spheres);
     if (options.strict_hash)
       config::requireSourceHash(model, options.robot.urdf);
@@ -43,13 +44,13 @@ config::ControlModel loadModel(const ExportOptions& options, std::vector<std::st
       warnings.push_back(*warning);
     return model;
   }
-  const fit::SphereSet set = readFitSpheres(options.spheres);
-  const LoadedRobot robot = loadRobotSource(options.robot);
-  BuildOptions build;
+  const fit::SphereSet set = model::readFitSpheres(options.spheres, warnings);
+  const model::LoadedRobot robot = model::loadRobotSource(options.robot);
+  model::BuildOptions build;
   build.pair_samples = options.pair_samples;
   build.pair_seed = options.seed;
   build.warnings = &warnings;
-  return buildControlModel(robot.model, robotConfigFor(robot, set), set, build);
+  return model::buildControlModel(robot.model, model::robotConfigFor(robot, set), set, build);
 }
 
 // The robot the spheres were fitted on (for the formats that name its links and joints).
@@ -59,7 +60,7 @@ robot::RobotModel loadRobotFor(const ExportOptions& options, const config::Contr
     throw Error(ErrorKind::Usage, "--urdf", urdf,
                 "--format " + options.format + " needs the robot's URDF and this one does not exist (give --urdf)");
   robot::LoadOptions load;
-  load.package_dirs = parsePackageDirs(options.robot.package_dirs);
+  load.package_dirs = model::parsePackageDirs(options.robot.package_dirs);
   load.load_meshes = load_meshes;
   return robot::RobotModel::load(urdf, load);
 }
@@ -72,7 +73,7 @@ robot::RobotModel loadRobotFor(const ExportOptions& options, const config::Contr
 void writeSrdfFor(const ExportOptions& options, const config::ControlModel& model) {
   const robot::RobotModel robot = loadRobotFor(options, model, /*load_meshes=*/false);  // names and elements only
   auto bodyLinks = [&](const std::string& link) {
-    std::vector<std::string> links = bodyLinksWithGeometry(robot, link, robot::GeometryKind::Collision);
+    std::vector<std::string> links = model::bodyLinksWithGeometry(robot, link, robot::GeometryKind::Collision);
     if (std::find(links.begin(), links.end(), link) == links.end()) links.insert(links.begin(), link);
     return links;
   };
@@ -95,33 +96,33 @@ void writeSrdfFor(const ExportOptions& options, const config::ControlModel& mode
 }
 
 void runExport(ExportOptions options) {
-  completeFromRecord(options.spheres, options.robot);
   std::vector<std::string> warnings;
+  model::completeFromRecord(options.spheres, options.robot, warnings);
   config::ControlModel model = loadModel(options, warnings);
   if (options.format == "ours") {
     if (!options.robot.urdf.empty())
-      recordSources(model, options.robot.urdf, options.robot.config, parsePackageDirs(options.robot.package_dirs),
+      model::recordSources(model, options.robot.urdf, options.robot.config, model::parsePackageDirs(options.robot.package_dirs),
                     options.out);
     config::writeControlYaml(options.out, model);
   } else if (options.format == "curobo") {
     const config::CuroboVersion version = config::parseCuroboVersion(options.curobo_version);
     const robot::RobotModel robot = loadRobotFor(options, model);
-    writeFileAtomically(options.out, config::toCuroboRobotConfigYaml(curoboRobotConfig(robot, model), version));
+    writeFileAtomically(options.out, config::toCuroboRobotConfigYaml(model::curoboRobotConfig(robot, model), version));
   } else if (options.format == "curobo-spheres") {
     const robot::RobotModel robot = loadRobotFor(options, model);
-    writeFileAtomically(options.out, config::toCuroboSpheresYaml(spheresOnUrdfLinks(robot, model), model.robot_name));
+    writeFileAtomically(options.out, config::toCuroboSpheresYaml(model::spheresOnUrdfLinks(robot, model), model.robot_name));
   } else if (options.format == "srdf") {
     writeSrdfFor(options, model);
   } else if (options.format == "xrdf") {
     const robot::RobotModel robot = loadRobotFor(options, model);
-    writeFileAtomically(options.out, config::toXrdfYaml(xrdfDescription(robot, model)));
+    writeFileAtomically(options.out, config::toXrdfYaml(model::xrdfDescription(robot, model)));
     const std::string extension = std::filesystem::path(options.out).extension().string();
     if (extension != ".xrdf" && extension != ".XRDF")
       warnings.push_back(options.out + ": cuRobo reads a file as XRDF only when its name ends in .xrdf");
   } else {
     const robot::RobotModel robot = loadRobotFor(options, model);
     const auto unfitted =
-        config::writeSpherizedUrdf(options.out, robot.urdfPath(), spheresOnUrdfLinks(robot, model), options.keep_unfitted);
+        config::writeSpherizedUrdf(options.out, robot.urdfPath(), model::spheresOnUrdfLinks(robot, model), options.keep_unfitted);
     if (!unfitted.empty()) {
       std::string list;
       for (const auto& l : unfitted) list += (list.empty() ? "" : ", ") + l;

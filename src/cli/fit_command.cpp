@@ -16,14 +16,16 @@
 #include <vector>
 
 #include "cli/commands.h"
-#include "cli/control_model_source.h"
+#include "cli/console.h"
 #include "cli/report_writer.h"
 #include "common/atomic_file.h"
 #include "common/error.h"
 #include "common/parallel_for.h"
+#include "common/sha256.h"
+#include "fit/fit_plan.h"
 #include "fit/robot_fitter.h"
 #include "fit/sphere_set_io.h"
-#include "common/sha256.h"
+#include "model/robot_source.h"
 #include "robot/arm_naming.h"
 #include "robot/robot_config.h"
 #include "robot/robot_model.h"
@@ -33,17 +35,9 @@ namespace {
 
 struct FitCommandOptions {
   std::string urdf, config, out;
-  std::string method;  // "" = config's, else optimized
-  std::optional<int> spheres_per_arm, spheres_per_link, spheres_total;
-  std::optional<double> tolerance;
-  std::string geometry;
-  std::optional<uint64_t> seed;
-  int threads = 0;
-  bool mirror = false;
-  bool allow_missing_meshes = false;
+  fit::FitRequest fit;
   bool no_report = false;
   std::vector<std::string> package_dirs;
-  std::vector<std::string> links;
 };
 
 std::string fixed(double value, int digits) {
@@ -89,206 +83,41 @@ void writeFitOutputs(const std::filesystem::path& dir, const fit::SphereSet& set
   writeFileAtomically(dir / "spheres.yaml", spheres_yaml);
 }
 
-// `arms_used`: the arms as the config gives them or as they were proposed (for the record).
-fit::RobotFitOptions robotFitOptions(const FitCommandOptions& cmd, const robot::RobotModel& model,
-                                     const std::optional<robot::RobotConfig>& config, std::vector<std::string>& said,
-                                     std::vector<robot::ArmSpec>& arms_used) {
-  fit::RobotFitOptions options;
-  options.geometry = config ? config->geometry : robot::GeometryKind::Collision;
-  if (!cmd.geometry.empty()) options.geometry = robot::parseGeometryKind(cmd.geometry);
-
-  std::set<std::string> in_arms;
-  if (config) {
-    arms_used = config->arms;
-    for (const auto& arm : config->arms) {
-      options.arms.push_back({arm.name, fit::armBodies(model, arm.base, arm.tip)});
-      in_arms.insert(options.arms.back().links.begin(), options.arms.back().links.end());
-    }
-    options.body_links = config->body_links;
-    if (!config->fit.links.empty()) {
-      // An explicit list: those links only, arm budgets still counted per arm.
-      options.body_links.clear();
-      const std::set<std::string> wanted(config->fit.links.begin(), config->fit.links.end());
-      for (auto& arm : options.arms)
-        arm.links.erase(std::remove_if(arm.links.begin(), arm.links.end(), [&](const std::string& l) { return !wanted.count(l); }),
-                        arm.links.end());
-      for (const auto& l : config->fit.links)
-        if (!in_arms.count(l)) options.body_links.push_back(l);
-    }
-  } else {
-    const auto arms = robot::proposeNamedArms(model);
-    if (arms.empty())
-      throw Error(ErrorKind::Arm, cmd.urdf, "arms", "no chain of >= 6 movable joints found: give --config naming the arms");
-    for (const auto& arm : arms) {
-      arms_used.push_back(arm.spec);
-      options.arms.push_back({arm.spec.name, fit::armBodies(model, arm.spec.base, arm.spec.tip)});
-      in_arms.insert(options.arms.back().links.begin(), options.arms.back().links.end());
-      said.push_back("arm " + arm.spec.name + ": " + arm.spec.base + " → " + arm.spec.tip +
-                     (arm.spec.tool.empty() ? "" : ", tool " + arm.spec.tool) + " (proposed, no --config; " + arm.evidence + ")");
-    }
-  }
-  // Everything else that has geometry is fitted as a body link, unless the config excludes it:
-  // a link without spheres is invisible to the controller. A body whose geometry failed to
-  // load counts (requireFittableGeometry then says what failed).
-  if (!config || config->fit.links.empty()) {
-    const std::set<std::string> listed(options.body_links.begin(), options.body_links.end());
-    std::set<std::string> excluded;
-    if (config) excluded.insert(config->exclude_links.begin(), config->exclude_links.end());
-    std::vector<std::string> added, skipped;
-    for (const auto& body : fit::bodiesOutsideArms(model, in_arms, options.geometry)) {
-      if (listed.count(body)) continue;
-      if (excluded.count(body)) {
-        skipped.push_back(body);
-        continue;
-      }
-      options.body_links.push_back(body);
-      added.push_back(body);
-    }
-    auto joined = [](const std::vector<std::string>& names) {
-      std::string out;
-      for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
-      return out;
-    };
-    if (!added.empty())
-      said.push_back(std::string("body links (in no arm, with geometry") + (config ? ", not in body_links" : "") +
-                     "): " + joined(added));
-    if (!skipped.empty()) said.push_back("not fitted (exclude_links in " + config->file.string() + "): " + joined(skipped));
-  }
-  if (!cmd.links.empty()) {
-    const std::set<std::string> wanted(cmd.links.begin(), cmd.links.end());
-    for (const auto& l : cmd.links) model.link(l);  // throws for an unknown link
-    for (auto& arm : options.arms)
-      arm.links.erase(std::remove_if(arm.links.begin(), arm.links.end(), [&](const std::string& l) { return !wanted.count(l); }),
-                      arm.links.end());
-    std::set<std::string> kept;
-    for (const auto& arm : options.arms) kept.insert(arm.links.begin(), arm.links.end());
-    options.body_links.clear();
-    for (const auto& l : cmd.links)
-      if (!kept.count(l)) options.body_links.push_back(l);
-  }
-
-  options.method = !cmd.method.empty() ? robot::parseFitMethod(cmd.method)
-                   : config                ? config->fit.method
-                                           : robot::FitMethod::Optimized;
-
-  const int given = (cmd.spheres_per_arm ? 1 : 0) + (cmd.spheres_per_link ? 1 : 0) + (cmd.spheres_total ? 1 : 0) +
-                    (cmd.tolerance ? 1 : 0);
-  if (given > 1)
-    throw Error(ErrorKind::Usage, "fit", "sphere budget",
-                "give at most one of --spheres-per-arm, --spheres-per-link, --spheres-total, --tolerance");
-  std::optional<int> per_arm = cmd.spheres_per_arm, per_link = cmd.spheres_per_link, total = cmd.spheres_total;
-  std::optional<double> tolerance = cmd.tolerance;
-  if (given == 0 && config) {
-    per_arm = config->fit.spheres_per_arm;
-    per_link = config->fit.spheres_per_link;
-    total = config->fit.spheres_total;
-    tolerance = config->fit.tolerance;
-  }
-  if (per_link) {
-    options.budget = fit::SphereBudget::PerLink;
-    options.count = *per_link;
-  } else if (total) {
-    options.budget = fit::SphereBudget::Total;
-    options.count = *total;
-  } else if (tolerance) {
-    options.budget = fit::SphereBudget::Tolerance;
-    options.tolerance = *tolerance;
-  } else {
-    options.budget = fit::SphereBudget::PerArm;
-    options.count = per_arm.value_or(10);
-    if (!per_arm) said.push_back("sphere budget: 10 per arm (the paper's; none given)");
-  }
-  if ((options.budget != fit::SphereBudget::Tolerance && options.count < 1) ||
-      (options.budget == fit::SphereBudget::Tolerance && !(options.tolerance > 0)))
-    throw Error(ErrorKind::Usage, "fit", "sphere budget", "must be positive");
-  if (config) options.link_spheres = config->fit.link_spheres;
-  options.seed = cmd.seed.value_or(config ? static_cast<uint64_t>(config->fit.seed) : 1);
-  options.threads = workerCount(cmd.threads);
-  options.mirror = cmd.mirror || (config && config->fit.mirror);
-  return options;
-}
-
-// Before any fitting, what would leave part of a fitted link uncovered without a word: an
-// element of its body that did not load (a missing or broken mesh file, a primitive of bad
-// size, a NaN or inf origin, an element urdfdom dropped), and a link the user named
-// (--links, fit.links, body_links) that has no geometry. --allow-missing-meshes turns the
-// broken elements into warnings (Baxter's visual torso).
-void requireFittableGeometry(const FitCommandOptions& cmd, const robot::RobotModel& model,
-                             const std::optional<robot::RobotConfig>& config, const fit::RobotFitOptions& options,
-                             std::vector<std::string>& warnings) {
-  std::vector<std::string> bodies;
-  auto addBody = [&](const std::string& link) {
-    const std::string body = model.movingAncestor(link).first;
-    if (std::find(bodies.begin(), bodies.end(), body) == bodies.end()) bodies.push_back(body);
-  };
-  for (const auto& arm : options.arms)
-    for (const auto& link : arm.links) addBody(link);
-  for (const auto& link : options.body_links) addBody(link);
-  for (const auto& body : bodies)
-    for (const auto& name : model.rigidBodyLinks(body))
-      for (const auto& element : model.link(name).geometry(options.geometry).elements) {
-        if (element.error.empty()) continue;
-        const bool mesh = element.shape == robot::GeometryElement::Shape::Mesh && element.uri.size() > 0;
-        if (cmd.allow_missing_meshes)
-          warnings.push_back(element.error + " (LINK FITTED WITHOUT IT: --allow-missing-meshes)");
-        else
-          throw Error(mesh ? ErrorKind::Mesh : ErrorKind::Geometry,
-                      element.error + " (--allow-missing-meshes fits the link without it)");
-      }
-
-  std::vector<std::pair<std::string, std::string>> named;  // link, where it was named
-  for (const auto& link : cmd.links) named.emplace_back(link, "--links");
-  if (config) {
-    for (const auto& link : config->fit.links) named.emplace_back(link, config->file.string() + " fit.links");
-    for (const auto& link : config->body_links) named.emplace_back(link, config->file.string() + " body_links");
-  }
-  for (const auto& [link, where] : named) {
-    const std::string body = model.movingAncestor(link).first;
-    if (!model.rigidBodyMesh(body, options.geometry).empty()) continue;
-    bool failed_to_load = false;  // already a warning above
-    for (const auto& name : model.rigidBodyLinks(body))
-      for (const auto& element : model.link(name).geometry(options.geometry).elements)
-        failed_to_load = failed_to_load || !element.error.empty();
-    if (!failed_to_load)
-      throw Error(ErrorKind::Geometry, model.urdfPath().string(), "link '" + link + "'",
-                  std::string("has no ") + robot::geometryKindName(options.geometry) + " geometry to fit (named in " +
-                      where + ")");
-  }
-}
-
 // What later commands need to find this robot again from the spheres.yaml alone.
 fit::RobotRecord robotRecord(const FitCommandOptions& cmd, const std::optional<robot::RobotConfig>& config,
                              const std::vector<robot::ArmSpec>& arms, const fit::RobotFitOptions& options) {
   fit::RobotRecord record;
-  record.urdf = pathRecordedIn(cmd.urdf, cmd.out);
+  record.urdf = model::pathRecordedIn(cmd.urdf, cmd.out);
   record.urdf_sha256 = sha256HexOfFile(cmd.urdf);
   if (config) {
-    record.config = pathRecordedIn(cmd.config, cmd.out);
+    record.config = model::pathRecordedIn(cmd.config, cmd.out);
     record.config_sha256 = sha256HexOfFile(cmd.config);
   }
   record.geometry = robot::geometryKindName(options.geometry);
-  for (const auto& [package, dir] : parsePackageDirs(cmd.package_dirs))
-    record.package_dirs.emplace_back(package, pathRecordedIn(dir, cmd.out));
+  for (const auto& [package, dir] : model::parsePackageDirs(cmd.package_dirs))
+    record.package_dirs.emplace_back(package, model::pathRecordedIn(dir, cmd.out));
   for (const auto& arm : arms) record.arms.push_back({arm.name, arm.base, arm.tip, arm.tool});
   record.body_links = options.body_links;
   return record;
+}
+
+fit::FitRequest resolved(fit::FitRequest request) {
+  request.threads = workerCount(request.threads);
+  return request;
 }
 
 void runFit(const FitCommandOptions& cmd) {
   std::optional<robot::RobotConfig> config;
   if (!cmd.config.empty()) config = robot::loadRobotConfig(cmd.config);
   robot::LoadOptions load;
-  load.package_dirs = parsePackageDirs(cmd.package_dirs);
+  load.package_dirs = model::parsePackageDirs(cmd.package_dirs);
   const robot::RobotModel model = robot::RobotModel::load(cmd.urdf, load);
   if (config) robot::checkRobotConfigAgainst(*config, model);
 
-  std::vector<std::string> said;
-  std::vector<robot::ArmSpec> arms;
-  const fit::RobotFitOptions options = robotFitOptions(cmd, model, config, said, arms);
-  std::vector<std::string> warnings;
-  requireFittableGeometry(cmd, model, config, options, warnings);
-  printWarnings(warnings);
-  for (const auto& line : said) std::cout << line << "\n";
+  const fit::FitPlan plan = fit::planRobotFit(resolved(cmd.fit), model, config);
+  const fit::RobotFitOptions& options = plan.options;
+  printWarnings(plan.warnings);
+  for (const auto& line : plan.said) std::cout << line << "\n";
   std::cout << "fitting " << robot::geometryKindName(options.geometry) << " geometry, method "
             << fit::fitMethodName(options.method) << ", seed " << options.seed << ", " << options.threads
             << " thread(s)\n";
@@ -299,7 +128,7 @@ void runFit(const FitCommandOptions& cmd) {
               << (link.note.empty() ? "" : "  (" + link.note + ")") << "\n"
               << std::flush;
   });
-  set.robot = robotRecord(cmd, config, arms, options);
+  set.robot = robotRecord(cmd, config, plan.arms, options);
   std::cout << "\n" << metricsTable(set);
   if (!set.note.empty()) std::cout << "note: " << set.note << "\n";
   writeFitOutputs(cmd.out, set);
@@ -314,7 +143,7 @@ void runFit(const FitCommandOptions& cmd) {
   request.seed = options.seed;
   request.threads = options.threads;
   request.out = cmd.out;
-  request.warnings = warnings;
+  request.warnings = plan.warnings;
   writeFitReportFor(request);
 }
 
@@ -345,21 +174,21 @@ void registerFitCommand(CLI::App& app) {
   cmd->add_option("--config", options->config, "Robot config (configs/*.yaml); without it the arms are proposed")
       ->check(CLI::ExistingFile);
   cmd->add_option("--out", options->out, "Output folder")->required();
-  cmd->add_option("--method", options->method, "optimized (default) or cylinder (the paper's model)")
+  cmd->add_option("--method", options->fit.method, "optimized (default) or cylinder (the paper's model)")
       ->check(CLI::IsMember({"optimized", "cylinder"}));
-  cmd->add_option("--spheres-per-arm", options->spheres_per_arm, "Spheres per arm, spread over its links by need (default 10); the body links share as many");
-  cmd->add_option("--spheres-per-link", options->spheres_per_link, "The same number of spheres on every link");
-  cmd->add_option("--spheres-total", options->spheres_total, "Spheres for the whole robot, spread by need");
-  cmd->add_option("--tolerance", options->tolerance, "Per link the fewest spheres whose excess ratio is at most this");
-  cmd->add_option("--geometry", options->geometry, "collision (default) or visual")
+  cmd->add_option("--spheres-per-arm", options->fit.spheres_per_arm, "Spheres per arm, spread over its links by need (default 10); the body links share as many");
+  cmd->add_option("--spheres-per-link", options->fit.spheres_per_link, "The same number of spheres on every link");
+  cmd->add_option("--spheres-total", options->fit.spheres_total, "Spheres for the whole robot, spread by need");
+  cmd->add_option("--tolerance", options->fit.tolerance, "Per link the fewest spheres whose excess ratio is at most this");
+  cmd->add_option("--geometry", options->fit.geometry, "collision (default) or visual")
       ->check(CLI::IsMember({"collision", "visual"}));
-  cmd->add_option("--seed", options->seed, "Seed of every sample set (same seed → same spheres.yaml)");
-  cmd->add_option("--threads", options->threads, "Worker threads (default: all cores); the result does not depend on it");
-  cmd->add_flag("--mirror", options->mirror, "Fit one arm and mirror it onto the other when they are mirror images");
-  cmd->add_flag("--allow-missing-meshes", options->allow_missing_meshes,
+  cmd->add_option("--seed", options->fit.seed, "Seed of every sample set (same seed → same spheres.yaml)");
+  cmd->add_option("--threads", options->fit.threads, "Worker threads (default: all cores); the result does not depend on it");
+  cmd->add_flag("--mirror", options->fit.mirror, "Fit one arm and mirror it onto the other when they are mirror images");
+  cmd->add_flag("--allow-missing-meshes", options->fit.allow_missing_meshes,
                 "Fit a link whose mesh is missing or unreadable, or whose element is malformed, without it (warns); by default that fails, exit 4 or 5");
   cmd->add_option("--package-dir", options->package_dirs, "Where a ROS package lives: PKG=DIR (repeatable)");
-  cmd->add_option("--links", options->links, "Fit only these links (comma-separated)")->delimiter(',');
+  cmd->add_option("--links", options->fit.links, "Fit only these links (comma-separated)")->delimiter(',');
   cmd->add_flag("--no-report", options->no_report, "Do not draw the report (DIR/report/index.html)");
   cmd->callback([options] { runFit(*options); });
 }

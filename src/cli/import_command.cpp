@@ -6,12 +6,13 @@
 #include <memory>
 
 #include "cli/commands.h"
-#include "cli/control_model_source.h"
+#include "cli/console.h"
 #include "common/error.h"
 #include "config/control_yaml.h"
 #include "config/curobo_spheres.h"
 #include "config/xrdf.h"
 #include "fit/sphere_set_io.h"
+#include "model/robot_source.h"
 
 namespace sg::cli {
 namespace {
@@ -20,14 +21,14 @@ struct ImportOptions {
   std::string format;
   std::string file;
   std::string out;
-  RobotSource robot;
+  model::RobotSource robot;
   int pair_samples = 1000;
   unsigned seed = 1;
 };
 
 void runImport(const ImportOptions& options) {
   std::vector<std::string> warnings;
-  BuildOptions build;
+  model::BuildOptions build;
   build.pair_samples = options.pair_samples;
   build.pair_seed = options.seed;
   build.warnings = &warnings;
@@ -36,14 +37,14 @@ void runImport(const ImportOptions& options) {
     const config::CuroboSpheres curobo =
         options.format == "xrdf" ? config::readXrdf(options.file) : config::readCuroboSpheres(options.file);
     warnings.insert(warnings.end(), curobo.warnings.begin(), curobo.warnings.end());
-    set = sphereSetFromLinkSpheres(curobo.links, options.format + ": " + options.file, "imported " + options.format);
+    set = model::sphereSetFromLinkSpheres(curobo.links, options.format + ": " + options.file, "imported " + options.format);
     build.extra_ignored_pairs = curobo.self_collision_ignore;
   } else {
     set = fit::readUrdfSpheres(options.file);
     if (!set.note.empty()) warnings.push_back(set.note);
   }
-  const LoadedRobot robot = loadRobotSource(options.robot);
-  const config::ControlModel model = buildControlModel(robot.model, robot.config, set, build);
+  const model::LoadedRobot robot = model::loadRobotSource(options.robot);
+  const config::ControlModel model = model::buildControlModel(robot.model, robot.config, set, build);
   config::writeControlYaml(options.out, model);
   size_t spheres = 0;
   for (const auto& link : set.links) spheres += link.spheres.size();

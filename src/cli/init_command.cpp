@@ -13,10 +13,11 @@
 #include <string>
 
 #include "cli/commands.h"
-#include "cli/control_model_source.h"
+#include "cli/console.h"
 #include "common/atomic_file.h"
 #include "common/error.h"
 #include "fit/robot_fitter.h"
+#include "model/robot_source.h"
 #include "robot/arm_naming.h"
 #include "robot/robot_config.h"
 #include "robot/robot_model.h"
@@ -55,7 +56,7 @@ std::string configText(const InitOptions& options, const robot::RobotModel& mode
   out += "# Every value is what sphereguard chose without a config; edit what you know better.\n";
   out += "# The format: the top of src/robot/robot_config.h.\n";
   out += "robot: " + model.name() + "\n";
-  out += "urdf: " + pathRecordedIn(options.urdf, fs::path(options.out).parent_path()) + "\n\n";
+  out += "urdf: " + model::pathRecordedIn(options.urdf, fs::path(options.out).parent_path()) + "\n\n";
   out += "geometry: collision            # collision | visual: what the spheres must cover\n\n";
   out += "# Arms (chains of >= 6 movable joints), named from the link and joint names, else by\n";
   out += "# side (REP 103: +y is left); tool: the frame the planner drives (\"\" = the tip).\n";
@@ -94,7 +95,7 @@ void runInit(const InitOptions& options) {
   if (fs::exists(options.out) && !options.force)
     throw Error(ErrorKind::Usage, "--out", options.out, "exists (give --force to overwrite it)");
   robot::LoadOptions load;
-  load.package_dirs = parsePackageDirs(options.package_dirs);
+  load.package_dirs = model::parsePackageDirs(options.package_dirs);
   const robot::RobotModel model = robot::RobotModel::load(options.urdf, load);
   const auto arms = robot::proposeNamedArms(model);
   if (arms.empty())

@@ -10,10 +10,11 @@
 #include <vector>
 
 #include "cli/commands.h"
-#include "cli/control_model_source.h"
+#include "cli/console.h"
 #include "common/error.h"
 #include "fit/robot_fitter.h"
 #include "geometry/mesh_shape.h"
+#include "model/robot_source.h"
 #include "robot/robot_config.h"
 #include "robot/robot_inspection.h"
 #include "robot/robot_model.h"
@@ -34,7 +35,7 @@ void runInspect(const InspectOptions& options) {
   if (!options.config.empty()) config = robot::loadRobotConfig(options.config);
 
   robot::LoadOptions load;
-  load.package_dirs = parsePackageDirs(options.package_dirs);
+  load.package_dirs = model::parsePackageDirs(options.package_dirs);
   const robot::RobotModel model = robot::RobotModel::load(options.urdf, load);
 
   robot::GeometryKind geometry = config ? config->geometry : robot::GeometryKind::Collision;

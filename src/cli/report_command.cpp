@@ -11,10 +11,11 @@
 #include <vector>
 
 #include "cli/commands.h"
-#include "cli/control_model_source.h"
+#include "cli/console.h"
 #include "cli/report_writer.h"
 #include "common/error.h"
 #include "fit/sphere_set_io.h"
+#include "model/robot_source.h"
 #include "robot/robot_config.h"
 #include "robot/robot_model.h"
 
@@ -38,8 +39,10 @@ struct ReportOptions {
 };
 
 void runReport(ReportOptions options) {
-  RobotSource source{options.urdf, options.config, options.package_dirs, {}};
-  completeFromRecord(options.spheres, source);
+  model::RobotSource source{options.urdf, options.config, options.package_dirs, {}};
+  std::vector<std::string> record_warnings;
+  model::completeFromRecord(options.spheres, source, record_warnings);
+  printWarnings(record_warnings);
   options.urdf = source.urdf;
   options.config = source.config;
   options.package_dirs = source.package_dirs;
@@ -50,7 +53,7 @@ void runReport(ReportOptions options) {
   if (urdf.empty()) throw Error(ErrorKind::Usage, "--urdf", "", "required: the spheres file records none (or give a config with `urdf:`)");
 
   robot::LoadOptions load;
-  load.package_dirs = parsePackageDirs(options.package_dirs);
+  load.package_dirs = model::parsePackageDirs(options.package_dirs);
   const robot::RobotModel model = robot::RobotModel::load(urdf, load);
   robot::GeometryKind geometry = config ? config->geometry : robot::GeometryKind::Collision;
   if (!options.geometry.empty()) geometry = robot::parseGeometryKind(options.geometry);

@@ -2,13 +2,13 @@
 
 #include <CLI/CLI.hpp>
 
-#include "cli/control_model_source.h"
+#include "cli/console.h"
+#include "model/robot_source.h"
 #include "sim/sim_setup.h"
 
 namespace sg::cli {
 
 void addSetupOptions(CLI::App* cmd, sim::SimSetupOptions& setup, const char* config_use, bool spheres_required) {
-  acceptFitSphereSets(setup);
   auto* spheres = cmd->add_option("--spheres", setup.spheres, "Control-point YAML (sphereguard export) or fit's spheres.yaml")
                       ->check(CLI::ExistingFile);
   if (spheres_required) spheres->required();
@@ -21,7 +21,13 @@ void addSetupOptions(CLI::App* cmd, sim::SimSetupOptions& setup, const char* con
   // Parsed into setup.package_dirs after the command line is read.
   auto entries = std::make_shared<std::vector<std::string>>();
   cmd->add_option("--package-dir", *entries, "Where a ROS package lives: PKG=DIR (repeatable; default: as recorded)");
-  cmd->parse_complete_callback([entries, &setup] { setup.package_dirs = parsePackageDirs(*entries); });
+  cmd->parse_complete_callback([entries, &setup] { setup.package_dirs = model::parsePackageDirs(*entries); });
+}
+
+sim::SimSetup loadSetup(const sim::SimSetupOptions& options) {
+  sim::SimSetup setup = sim::loadSimSetup(options);
+  printWarnings(setup.warnings);
+  return setup;
 }
 
 }  // namespace sg::cli

@@ -7,10 +7,11 @@
 #include <string>
 
 #include "cli/commands.h"
-#include "cli/control_model_source.h"
+#include "cli/console.h"
 #include "cli/setup_options.h"
 #include "common/atomic_file.h"
 #include "common/error.h"
+#include "model/robot_source.h"
 #include "sim/scenario.h"
 #include "sim/sim_setup.h"
 #include "sim/simulator.h"
@@ -28,7 +29,7 @@ struct SimOptions {
 
 void runSim(const SimOptions& options) {
   const sim::ControllerKind kind = sim::parseControllerKind(options.controller);
-  const sim::SimSetup setup = loadRecordedSimSetup(options.setup);
+  const sim::SimSetup setup = loadSetup(options.setup);
   const sim::ScenarioSet scenarios(setup.model, setup.simulation);
   warnIfRepulsingAtHome(setup.model, scenarios);
   const sim::Scenario scenario =

@@ -10,11 +10,12 @@
 #include <string>
 
 #include "cli/commands.h"
-#include "cli/control_model_source.h"
-#include "cli/setup_options.h"
+#include "cli/console.h"
 #include "cli/report_writer.h"
+#include "cli/setup_options.h"
 #include "common/error.h"
 #include "config/control_yaml.h"
+#include "model/robot_source.h"
 #include "report/tuning_report.h"
 #include "sim/scenario.h"
 #include "sim/sim_setup.h"
@@ -74,7 +75,7 @@ void printComparison(const std::string& batch, const sim::BatchScore& defaults, 
 
 void runTune(const TuneOptions& options) {
   if (options.threads < 1) throw Error(ErrorKind::Usage, "--threads", std::to_string(options.threads), "must be >= 1");
-  const sim::SimSetup setup = loadRecordedSimSetup(options.setup);
+  const sim::SimSetup setup = loadSetup(options.setup);
   sim::TuningOptions tuning;
   tuning.config = tuningConfig(options, setup);
   // A guard that keeps the sphere gaps at least the required clearance keeps the true
@@ -124,7 +125,7 @@ void runTune(const TuneOptions& options) {
   };
   const sim::TuningResult result = sim::tune(setup.model, setup.truth.get(), training, tuning);
   config::ControlModel tuned = sim::applyParameters(setup.model, result.groups, result.best);
-  recordSources(tuned, setup.robot.urdfPath(), setup.robot_config ? setup.robot_config->file : std::filesystem::path(),
+  model::recordSources(tuned, setup.robot.urdfPath(), setup.robot_config ? setup.robot_config->file : std::filesystem::path(),
                 setup.package_dirs, options.out);
 
   std::cout << "\ntune: " << result.algorithm << " stopped after " << result.evaluations.size() << " evaluations ("

@@ -9,11 +9,12 @@
 #include <string>
 
 #include "cli/commands.h"
-#include "cli/control_model_source.h"
-#include "cli/setup_options.h"
+#include "cli/console.h"
 #include "cli/report_writer.h"
+#include "cli/setup_options.h"
 #include "common/atomic_file.h"
 #include "common/error.h"
+#include "model/robot_source.h"
 #include "sim/conservativeness_audit.h"
 #include "sim/scenario.h"
 #include "sim/sim_setup.h"
@@ -44,7 +45,7 @@ void addCoarseOption(CLI::App* cmd, sim::SimSetupOptions& setup) {
 void runValidate(const ValidateOptions& options) {
   if (options.batch < 0) throw Error(ErrorKind::Usage, "--batch", std::to_string(options.batch), "must be >= 0");
   if (options.threads < 1) throw Error(ErrorKind::Usage, "--threads", std::to_string(options.threads), "must be >= 1");
-  const sim::SimSetup setup = loadRecordedSimSetup(options.setup);
+  const sim::SimSetup setup = loadSetup(options.setup);
   const sim::ScenarioSet set(setup.model, setup.simulation);
   warnIfRepulsingAtHome(setup.model, set);
   std::vector<sim::Scenario> scenarios = set.standardSet();
@@ -98,7 +99,7 @@ struct AuditCommandOptions {
 };
 
 void runAudit(const AuditCommandOptions& options) {
-  const sim::SimSetup setup = loadRecordedSimSetup(options.setup);
+  const sim::SimSetup setup = loadSetup(options.setup);
   const sim::AuditResult result = sim::auditConservativeness(setup.model, *setup.truth, options.audit);
   std::cout << sim::formatAudit(result);
   if (result.violations > 0) commandExitStatus() = static_cast<int>(ErrorKind::Validation);

@@ -9,6 +9,7 @@ add_library(sphereguard_fit
   metrics.cpp
   mirror.cpp
   robot_fitter.cpp
+  fit_plan.cpp
   joint_sweep.cpp
   sphere_set_io.cpp)
 add_library(sphereguard::fit ALIAS sphereguard_fit)

@@ -12,6 +12,7 @@ add_library(sphereguard_robot
   package_resolver.cpp
   urdf_reader.cpp
   robot_model.cpp
+  tree_kinematics.cpp
   robot_config.cpp
   robot_inspection.cpp
   arm_naming.cpp

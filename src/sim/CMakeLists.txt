@@ -29,7 +29,7 @@ add_library(sphereguard_sim
   home_check.cpp
   sequential_check.cpp)
 add_library(sphereguard::sim ALIAS sphereguard_sim)
-target_link_libraries(sphereguard_sim PUBLIC sphereguard::runtime sphereguard::robot sphereguard::config
+target_link_libraries(sphereguard_sim PUBLIC sphereguard::runtime sphereguard::model sphereguard::robot sphereguard::config
   sphereguard::kinematics sphereguard::common sphereguard::parallel Threads::Threads
   PRIVATE fcl yaml-cpp nlohmann_json::nlohmann_json ${SG_NLOPT_TARGET})
 target_include_directories(sphereguard_sim PUBLIC

@@ -2,12 +2,44 @@
 
 #include "common/error.h"
 #include "config/control_yaml.h"
+#include "model/control_model_builder.h"
+#include "model/robot_source.h"
 #include "sim/coarse_sphere_model.h"
 
 namespace sg::sim {
+namespace {
 
-SimSetup loadSimSetup(const SimSetupOptions& options) {
+// The urdf, config and package directories the options leave out, from what the spheres
+// file records.
+void completeFromRecord(SimSetupOptions& options, std::vector<std::string>& warnings) {
+  model::RobotSource source{options.urdf.string(), options.config.string(), {}, {}};
+  for (const auto& [package, dir] : options.package_dirs) source.package_dirs.push_back(package + "=" + dir.string());
+  model::completeFromRecord(options.spheres, source, warnings);
+  if (source.urdf.empty())
+    throw Error(ErrorKind::Usage, "--urdf", "",
+                "needed: " + (options.spheres.empty()        ? std::string("no --spheres given")
+                              : source.missing_urdf.empty() ? options.spheres.string() + " records no URDF"
+                                                            : source.missing_urdf + " (moved? give --urdf)"));
+  options.urdf = source.urdf;
+  options.config = source.config;
+  options.package_dirs = model::parsePackageDirs(source.package_dirs);
+}
+
+config::ControlModel buildFromFitSpheres(const SimSetup& setup, const std::filesystem::path& spheres,
+                                         std::vector<std::string>& warnings) {
+  const fit::SphereSet set = model::readFitSpheres(spheres, warnings);
+  model::BuildOptions build;
+  build.warnings = &warnings;
+  const robot::RobotConfig config =
+      setup.robot_config ? *setup.robot_config : model::configForUnconfiguredFit(setup.robot, set);
+  return model::buildControlModel(setup.robot, config, set, build);
+}
+
+}  // namespace
+
+SimSetup loadSimSetup(SimSetupOptions options) {
   SimSetup setup;
+  completeFromRecord(options, setup.warnings);
   if (!options.config.empty()) setup.robot_config = robot::loadRobotConfig(options.config);
   robot::LoadOptions load;
   load.package_dirs = options.package_dirs;
@@ -24,8 +56,8 @@ SimSetup loadSimSetup(const SimSetupOptions& options) {
     setup.model.controller = setup.robot_config->controller;
   } else {
     if (options.spheres.empty()) throw Error(ErrorKind::Usage, "--spheres", "", "a control-point YAML is required");
-    if (options.build_model && options.is_control_yaml && !options.is_control_yaml(options.spheres))
-      setup.model = options.build_model(setup.robot, setup.robot_config ? &*setup.robot_config : nullptr, options.spheres);
+    if (!model::isControlYaml(options.spheres))
+      setup.model = buildFromFitSpheres(setup, options.spheres, setup.warnings);
     else
       setup.model = config::readControlYaml(options.spheres);
   }

@@ -2,11 +2,11 @@
 // Everything `sim`, `validate` and `audit` load before they run: the control-point model,
 // the robot's meshes for the ground truth, and the config's `simulation:` section.
 #include <filesystem>
-#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "config/control_model.h"
 #include "robot/robot_config.h"
@@ -23,11 +23,6 @@ struct SimSetupOptions {
   std::string geometry;            // "" = the control model's (collision | visual)
   int coarse_spheres = 0;          // > 0: build a coarse mesh-slice model instead of reading --spheres
   std::map<std::string, std::filesystem::path> package_dirs;
-  // When set and `spheres` is not a control-point YAML (fit's spheres.yaml), builds the
-  // control model from it (the CLI passes its builder: sim sits below it and cannot).
-  std::function<bool(const std::filesystem::path&)> is_control_yaml;
-  std::function<config::ControlModel(const robot::RobotModel&, const robot::RobotConfig*, const std::filesystem::path&)>
-      build_model;
 };
 
 struct SimSetup {
@@ -38,9 +33,17 @@ struct SimSetup {
   SimulationConfig simulation;
   robot::GeometryKind geometry = robot::GeometryKind::Collision;
   std::unique_ptr<MeshGroundTruth> truth;
+  // What loading found worth saying (a recorded file changed since the fit, the model
+  // builder's warnings): the caller says them.
+  std::vector<std::string> warnings;
 };
 
-// Throws the loaders' sg::Errors (Io, ControlYaml, Urdf, RobotConfig, Usage).
-SimSetup loadSimSetup(const SimSetupOptions& options);
+// `spheres` is a control-point YAML or fit's spheres.yaml; from the latter the control model
+// is built (model::buildControlModel, with the config's arms, else the arms the spheres.yaml
+// records, else arms proposed from the URDF). The urdf, config and package directories left
+// empty are taken from what the spheres file records (model::completeFromRecord).
+// Throws the loaders' sg::Errors (Io, ControlYaml, Urdf, RobotConfig, Usage); Usage when no
+// URDF is given or recorded.
+SimSetup loadSimSetup(SimSetupOptions options);
 
 }  // namespace sg::sim

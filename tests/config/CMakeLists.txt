@@ -14,10 +14,3 @@ find_package(urdfdom REQUIRED)
 sg_add_test(test_config_spherized_urdf
   SOURCES test_spherized_urdf.cpp
   LIBS sphereguard::config urdfdom::urdfdom_model)
-
-# The builder lives in the CLI (it needs robot and fit types); compiled in directly here.
-if(TARGET sphereguard::sim)
-  sg_add_test(test_config_builder
-    SOURCES test_control_model_builder.cpp ${PROJECT_SOURCE_DIR}/src/cli/control_model_builder.cpp
-    LIBS sphereguard::config sphereguard::robot sphereguard::sim)
-endif()

@@ -22,7 +22,7 @@
 #include "robot/robot_config.h"
 #include "robot/robot_model.h"
 
-namespace sg::cli {
+namespace sg::model {
 
 struct BuildOptions {
   int pair_samples = 1000;   // random poses for "always" / "never"
@@ -48,4 +48,4 @@ fit::SphereSet sphereSetFromLinkSpheres(const std::vector<config::LinkSphereList
 // A robot config for a robot without one: the arms robot::proposeNamedArms finds and names.
 robot::RobotConfig proposeRobotConfig(const robot::RobotModel& robot);
 
-}  // namespace sg::cli
+}  // namespace sg::model

@@ -1,20 +1,20 @@
 #pragma once
-// Shared by the commands that load a robot (--urdf, --config, --package-dir): loading a robot and its config for buildControlModel,
-// and printing what a built control model holds.
+// Where a command's robot comes from (--urdf, --config, --package-dir, or what a spheres file
+// records), loading it and its config for buildControlModel, and the files a fit wrote.
+// Warnings (a recorded file that changed since the fit, stale metrics) go to `warnings`:
+// the caller says them.
 #include <filesystem>
 #include <map>
 #include <ostream>
 #include <string>
 #include <vector>
 
-#include "cli/control_model_builder.h"
-#include "sim/sim_setup.h"
+#include "fit/sphere_set.h"
+#include "model/control_model_builder.h"
+#include "robot/robot_config.h"
+#include "robot/robot_model.h"
 
-namespace sg::sim {
-class ScenarioSet;
-}
-
-namespace sg::cli {
+namespace sg::model {
 
 struct RobotSource {
   std::string urdf;                        // --urdf ("" = the config's urdf)
@@ -49,11 +49,7 @@ RecordedRobot recordedRobot(const std::filesystem::path& spheres);
 
 // Fills the --urdf, --config and --package-dir that the user left out from what `spheres`
 // records, warning when a recorded file changed since (its hash). Flags given win.
-void completeFromRecord(const std::filesystem::path& spheres, RobotSource& source);
-void completeFromRecord(sim::SimSetupOptions& setup);
-
-// sim::loadSimSetup after completeFromRecord: what sim, validate, audit and tune load.
-sim::SimSetup loadRecordedSimSetup(sim::SimSetupOptions options);
+void completeFromRecord(const std::filesystem::path& spheres, RobotSource& source, std::vector<std::string>& warnings);
 
 // A path as a file in `out_folder` records it: relative to that folder (absolute when on
 // another root).
@@ -68,25 +64,15 @@ void recordSources(config::ControlModel& model, const std::filesystem::path& urd
 // body links that fit recorded in the spheres.yaml, else the proposed one.
 robot::RobotConfig robotConfigFor(const LoadedRobot& robot, const fit::SphereSet& set);
 
+// A robot config for a fit's spheres.yaml built without --config: the arms and body links
+// fit recorded (so that the names are the fit's), else proposed from the URDF.
+robot::RobotConfig configForUnconfiguredFit(const robot::RobotModel& robot, const fit::SphereSet& set);
+
 // A control-point YAML names its format; fit's sphere set names "sphereguard-spheres".
 bool isControlYaml(const std::filesystem::path& path);
 
 // fit's spheres.yaml with the metrics of the metrics.json beside it (when there is one and
 // it describes this spheres.yaml; a stale one is ignored with a warning).
-fit::SphereSet readFitSpheres(const std::filesystem::path& spheres);
+fit::SphereSet readFitSpheres(const std::filesystem::path& spheres, std::vector<std::string>& warnings);
 
-// sim, validate, audit and tune accept fit's spheres.yaml as well as a control-point YAML:
-// this sets the setup's callbacks that build the control model from it (with the config's
-// arms, else the arms the spheres.yaml records, else arms proposed from the URDF),
-// printing the builder's warnings.
-void acceptFitSphereSets(sim::SimSetupOptions& setup);
-
-// "arm left: 7 joints, 24 spheres; body: 3 spheres; ignored pairs: 12 adjacent, ..."
-void printModelSummary(std::ostream& out, const config::ControlModel& model);
-void printWarnings(const std::vector<std::string>& warnings);
-
-// sim, validate and tune: prints where the home pose came from; warns when some sphere pair
-// already repels there.
-void warnIfRepulsingAtHome(const config::ControlModel& model, const sim::ScenarioSet& scenarios);
-
-}  // namespace sg::cli
+}  // namespace sg::model

@@ -5,12 +5,12 @@
 
 #include <set>
 
-#include "cli/control_model_builder.h"
 #include "common/atomic_file.h"
 #include "config/control_yaml.h"
 #include "config/curobo_spheres.h"
 #include "config/link_spheres.h"
 #include "config/source_hash.h"
+#include "model/control_model_builder.h"
 #include "support/test_support.h"
 
 namespace {
@@ -24,13 +24,13 @@ struct Built {
 
 Built buildFromCurobo(const std::filesystem::path& urdf, const std::filesystem::path& curobo, int samples = 300) {
   Built built{sg::robot::RobotModel::load(urdf), sg::config::readCuroboSpheres(curobo), {}, {}};
-  const auto config = sg::cli::proposeRobotConfig(built.robot);
-  sg::cli::BuildOptions options;
+  const auto config = sg::model::proposeRobotConfig(built.robot);
+  sg::model::BuildOptions options;
   options.pair_samples = samples;
   options.extra_ignored_pairs = built.imported.self_collision_ignore;
   options.warnings = &built.warnings;
-  built.model = sg::cli::buildControlModel(
-      built.robot, config, sg::cli::sphereSetFromLinkSpheres(built.imported.links, curobo.string(), "imported curobo"),
+  built.model = sg::model::buildControlModel(
+      built.robot, config, sg::model::sphereSetFromLinkSpheres(built.imported.links, curobo.string(), "imported curobo"),
       options);
   return built;
 }

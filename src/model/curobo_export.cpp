@@ -1,4 +1,4 @@
-#include "cli/curobo_export.h"
+#include "model/curobo_export.h"
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +10,7 @@
 #include "common/error.h"
 #include "config/link_spheres.h"
 
-namespace sg::cli {
+namespace sg::model {
 namespace {
 
 // Distance from p to the box (0 inside) and squared distance to the nearest vertex, for
@@ -195,4 +195,4 @@ config::XrdfDescription xrdfDescription(const robot::RobotModel& robot, const co
   return d;
 }
 
-}  // namespace sg::cli
+}  // namespace sg::model

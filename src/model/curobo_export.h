@@ -11,7 +11,7 @@
 #include "config/xrdf.h"
 #include "robot/robot_model.h"
 
-namespace sg::cli {
+namespace sg::model {
 
 // Our spheres sit on moving bodies, each a URDF link with the links fixed to it merged in
 // (the Panda's hand on panda_link7). Each sphere goes back to the link of that body whose
@@ -30,4 +30,4 @@ config::CuroboRobotConfig curoboRobotConfig(const robot::RobotModel& robot, cons
 // pairs by position; jerk limits are cuRobo's default (URDF and our model have none).
 config::XrdfDescription xrdfDescription(const robot::RobotModel& robot, const config::ControlModel& model);
 
-}  // namespace sg::cli
+}  // namespace sg::model

@@ -1,6 +1,5 @@
-#include "cli/control_model_source.h"
+#include "model/robot_source.h"
 
-#include <iostream>
 #include <map>
 #include <optional>
 
@@ -11,9 +10,8 @@
 #include "common/sha256.h"
 #include "config/control_yaml.h"
 #include "fit/sphere_set_io.h"
-#include "sim/home_check.h"
 
-namespace sg::cli {
+namespace sg::model {
 
 std::map<std::string, std::filesystem::path> parsePackageDirs(const std::vector<std::string>& entries) {
   std::map<std::string, std::filesystem::path> dirs;
@@ -36,14 +34,14 @@ bool isControlYaml(const std::filesystem::path& path) {
   }
 }
 
-fit::SphereSet readFitSpheres(const std::filesystem::path& spheres) {
+fit::SphereSet readFitSpheres(const std::filesystem::path& spheres, std::vector<std::string>& warnings) {
   // Read once: the spheres parsed are the text whose hash is checked against metrics.json.
   const std::string text = readFile(spheres);
   fit::SphereSet set = fit::readOurSpheresText(text, spheres.string());
   const std::filesystem::path metrics = spheres.parent_path() / "metrics.json";
   if (std::filesystem::is_regular_file(metrics) && !fit::readMetricsJson(metrics, set, text))
-    printWarnings({metrics.string() + ": spheres_yaml_sha256: describes another spheres.yaml (a fit interrupted "
-                   "between writing the two?); its metrics are not used: run fit again"});
+    warnings.push_back(metrics.string() + ": spheres_yaml_sha256: describes another spheres.yaml (a fit interrupted "
+                       "between writing the two?); its metrics are not used: run fit again");
   return set;
 }
 
@@ -60,8 +58,16 @@ fs::path resolveRecorded(const std::string& recorded, const fs::path& folder) {
   return beside;
 }
 
-// A robot config for a fit's spheres.yaml built without --config: the arms and body links
-// fit recorded (so that the names are the fit's), else proposed from the URDF.
+void warnIfChanged(const fs::path& file, const std::string& recorded_sha256, const std::string& what,
+                   std::vector<std::string>& warnings) {
+  if (recorded_sha256.empty() || !fs::is_regular_file(file)) return;
+  if (sha256HexOfFile(file) != recorded_sha256)
+    warnings.push_back(file.string() + ": the " + what + " changed since the fit (its SHA-256 differs from the one the "
+                       "spheres file records): fit again if its geometry or joints changed");
+}
+
+}  // namespace
+
 robot::RobotConfig configForUnconfiguredFit(const robot::RobotModel& robot, const fit::SphereSet& set) {
   robot::RobotConfig config = proposeRobotConfig(robot);
   if (!set.robot || set.robot->arms.empty()) return config;
@@ -71,15 +77,6 @@ robot::RobotConfig configForUnconfiguredFit(const robot::RobotModel& robot, cons
   robot::checkRobotConfigAgainst(config, robot);
   return config;
 }
-
-void warnIfChanged(const fs::path& file, const std::string& recorded_sha256, const std::string& what) {
-  if (recorded_sha256.empty() || !fs::is_regular_file(file)) return;
-  if (sha256HexOfFile(file) != recorded_sha256)
-    printWarnings({file.string() + ": the " + what + " changed since the fit (its SHA-256 differs from the one the "
-                   "spheres file records): fit again if its geometry or joints changed"});
-}
-
-}  // namespace
 
 RecordedRobot recordedRobot(const fs::path& spheres) {
   RecordedRobot recorded;
@@ -103,7 +100,7 @@ RecordedRobot recordedRobot(const fs::path& spheres) {
   return recorded;
 }
 
-void completeFromRecord(const fs::path& spheres, RobotSource& source) {
+void completeFromRecord(const fs::path& spheres, RobotSource& source, std::vector<std::string>& warnings) {
   if (spheres.empty() || !fs::is_regular_file(spheres)) return;
   if (!source.urdf.empty() && !source.config.empty()) return;
   const RecordedRobot recorded = recordedRobot(spheres);
@@ -113,7 +110,7 @@ void completeFromRecord(const fs::path& spheres, RobotSource& source) {
       source.missing_urdf = spheres.string() + " records " + recorded.urdf.string() + ", which is not there";
     } else {
       source.urdf = recorded.urdf.string();
-      warnIfChanged(recorded.urdf, recorded.urdf_sha256, "URDF");
+      warnIfChanged(recorded.urdf, recorded.urdf_sha256, "URDF", warnings);
     }
   }
   if (source.config.empty() && !recorded.config.empty()) {
@@ -121,7 +118,7 @@ void completeFromRecord(const fs::path& spheres, RobotSource& source) {
       throw Error(ErrorKind::Usage, spheres.string(), "robot config",
                   "records " + recorded.config.string() + ", which is not there (moved? give --config)");
     source.config = recorded.config.string();
-    warnIfChanged(recorded.config, recorded.config_sha256, "robot config");
+    warnIfChanged(recorded.config, recorded.config_sha256, "robot config", warnings);
   }
   for (const auto& entry : recorded.package_dirs) {
     const std::string package = entry.substr(0, entry.find('='));
@@ -129,25 +126,6 @@ void completeFromRecord(const fs::path& spheres, RobotSource& source) {
     for (const auto& mine : source.package_dirs) given = given || mine.substr(0, mine.find('=')) == package;
     if (!given) source.package_dirs.push_back(entry);
   }
-}
-
-void completeFromRecord(sim::SimSetupOptions& setup) {
-  RobotSource source{setup.urdf.string(), setup.config.string(), {}, {}};
-  for (const auto& [package, dir] : setup.package_dirs) source.package_dirs.push_back(package + "=" + dir.string());
-  completeFromRecord(setup.spheres, source);
-  if (source.urdf.empty())
-    throw Error(ErrorKind::Usage, "--urdf", "",
-                "needed: " + (setup.spheres.empty()          ? std::string("no --spheres given")
-                              : source.missing_urdf.empty() ? setup.spheres.string() + " records no URDF"
-                                                            : source.missing_urdf + " (moved? give --urdf)"));
-  setup.urdf = source.urdf;
-  setup.config = source.config;
-  setup.package_dirs = parsePackageDirs(source.package_dirs);
-}
-
-sim::SimSetup loadRecordedSimSetup(sim::SimSetupOptions options) {
-  completeFromRecord(options);
-  return sim::loadSimSetup(options);
 }
 
 std::string pathRecordedIn(const fs::path& path, const fs::path& out_folder) {
@@ -164,21 +142,6 @@ void recordSources(config::ControlModel& model, const fs::path& urdf, const fs::
   model.robot_config = pathRecordedIn(config, folder);
   model.package_dirs.clear();
   for (const auto& [package, dir] : package_dirs) model.package_dirs.emplace_back(package, pathRecordedIn(dir, folder));
-}
-
-void acceptFitSphereSets(sim::SimSetupOptions& setup) {
-  setup.is_control_yaml = isControlYaml;
-  setup.build_model = [](const robot::RobotModel& robot, const robot::RobotConfig* config,
-                         const std::filesystem::path& spheres) {
-    const fit::SphereSet set = readFitSpheres(spheres);
-    std::vector<std::string> warnings;
-    BuildOptions build;
-    build.warnings = &warnings;
-    config::ControlModel model =
-        buildControlModel(robot, config ? *config : configForUnconfiguredFit(robot, set), set, build);
-    printWarnings(warnings);
-    return model;
-  };
 }
 
 robot::RobotConfig robotConfigFor(const LoadedRobot& robot, const fit::SphereSet& set) {
@@ -205,30 +168,4 @@ LoadedRobot loadRobotSource(const RobotSource& source) {
   return {std::move(model), std::move(proposed), false};
 }
 
-void printModelSummary(std::ostream& out, const config::ControlModel& model) {
-  for (const auto& arm : model.arms)
-    out << "  arm " << arm.name << ": " << arm.chain.baseLink() << " -> " << arm.chain.tipLink() << ", "
-        << arm.chain.dof() << " joints, " << arm.spheres.size() << " control spheres\n";
-  out << "  body: " << model.body.size() << " static spheres on " << model.body_links.size() << " links\n";
-  std::map<std::string, int> reasons;
-  for (const auto& p : model.ignored_pairs) ++reasons[p.reason];
-  out << "  ignored link pairs: " << model.ignored_pairs.size();
-  std::string sep = " (";
-  for (const auto& [reason, count] : reasons) {
-    out << sep << count << " " << reason;
-    sep = ", ";
-  }
-  out << (reasons.empty() ? "" : ")") << "\n";
-}
-
-void printWarnings(const std::vector<std::string>& warnings) {
-  std::cout.flush();
-  for (const auto& w : warnings) std::cerr << "sphereguard: warning: " << w << "\n";
-}
-
-void warnIfRepulsingAtHome(const config::ControlModel& model, const sim::ScenarioSet& scenarios) {
-  std::cout << "home pose: " << scenarios.homeNote() << "\n";
-  if (const auto repulsion = sim::repulsionAtHome(model, scenarios)) printWarnings({sim::homeRepulsionWarning(*repulsion)});
-}
-
-}  // namespace sg::cli
+}  // namespace sg::model

@@ -1,4 +1,4 @@
-#include "cli/control_model_builder.h"
+#include "model/control_model_builder.h"
 
 #include <algorithm>
 #include <cmath>
@@ -12,8 +12,9 @@
 #include "config/control_yaml.h"
 #include "config/source_hash.h"
 #include "robot/arm_naming.h"
+#include "robot/tree_kinematics.h"
 
-namespace sg::cli {
+namespace sg::model {
 namespace {
 
 // Where a sphere-carrying link ends up in the control model.
@@ -27,57 +28,6 @@ struct Placement {
 void warn(const BuildOptions& options, const std::string& text) {
   if (options.warnings != nullptr) options.warnings->push_back(text);
 }
-
-// Forward kinematics of the whole tree (every link, root frame) for one joint vector.
-class TreeKinematics {
- public:
-  explicit TreeKinematics(const robot::RobotModel& robot) : robot_(robot) {
-    for (size_t i = 0; i < robot.links().size(); ++i) link_index_[robot.links()[i].name] = i;
-    for (const auto& link : robot.links()) {
-      Step step;
-      if (!link.parent_joint.empty()) {
-        step.joint = robot.findJoint(link.parent_joint);
-        step.parent = static_cast<int>(link_index_.at(step.joint->parent_link));
-        if (step.joint->movable()) step.variable = static_cast<int>(movable_.size()), movable_.push_back(step.joint);
-      }
-      steps_.push_back(step);
-    }
-  }
-  const std::vector<const robot::Joint*>& movableJoints() const { return movable_; }
-  size_t indexOf(const std::string& link) const { return link_index_.at(link); }
-
-  // Links are in tree order (parents first), so one pass suffices.
-  void poses(const std::vector<double>& q, std::vector<Eigen::Isometry3d>& out) const {
-    out.resize(steps_.size());
-    for (size_t i = 0; i < steps_.size(); ++i) {
-      const Step& step = steps_[i];
-      if (step.joint == nullptr) {
-        out[i] = Eigen::Isometry3d::Identity();
-        continue;
-      }
-      Eigen::Isometry3d pose = out[static_cast<size_t>(step.parent)] * step.joint->origin;
-      if (step.variable >= 0) {
-        const double value = q[static_cast<size_t>(step.variable)];
-        if (step.joint->kind == robot::JointKind::Prismatic)
-          pose.translate(step.joint->axis.normalized() * value);
-        else
-          pose.rotate(Eigen::AngleAxisd(value, step.joint->axis.normalized()));
-      }
-      out[i] = pose;
-    }
-  }
-
- private:
-  struct Step {
-    const robot::Joint* joint = nullptr;
-    int parent = -1;
-    int variable = -1;
-  };
-  const robot::RobotModel& robot_;
-  std::map<std::string, size_t> link_index_;
-  std::vector<Step> steps_;
-  std::vector<const robot::Joint*> movable_;
-};
 
 std::pair<double, double> sampleRange(const robot::Joint& joint) {
   const bool unlimited = joint.kind == robot::JointKind::Continuous || !std::isfinite(joint.lower) ||
@@ -134,7 +84,7 @@ std::string rigidRoot(const robot::RobotModel& robot, const std::string& link) {
 
 std::vector<config::IgnoredPair> generateIgnoredPairs(const robot::RobotModel& robot, const std::vector<LinkBalls>& balls,
                                                       const BuildOptions& options) {
-  const TreeKinematics tree(robot);
+  const robot::TreeKinematics tree(robot);
   std::vector<config::IgnoredPair> pairs;
   const size_t n = balls.size();
   std::vector<std::vector<bool>> decided(n, std::vector<bool>(n, false));
@@ -207,15 +157,9 @@ std::vector<config::IgnoredPair> generateIgnoredPairs(const robot::RobotModel& r
   return pairs;
 }
 
-}  // namespace
-
-config::ControlModel buildControlModel(const robot::RobotModel& robot, const robot::RobotConfig& config,
-                                       const fit::SphereSet& spheres, const BuildOptions& options) {
-  config::ControlModel model;
-  model.robot_name = config.robot.empty() ? robot.name() : config.robot;
-  model.urdf = robot.urdfPath().string();
-  model.geometry = robot::geometryKindName(config.geometry);
+std::vector<config::ArmModel> buildArms(const robot::RobotModel& robot, const robot::RobotConfig& config) {
   if (config.arms.empty()) throw Error(ErrorKind::RobotConfig, config.file.string(), "arms", "no arm to build");
+  std::vector<config::ArmModel> arms;
   for (const auto& spec : config.arms) {
     config::ArmModel arm;
     arm.name = spec.name;
@@ -224,54 +168,62 @@ config::ControlModel buildControlModel(const robot::RobotModel& robot, const rob
     for (auto& joint : joints) joint.max_acceleration = config.accelerationOf(joint.name, joint.max_velocity);
     arm.chain = kin::Chain(chain.baseLink(), chain.mount(), std::move(joints), chain.tipLink(), chain.tipOffset());
     arm.tool_frame = spec.tool;
-    model.arms.push_back(std::move(arm));
+    arms.push_back(std::move(arm));
   }
+  return arms;
+}
 
-  // Where each link's spheres go: the arm frame it is, or the arm frame it hangs from, even
-  // when the config lists it among body_links (links fitted outside the arms' chains): a
-  // gripper finger moves with the hand, and as a static sphere at its zero-pose place it
-  // would be an obstacle the hand can never leave. Links that hang from no moving arm frame
-  // are the static body, and so is a listed link that is an arm's base (a torso both arms
-  // stand on belongs to neither).
-  const std::set<std::string> body_links(config.body_links.begin(), config.body_links.end());
-  auto place = [&](const std::string& link_name) {
-    Placement placement;
-    const bool listed = body_links.count(link_name) > 0;
-    Eigen::Isometry3d ancestor_to_link = Eigen::Isometry3d::Identity();
-    std::vector<std::string> frozen_joints;
-    for (const robot::Link* current = &robot.link(link_name);;) {
-      for (size_t a = 0; a < model.arms.size(); ++a) {
-        const int frame = model.arms[a].chain.frameOfLink(current->name);
-        if (frame > 0 || (frame == 0 && current->name == link_name && !listed)) {
-          placement.arm = static_cast<int>(a);
-          placement.frame = frame;
-          placement.attached = current->name != link_name;
-          placement.offset = ancestor_to_link;
-          // A link on a prismatic joint of its own (a finger) was fitted over that joint's whole
-          // travel (fit/joint_sweep.h): at 0 its spheres still cover it. Any other frozen joint
-          // moves the link away from them.
-          const robot::Joint* own = robot.findJoint(robot.link(link_name).parent_joint);
-          const bool swept = frozen_joints.size() == 1 && own != nullptr && own->name == frozen_joints.front() &&
-                             own->kind == robot::JointKind::Prismatic;
-          if (!frozen_joints.empty() && !swept)
-            warn(options, "link " + link_name + " moves with joint(s) outside every arm (" + frozen_joints.front() +
-                              (frozen_joints.size() > 1 ? ", ..." : "") + "): its spheres ride on arm " +
-                              model.arms[a].name + " frame " + std::to_string(frame) + " with those joints at 0");
-          return placement;
-        }
+// Where a link's spheres go: the arm frame it is, or the arm frame it hangs from, even when
+// the config lists it among body_links (links fitted outside the arms' chains): a gripper
+// finger moves with the hand, and as a static sphere at its zero-pose place it would be an
+// obstacle the hand can never leave. Links that hang from no moving arm frame are the
+// static body, and so is a listed link that is an arm's base (a torso both arms stand on
+// belongs to neither).
+Placement placeLink(const robot::RobotModel& robot, const std::vector<config::ArmModel>& arms,
+                    const std::set<std::string>& body_links, const std::string& link_name, const BuildOptions& options) {
+  Placement placement;
+  const bool listed = body_links.count(link_name) > 0;
+  Eigen::Isometry3d ancestor_to_link = Eigen::Isometry3d::Identity();
+  std::vector<std::string> frozen_joints;
+  for (const robot::Link* current = &robot.link(link_name);;) {
+    for (size_t a = 0; a < arms.size(); ++a) {
+      const int frame = arms[a].chain.frameOfLink(current->name);
+      if (frame > 0 || (frame == 0 && current->name == link_name && !listed)) {
+        placement.arm = static_cast<int>(a);
+        placement.frame = frame;
+        placement.attached = current->name != link_name;
+        placement.offset = ancestor_to_link;
+        // A link on a prismatic joint of its own (a finger) was fitted over that joint's whole
+        // travel (fit/joint_sweep.h): at 0 its spheres still cover it. Any other frozen joint
+        // moves the link away from them.
+        const robot::Joint* own = robot.findJoint(robot.link(link_name).parent_joint);
+        const bool swept = frozen_joints.size() == 1 && own != nullptr && own->name == frozen_joints.front() &&
+                           own->kind == robot::JointKind::Prismatic;
+        if (!frozen_joints.empty() && !swept)
+          warn(options, "link " + link_name + " moves with joint(s) outside every arm (" + frozen_joints.front() +
+                            (frozen_joints.size() > 1 ? ", ..." : "") + "): its spheres ride on arm " + arms[a].name +
+                            " frame " + std::to_string(frame) + " with those joints at 0");
+        return placement;
       }
-      if (current->parent_joint.empty()) return placement;  // reached the root: body
-      const robot::Joint& joint = *robot.findJoint(current->parent_joint);
-      if (joint.movable()) frozen_joints.push_back(joint.name);
-      ancestor_to_link = joint.origin * ancestor_to_link;
-      current = &robot.link(joint.parent_link);
     }
-  };
+    if (current->parent_joint.empty()) return placement;  // reached the root: body
+    const robot::Joint& joint = *robot.findJoint(current->parent_joint);
+    if (joint.movable()) frozen_joints.push_back(joint.name);
+    ancestor_to_link = joint.origin * ancestor_to_link;
+    current = &robot.link(joint.parent_link);
+  }
+}
 
+// Every link's spheres into the model: on its arm's frame (control points ordered along each
+// chain, frame by frame, the set's order within a frame), or as static body spheres at the
+// zero pose. Returns the links' spheres for the pair sampling.
+std::vector<LinkBalls> placeSpheres(const robot::RobotModel& robot, const robot::RobotConfig& config,
+                                    const fit::SphereSet& spheres, const BuildOptions& options,
+                                    config::ControlModel& model) {
+  const std::set<std::string> body_links(config.body_links.begin(), config.body_links.end());
   std::vector<LinkBalls> balls;
   std::vector<config::ControlSphere> arm_spheres;
   std::vector<int> arm_of_sphere;
-  std::set<std::string> attached_done;
   std::set<std::string> seen_links;
   for (const auto& link : spheres.links) {
     if (link.spheres.empty()) continue;
@@ -282,7 +234,7 @@ config::ControlModel buildControlModel(const robot::RobotModel& robot, const rob
       throw Error(ErrorKind::Urdf, spheres.source, "link " + link.link, "appears twice in the sphere set");
     const double margin = config.marginOf(link.link);
     balls.push_back({0, link.link, link.spheres, margin});
-    const Placement placement = place(link.link);
+    const Placement placement = placeLink(robot, model.arms, body_links, link.link, options);
     if (placement.arm < 0) {
       const Eigen::Isometry3d pose = robot.zeroPose(link.link);
       model.body_links.push_back({link.link, pose});
@@ -298,23 +250,23 @@ config::ControlModel buildControlModel(const robot::RobotModel& robot, const rob
       arm_of_sphere.push_back(placement.arm);
     }
   }
-  // Control points ordered along each chain (frame by frame), the set's order within a frame.
   std::vector<size_t> order(arm_spheres.size());
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return arm_spheres[a].frame < arm_spheres[b].frame; });
   for (size_t i : order) model.arms[static_cast<size_t>(arm_of_sphere[i])].spheres.push_back(arm_spheres[i]);
   for (const auto& arm : model.arms)
     if (arm.spheres.empty()) warn(options, "arm " + arm.name + " has no spheres: the controller cannot protect it");
+  return balls;
+}
 
-  model.controller = config.controller;
-  // A one-arm robot can hit only its body and itself: unless the config says otherwise its
-  // controller compares its own links too (two joints apart or more, not ignored).
-  if (model.arms.size() == 1 && !config.intra_arm_pairs_given) model.controller.intra_arm_pairs = true;
-
+// The fit's metrics of every link that has them (an imported set was never measured: no
+// zeros posing as metrics).
+std::vector<config::LinkMetrics> linkMetrics(const fit::SphereSet& spheres) {
+  std::vector<config::LinkMetrics> metrics;
   for (const auto& link : spheres.links) {
     if (link.spheres.empty()) continue;
     const fit::Metrics& m = link.metrics;
-    if (m.n == 0) continue;  // never measured (an imported set): no zeros posing as metrics
+    if (m.n == 0) continue;
     config::LinkMetrics out;
     out.link = link.link;
     out.n = static_cast<int>(link.spheres.size());
@@ -327,31 +279,34 @@ config::ControlModel buildControlModel(const robot::RobotModel& robot, const rob
     out.fit_seconds = m.fit_seconds;
     out.certified_gap_bound = m.certified_gap_bound;
     out.certification_growth = m.certification_growth;
-    model.metrics.push_back(out);
+    metrics.push_back(out);
   }
+  return metrics;
+}
 
-  if (options.hash_sources) {
-    std::vector<std::filesystem::path> meshes;
-    for (const auto& link : robot.links())
-      for (const auto& element : link.geometry(config.geometry).elements)
-        if (element.shape == robot::GeometryElement::Shape::Mesh && !element.source.empty()) {
-          if (std::filesystem::is_regular_file(element.source))
-            meshes.emplace_back(element.source);
-          else
-            warn(options, "mesh " + element.source + " of link " + link.name + " is missing: not in the source hash");
-        }
-    const config::SourceFiles files = config::hashSourceFiles(robot.urdfPath(), meshes);
-    model.source_hash = files.hash;
-    model.source_files = files.relative_paths;
-  }
+// The URDF and the meshes of the fitted geometry, hashed (a missing mesh is left out, said).
+void hashSources(const robot::RobotModel& robot, robot::GeometryKind kind, const BuildOptions& options,
+                 config::ControlModel& model) {
+  std::vector<std::filesystem::path> meshes;
+  for (const auto& link : robot.links())
+    for (const auto& element : link.geometry(kind).elements)
+      if (element.shape == robot::GeometryElement::Shape::Mesh && !element.source.empty()) {
+        if (std::filesystem::is_regular_file(element.source))
+          meshes.emplace_back(element.source);
+        else
+          warn(options, "mesh " + element.source + " of link " + link.name + " is missing: not in the source hash");
+      }
+  const config::SourceFiles files = config::hashSourceFiles(robot.urdfPath(), meshes);
+  model.source_hash = files.hash;
+  model.source_files = files.relative_paths;
+}
 
-  for (auto& b : balls) b.link_index = 0;  // filled below by TreeKinematics' index
-  if (options.generate_ignored_pairs) {
-    const TreeKinematics tree(robot);
-    for (auto& b : balls) b.link_index = tree.indexOf(b.link);
-    model.ignored_pairs = generateIgnoredPairs(robot, balls, options);
-  }
-  // Extra pairs: both names must be URDF links, and carry spheres for the pair to matter.
+// The caller's extra pairs: both names must be URDF links, and carry spheres for the pair to
+// matter; a pair already ignored is not listed twice.
+void addExtraIgnoredPairs(const robot::RobotModel& robot, const std::vector<LinkBalls>& balls,
+                          const BuildOptions& options, config::ControlModel& model) {
+  std::set<std::string> with_spheres;
+  for (const auto& b : balls) with_spheres.insert(b.link);
   std::set<std::pair<std::string, std::string>> present;
   for (const auto& p : model.ignored_pairs) present.insert(std::minmax(p.link_a, p.link_b));
   for (const auto& p : options.extra_ignored_pairs) {
@@ -362,7 +317,7 @@ config::ControlModel buildControlModel(const robot::RobotModel& robot, const rob
         usable = false;
         break;
       }
-      if (seen_links.count(*name) == 0) {
+      if (with_spheres.count(*name) == 0) {
         usable = false;  // a link without spheres is never compared anyway
         break;
       }
@@ -370,6 +325,31 @@ config::ControlModel buildControlModel(const robot::RobotModel& robot, const rob
     if (!usable || p.link_a == p.link_b) continue;
     if (present.insert(std::minmax(p.link_a, p.link_b)).second) model.ignored_pairs.push_back({p.link_a, p.link_b, "user"});
   }
+}
+
+}  // namespace
+
+config::ControlModel buildControlModel(const robot::RobotModel& robot, const robot::RobotConfig& config,
+                                       const fit::SphereSet& spheres, const BuildOptions& options) {
+  config::ControlModel model;
+  model.robot_name = config.robot.empty() ? robot.name() : config.robot;
+  model.urdf = robot.urdfPath().string();
+  model.geometry = robot::geometryKindName(config.geometry);
+  model.arms = buildArms(robot, config);
+  std::vector<LinkBalls> balls = placeSpheres(robot, config, spheres, options, model);
+
+  model.controller = config.controller;
+  // A one-arm robot can hit only its body and itself: unless the config says otherwise its
+  // controller compares its own links too (two joints apart or more, not ignored).
+  if (model.arms.size() == 1 && !config.intra_arm_pairs_given) model.controller.intra_arm_pairs = true;
+  model.metrics = linkMetrics(spheres);
+  if (options.hash_sources) hashSources(robot, config.geometry, options, model);
+  if (options.generate_ignored_pairs) {
+    const robot::TreeKinematics tree(robot);
+    for (auto& b : balls) b.link_index = tree.indexOf(b.link);
+    model.ignored_pairs = generateIgnoredPairs(robot, balls, options);
+  }
+  addExtraIgnoredPairs(robot, balls, options, model);
   return model;
 }
 
@@ -400,4 +380,4 @@ robot::RobotConfig proposeRobotConfig(const robot::RobotModel& robot) {
   return config;
 }
 
-}  // namespace sg::cli
+}  // namespace sg::model

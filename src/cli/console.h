@@ -1,0 +1,26 @@
+#pragma once
+// What several commands print the same way: a built control model's summary, warnings, and
+// the home pose's note.
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "config/control_model.h"
+
+namespace sg::sim {
+class ScenarioSet;
+}
+
+namespace sg::cli {
+
+// "arm left: 7 joints, 24 spheres; body: 3 spheres; ignored pairs: 12 adjacent, ..."
+void printModelSummary(std::ostream& out, const config::ControlModel& model);
+// One "sphereguard: warning: ..." line each on stderr (stdout flushed first, so that the two
+// interleave in order).
+void printWarnings(const std::vector<std::string>& warnings);
+
+// sim, validate and tune: prints where the home pose came from; warns when some sphere pair
+// already repels there.
+void warnIfRepulsingAtHome(const config::ControlModel& model, const sim::ScenarioSet& scenarios);
+
+}  // namespace sg::cli
