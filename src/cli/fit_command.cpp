@@ -72,7 +72,7 @@ std::string metricsTable(const fit::SphereSet& set) {
 }
 
 // The fit's outputs. The control-point YAML (config::writeControlYaml of
-// cli::buildControlModel) is written by `export`; this is the one place to switch `fit`
+// model::buildControlModel) is written by `export`; this is the one place to switch `fit`
 // over to writing it as well.
 // Each file is atomic, the pair is not: metrics.json goes first and records the SHA-256 of
 // the spheres.yaml it belongs to, so a run killed between the two renames leaves new

@@ -9,6 +9,8 @@
 #include <utility>
 #include <vector>
 
+#include "config/sphere.h"
+#include "config/sphere_metrics.h"
 #include "kinematics/chain.h"
 
 namespace sg::config {
@@ -16,11 +18,11 @@ namespace sg::config {
 inline constexpr const char* kFormatName = "sphereguard-control-points";
 inline constexpr int kFormatVersion = 1;
 
-struct ControlSphere {
+// A control point: a sphere (center in the frame of `frame`, the moving link's frame;
+// geometric radius r_i) fixed to an arm's link.
+struct ControlSphere : Sphere {
   std::string link;                  // link the sphere is fixed to
   int frame = 0;                     // index of the last joint before it (0 = arm base link)
-  Eigen::Vector3d center = Eigen::Vector3d::Zero();  // in the frame of `frame` (the moving link's frame)
-  double radius = 0;                 // geometric radius r_i
   double margin = 0;                 // m_i; influence radius R_i = r_i + m_i
 };
 
@@ -43,10 +45,8 @@ struct ArmModel {
 };
 
 // Static spheres of links that do not move with an arm (torso, head), in the root frame.
-struct BodySphere {
+struct BodySphere : Sphere {         // center in the root frame
   std::string link;
-  Eigen::Vector3d center = Eigen::Vector3d::Zero();  // root frame
-  double radius = 0;
   double margin = 0;
 };
 
@@ -111,11 +111,10 @@ struct ControllerParameters {
   bool bodyPairsOn(int arm_count = 2) const { return body_pairs.value_or(mode == ControllerMode::Guarded || arm_count == 1); }
 };
 
-struct LinkMetrics {
+// A link's metrics as the YAML records them: the fit's (SphereMetrics) but its volumes and
+// area, which only totals need.
+struct LinkMetrics : SphereMetrics {
   std::string link;
-  int n = 0;
-  double surface_coverage = 0, gap_max = 0, gap_p95 = 0, volume_ratio = 0, excess_ratio = 0,
-         protrusion_max = 0, fit_seconds = 0, certified_gap_bound = 0, certification_growth = 0;
 };
 
 // The rpy a file gave for a rotation. Rotations are held as matrices, and rpy → matrix →

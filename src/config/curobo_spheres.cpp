@@ -55,7 +55,7 @@ void readCuroboSphereMap(const Source& source, const YAML::Node& map, const std:
       const YAML::Node center = sphere["center"];
       if (!center.IsSequence() || center.size() != 3)
         fail(source, center.Mark(), sphere_path + ".center", "must be a list of 3 numbers");
-      LinkSphere s;
+      Sphere s;
       for (size_t d = 0; d < 3; ++d) s.center[static_cast<int>(d)] = curoboNumber(source, center[d], indexPath(sphere_path + ".center", d));
       s.radius = curoboNumber(source, sphere["radius"], sphere_path + ".radius");
       if (s.radius <= 0) {

@@ -9,14 +9,9 @@
 
 namespace sg::config {
 
-struct LinkSphere {
-  Eigen::Vector3d center = Eigen::Vector3d::Zero();  // in the link's frame
-  double radius = 0;                                 // geometric radius (no margin)
-};
-
 struct LinkSphereList {
   std::string link;
-  std::vector<LinkSphere> spheres;
+  std::vector<Sphere> spheres;       // centers in the link's frame
 };
 
 // Arm spheres (frame spheres as they are, attached links' spheres moved back into their

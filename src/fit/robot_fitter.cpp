@@ -36,6 +36,7 @@ constexpr double kTrialEffort = 0.5;
 // Everything known about one link while the robot is fitted.
 struct LinkJob {
   std::string link;
+  int arm = -1;                  // index into RobotFitOptions::arms; -1: a body link
   std::optional<geometry::MeshShape> shape;
   std::unique_ptr<LinkFitter> fitter;
   std::map<int, LinkFit> fits;   // final fits by sphere count
@@ -224,88 +225,84 @@ geometry::MeshShape linkShape(const robot::RobotModel& model, const std::string&
   }
 }
 
-SphereSet fitRobot(const robot::RobotModel& model, const RobotFitOptions& options, const LinkProgress& progress) {
-  const auto start = Clock::now();
-  SphereSet result;
-  result.source = "sphereguard fit";
+namespace {
 
-  // Links in a stable order: arms first (base to tip), then the body links.
-  std::vector<std::string> names;
-  std::vector<int> arm_of;
+// One job per moving body in a stable order, arms first (base to tip), then the body links,
+// each with its shape built (in parallel). A body without geometry has nothing to cover and
+// is skipped (its job says why); geometry that is there but unusable (flat, enclosing no
+// volume) must not silently go uncovered: linkShape's sg::Error(Geometry) ends the fit.
+std::vector<LinkJob> linkJobs(const robot::RobotModel& model, const RobotFitOptions& options) {
+  std::vector<LinkJob> jobs;
   std::set<std::string> seen;
   auto addLink = [&](const std::string& link, int arm) {
     const std::string body = model.movingAncestor(link).first;
     if (!seen.insert(body).second) return;
-    names.push_back(body);
-    arm_of.push_back(arm);
+    jobs.emplace_back();
+    jobs.back().link = body;
+    jobs.back().arm = arm;
   };
   for (size_t a = 0; a < options.arms.size(); ++a)
     for (const auto& link : options.arms[a].links) addLink(link, static_cast<int>(a));
   for (const auto& link : options.body_links) addLink(link, -1);
-
-  std::vector<LinkJob> jobs(names.size());
-  for (size_t i = 0; i < names.size(); ++i) jobs[i].link = names[i];
-  std::mutex report_mutex;
   parallelFor(jobs.size(), options.threads, [&](size_t i) {
     LinkJob& job = jobs[i];
-    // A body without geometry has nothing to cover and is skipped (and said); geometry that
-    // is there but unusable (flat, enclosing no volume) must not silently go uncovered:
-    // linkShape's sg::Error(Geometry) ends the fit.
     if (model.rigidBodyMesh(job.link, options.geometry).empty()) {
       job.skip_reason = std::string("has no ") + robot::geometryKindName(options.geometry) + " geometry";
       return;
     }
     job.shape.emplace(linkShape(model, job.link, options.geometry));
   });
-  std::vector<std::string> skipped;
-  for (auto& job : jobs)
-    if (!job.skip_reason.empty()) skipped.push_back(job.link + " (" + job.skip_reason + ")");
+  return jobs;
+}
 
-  // Mirroring: fit arms[0], carry it to arms[1] when the plane maps one onto the other.
-  std::ostringstream note;
-  if (options.mirror) {
-    if (options.arms.size() != 2) {
-      note << "mirror: needs exactly two arms, fitted each link instead. ";
-    } else {
-      std::vector<MirrorPair> mirror_pairs;
-      std::vector<int> first, second;
-      for (size_t i = 0; i < jobs.size(); ++i) {
-        if (!jobs[i].shape) continue;
-        if (arm_of[i] == 0) first.push_back(static_cast<int>(i));
-        if (arm_of[i] == 1) second.push_back(static_cast<int>(i));
-      }
-      if (first.size() != second.size() || first.empty()) {
-        note << "mirror: the arms have different link counts, fitted each link instead. ";
-      } else {
-        for (size_t j = 0; j < first.size(); ++j) {
-          MirrorPair p;
-          p.from = &*jobs[static_cast<size_t>(first[j])].shape;
-          p.to = &*jobs[static_cast<size_t>(second[j])].shape;
-          p.from_pose = model.zeroPose(jobs[static_cast<size_t>(first[j])].link);
-          p.to_pose = model.zeroPose(jobs[static_cast<size_t>(second[j])].link);
-          mirror_pairs.push_back(p);
-        }
-        const MirrorPlane plane = detectMirrorPlane(mirror_pairs);
-        note.setf(std::ios::fixed);
-        note.precision(4);
-        note << "mirror plane n=(" << plane.normal.x() << ", " << plane.normal.y() << ", " << plane.normal.z()
-             << ") d=" << plane.offset << " residual " << plane.residual * 1000 << " mm";
-        if (plane.residual <= options.mirror_tolerance) {
-          note << ": " << options.arms[1].name << " mirrored from " << options.arms[0].name << ". ";
-          for (size_t j = 0; j < first.size(); ++j) {
-            LinkJob& to = jobs[static_cast<size_t>(second[j])];
-            to.mirror_of = first[j];
-            to.mirror_pair = mirror_pairs[j];
-            to.mirror_plane = plane;
-          }
-        } else {
-          note << " > " << options.mirror_tolerance * 1000 << " mm: not mirror images, fitted each arm. ";
-        }
-      }
-    }
+// Mirroring: arms[1]'s jobs take arms[0]'s spheres when a plane maps one arm onto the other
+// within the tolerance. What was found goes into `note`.
+void planMirroring(const robot::RobotModel& model, const RobotFitOptions& options, std::vector<LinkJob>& jobs,
+                   std::ostringstream& note) {
+  if (options.arms.size() != 2) {
+    note << "mirror: needs exactly two arms, fitted each link instead. ";
+    return;
   }
+  std::vector<MirrorPair> mirror_pairs;
+  std::vector<int> first, second;
+  for (size_t i = 0; i < jobs.size(); ++i) {
+    if (!jobs[i].shape) continue;
+    if (jobs[i].arm == 0) first.push_back(static_cast<int>(i));
+    if (jobs[i].arm == 1) second.push_back(static_cast<int>(i));
+  }
+  if (first.size() != second.size() || first.empty()) {
+    note << "mirror: the arms have different link counts, fitted each link instead. ";
+    return;
+  }
+  for (size_t j = 0; j < first.size(); ++j) {
+    MirrorPair p;
+    p.from = &*jobs[static_cast<size_t>(first[j])].shape;
+    p.to = &*jobs[static_cast<size_t>(second[j])].shape;
+    p.from_pose = model.zeroPose(jobs[static_cast<size_t>(first[j])].link);
+    p.to_pose = model.zeroPose(jobs[static_cast<size_t>(second[j])].link);
+    mirror_pairs.push_back(p);
+  }
+  const MirrorPlane plane = detectMirrorPlane(mirror_pairs);
+  note.setf(std::ios::fixed);
+  note.precision(4);
+  note << "mirror plane n=(" << plane.normal.x() << ", " << plane.normal.y() << ", " << plane.normal.z()
+       << ") d=" << plane.offset << " residual " << plane.residual * 1000 << " mm";
+  if (plane.residual > options.mirror_tolerance) {
+    note << " > " << options.mirror_tolerance * 1000 << " mm: not mirror images, fitted each arm. ";
+    return;
+  }
+  note << ": " << options.arms[1].name << " mirrored from " << options.arms[0].name << ". ";
+  for (size_t j = 0; j < first.size(); ++j) {
+    LinkJob& to = jobs[static_cast<size_t>(second[j])];
+    to.mirror_of = first[j];
+    to.mirror_pair = mirror_pairs[j];
+    to.mirror_plane = plane;
+  }
+}
 
-  // Fitters for the links that are fitted (not mirrored).
+// The jobs that are fitted (not mirrored), each with its fitter and the count an override
+// fixes.
+std::vector<LinkJob*> prepareFitters(const RobotFitOptions& options, std::vector<LinkJob>& jobs) {
   std::vector<LinkJob*> fitted;
   for (auto& job : jobs)
     if (job.shape && job.mirror_of < 0) fitted.push_back(&job);
@@ -325,14 +322,43 @@ SphereSet fitRobot(const robot::RobotModel& model, const RobotFitOptions& option
       job->fixed_count = true;
     }
   }
+  return fitted;
+}
 
-  // Sphere counts.
+// Each arm is a group with the per-arm budget; the body links (not in an arm: torso, head,
+// pedestal) together form one more group with the same budget. A fixed share per body link
+// (an arm link's average, about one sphere) let one sphere of a torso dominate the robot's
+// excess (demo at 10/arm: 0.92 of the cylinder model's).
+void allocatePerArm(const RobotFitOptions& options, const std::vector<LinkJob*>& fitted) {
   auto fittedOfArm = [&](int arm) {
     std::vector<LinkJob*> group;
     for (auto* job : fitted)
-      if (arm_of[static_cast<size_t>(job - jobs.data())] == arm) group.push_back(job);
+      if (job->arm == arm) group.push_back(job);
     return group;
   };
+  std::vector<std::vector<LinkJob*>> groups;
+  for (size_t a = 0; a < options.arms.size(); ++a) groups.push_back(fittedOfArm(static_cast<int>(a)));
+  if (auto body = fittedOfArm(-1); !body.empty()) groups.push_back(std::move(body));
+  // The groups are allocated side by side, the workers shared among them: one arm's
+  // allocation alone keeps two workers busy only part of the time.
+  const int workers = workerCount(options.threads);
+  const int per_group = std::max(1, workers / std::max(1, static_cast<int>(groups.size())));
+  parallelFor(groups.size(), workers, [&](size_t g) {
+    int budget = options.count;
+    int free_links = 0;
+    for (auto* job : groups[g]) {
+      if (job->fixed_count)
+        budget -= job->count;
+      else
+        ++free_links;
+    }
+    // Never fewer than one sphere per link, whatever the overrides took.
+    allocateByNeed(groups[g], std::max(budget, free_links), per_group);
+  });
+}
+
+// Every fitted job's sphere count under the budget.
+void allocateCounts(const RobotFitOptions& options, const std::vector<LinkJob*>& fitted) {
   switch (options.budget) {
     case SphereBudget::PerLink:
       for (auto* job : fitted)
@@ -345,32 +371,9 @@ SphereSet fitRobot(const robot::RobotModel& model, const RobotFitOptions& option
       allocateByNeed(fitted, budget, options.threads);
       break;
     }
-    case SphereBudget::PerArm: {
-      // Each arm is a group with the per-arm budget; the body links (not in an arm: torso,
-      // head, pedestal) together form one more group with the same budget. A fixed share
-      // per body link (an arm link's average, about one sphere) let one sphere of a torso
-      // dominate the robot's excess (demo at 10/arm: 0.92 of the cylinder model's).
-      std::vector<std::vector<LinkJob*>> groups;
-      for (size_t a = 0; a < options.arms.size(); ++a) groups.push_back(fittedOfArm(static_cast<int>(a)));
-      if (auto body = fittedOfArm(-1); !body.empty()) groups.push_back(std::move(body));
-      // The groups are allocated side by side, the workers shared among them: one arm's
-      // allocation alone keeps two workers busy only part of the time.
-      const int workers = workerCount(options.threads);
-      const int per_group = std::max(1, workers / std::max(1, static_cast<int>(groups.size())));
-      parallelFor(groups.size(), workers, [&](size_t g) {
-        int budget = options.count;
-        int free_links = 0;
-        for (auto* job : groups[g]) {
-          if (job->fixed_count)
-            budget -= job->count;
-          else
-            ++free_links;
-        }
-        // Never fewer than one sphere per link, whatever the overrides took.
-        allocateByNeed(groups[g], std::max(budget, free_links), per_group);
-      });
+    case SphereBudget::PerArm:
+      allocatePerArm(options, fitted);
       break;
-    }
     case SphereBudget::Tolerance:
       parallelFor(fitted.size(), options.threads, [&](size_t i) {
         LinkJob& job = *fitted[i];
@@ -382,49 +385,75 @@ SphereSet fitRobot(const robot::RobotModel& model, const RobotFitOptions& option
       });
       break;
   }
+}
 
-  // Final fits, certification and metrics, link by link.
+// A body link sliding on a prismatic joint outside the arms (a finger): its spheres cover the
+// joint's whole travel, since the controller sees the joint at 0.
+void sweepFinger(const robot::RobotModel& model, LinkSpheres& out) {
+  const robot::Link& top = model.link(out.link);
+  const robot::Joint* joint = top.parent_joint.empty() ? nullptr : model.findJoint(top.parent_joint);
+  if (joint == nullptr || joint->kind != robot::JointKind::Prismatic || !(joint->upper > joint->lower)) return;
+  const JointSweep sweep = sweepAlongPrismaticJoint(out.spheres, joint->axis, joint->lower, joint->upper);
+  out.spheres = sweep.spheres;
+  out.metrics.n = static_cast<int>(out.spheres.size());
+  out.swept_copies = sweep.copies;
+  std::ostringstream text;
+  text.precision(3);
+  text << "covers " << joint->name << "'s travel [" << joint->lower << ", " << joint->upper << "] m: " << sweep.copies
+       << " copies, radii +" << sweep.growth * 1000 << " mm (other metrics at q = 0)";
+  out.note += (out.note.empty() ? "" : "; ") + text.str();
+}
+
+// A link's final spheres with their certification and metrics.
+LinkSpheres finishLink(const robot::RobotModel& model, const RobotFitOptions& options, const LinkJob& job,
+                       std::vector<Sphere> spheres, const std::string& method) {
+  const auto t0 = Clock::now();
+  LinkSpheres out;
+  out.link = job.link;
+  out.method = method;
+  out.solid = job.shape->solidKind();
+  if (!job.shape->closed())
+    out.note = "surface not closed: inside tests use its convex hull";
+  else if (job.shape->repair().filled_holes > 0)
+    out.note = "surface open: closed by filling " + std::to_string(job.shape->repair().filled_holes) +
+               (job.shape->repair().filled_holes == 1 ? " hole" : " holes");
+  CertificationOptions certification = options.certification;
+  certification.seed = linkSeed(options.seed ^ 0xC3A5C85C97CB3127ull, job.link);
+  const CertificationReport report = certifyCoverage(*job.shape, spheres, certification);
+  out.spheres = std::move(spheres);
+  out.metrics = evaluate(*job.shape, out.spheres, linkSeed(options.seed ^ 0x9AE16A3B2F90404Full, job.link),
+                         options.evaluation);
+  out.metrics.certified_gap_bound = report.certified_gap_bound;
+  out.metrics.certification_growth = report.growth;
+  if (job.arm < 0) sweepFinger(model, out);
+  out.metrics.fit_seconds = job.seconds + secondsSince(t0);
+  return out;
+}
+
+}  // namespace
+
+SphereSet fitRobot(const robot::RobotModel& model, const RobotFitOptions& options, const LinkProgress& progress) {
+  const auto start = Clock::now();
+  SphereSet result;
+  result.source = "sphereguard fit";
+
+  std::vector<LinkJob> jobs = linkJobs(model, options);
+  std::vector<std::string> skipped;
+  for (auto& job : jobs)
+    if (!job.skip_reason.empty()) skipped.push_back(job.link + " (" + job.skip_reason + ")");
+  std::ostringstream note;
+  if (options.mirror) planMirroring(model, options, jobs, note);
+  const std::vector<LinkJob*> fitted = prepareFitters(options, jobs);
+  allocateCounts(options, fitted);
+
+  // Final fits, certification and metrics, link by link; the mirrored links after the links
+  // they mirror.
   std::vector<LinkSpheres> finished(jobs.size());
   std::vector<bool> done(jobs.size(), false);
+  std::mutex report_mutex;
   auto finish = [&](LinkJob& job, std::vector<Sphere> spheres, const std::string& method) {
-    const auto t0 = Clock::now();
     const size_t index = static_cast<size_t>(&job - jobs.data());
-    LinkSpheres out;
-    out.link = job.link;
-    out.method = method;
-    out.solid = job.shape->solidKind();
-    if (!job.shape->closed())
-      out.note = "surface not closed: inside tests use its convex hull";
-    else if (job.shape->repair().filled_holes > 0)
-      out.note = "surface open: closed by filling " + std::to_string(job.shape->repair().filled_holes) +
-                 (job.shape->repair().filled_holes == 1 ? " hole" : " holes");
-    CertificationOptions certification = options.certification;
-    certification.seed = linkSeed(options.seed ^ 0xC3A5C85C97CB3127ull, job.link);
-    const CertificationReport report = certifyCoverage(*job.shape, spheres, certification);
-    out.spheres = std::move(spheres);
-    out.metrics = evaluate(*job.shape, out.spheres, linkSeed(options.seed ^ 0x9AE16A3B2F90404Full, job.link),
-                           options.evaluation);
-    out.metrics.certified_gap_bound = report.certified_gap_bound;
-    out.metrics.certification_growth = report.growth;
-    // A body link sliding on a prismatic joint outside the arms (a finger): its spheres cover
-    // the joint's whole travel, since the controller sees the joint at 0.
-    if (arm_of[index] < 0) {
-      const robot::Link& top = model.link(job.link);
-      const robot::Joint* joint = top.parent_joint.empty() ? nullptr : model.findJoint(top.parent_joint);
-      if (joint != nullptr && joint->kind == robot::JointKind::Prismatic && joint->upper > joint->lower) {
-        const JointSweep sweep = sweepAlongPrismaticJoint(out.spheres, joint->axis, joint->lower, joint->upper);
-        out.spheres = sweep.spheres;
-        out.metrics.n = static_cast<int>(out.spheres.size());
-        out.swept_copies = sweep.copies;
-        std::ostringstream text;
-        text.precision(3);
-        text << "covers " << joint->name << "'s travel [" << joint->lower << ", " << joint->upper << "] m: "
-             << sweep.copies << " copies, radii +" << sweep.growth * 1000 << " mm (other metrics at q = 0)";
-        out.note += (out.note.empty() ? "" : "; ") + text.str();
-      }
-    }
-    out.metrics.fit_seconds = job.seconds + secondsSince(t0);
-    finished[index] = std::move(out);
+    finished[index] = finishLink(model, options, job, std::move(spheres), method);
     done[index] = true;
     if (progress) {
       std::lock_guard<std::mutex> lock(report_mutex);

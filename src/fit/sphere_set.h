@@ -7,30 +7,14 @@
 #include <utility>
 #include <vector>
 
+#include "config/sphere.h"
+#include "config/sphere_metrics.h"
+
 namespace sg::fit {
 
-struct Sphere {
-  Eigen::Vector3d center = Eigen::Vector3d::Zero();  // in the link's frame
-  double radius = 0;
-};
+using Sphere = config::Sphere;  // centers in the link's frame
 
-// The quality metrics of DESIGN.md §2.2 (same definitions everywhere in the project).
-struct Metrics {
-  int n = 0;                       // sphere count
-  double surface_coverage = 0;     // fraction of surface samples within 0.1 mm of the union
-  double gap_max = 0;              // [m] worst sample outside the union
-  double gap_p95 = 0;              // [m]
-  double volume_ratio = 0;         // vol(union) / vol(geometry)
-  double excess_ratio = 0;         // vol(union outside geometry) / vol(geometry)
-  double protrusion_max = 0;       // [m] farthest point of the union outside the geometry
-  double fit_seconds = 0;
-  double certified_gap_bound = 0;  // [m] sample-free upper bound on the worst gap (0 = covered)
-  double certification_growth = 0; // [m] largest radius growth the certification applied
-  double geometry_volume = 0;      // [m³] vol(geometry), for totals
-  double union_volume = 0;         // [m³]
-  double excess_volume = 0;        // [m³]
-  double surface_area = 0;         // [m²] area of the covered surface, weights coverage in totals
-};
+using Metrics = config::SphereMetrics;  // DESIGN.md §2.2
 
 struct LinkSpheres {
   std::string link;                // the moving link whose frame the centers are in

@@ -59,9 +59,7 @@ struct EdgeUse {
   bool forward;  // the face runs min -> max
 };
 
-}  // namespace
-
-RepairedMesh repairMesh(const TriangleMesh& input, double merge_tolerance, const std::string& name) {
+void requireUsableInput(const TriangleMesh& input, const std::string& name) {
   if (input.triangles.empty() || input.vertices.empty())
     throw Error(ErrorKind::Geometry, name, "", "mesh has no triangles");
   for (const auto& v : input.vertices)
@@ -71,29 +69,25 @@ RepairedMesh repairMesh(const TriangleMesh& input, double merge_tolerance, const
     for (int k = 0; k < 3; ++k)
       if (t[k] < 0 || t[k] >= vertex_count)
         throw Error(ErrorKind::Geometry, name, "", "triangle index " + std::to_string(t[k]) + " out of range");
+}
 
-  RepairedMesh out;
-  RepairReport& report = out.report;
-
-  // 1. Shared vertices.
-  std::vector<Eigen::Vector3d> merged;
-  merged.reserve(input.vertices.size());
-  const std::vector<int> remap = mergeVertices(input.vertices, merge_tolerance, merged);
-
-  // 2. Faces: drop those that collapsed to an edge or a point, and repeats of the same three
-  // vertices. Zero-area faces with three distinct vertices stay: they close T-junctions.
-  // A repeat with the opposite orientation is the wall between two solids that touch face to
-  // face (two boxes of one link): both copies go, which leaves the closed surface of the union.
+// The faces on the merged vertices: those that collapsed to an edge or a point are dropped,
+// and so are repeats of the same three vertices. Zero-area faces with three distinct
+// vertices stay: they close T-junctions. A repeat with the opposite orientation is the wall
+// between two solids that touch face to face (two boxes of one link): both copies go, which
+// leaves the closed surface of the union.
+std::vector<Eigen::Vector3i> distinctFaces(const std::vector<Eigen::Vector3i>& triangles, const std::vector<int>& remap,
+                                           RepairReport& report) {
   struct Kept {
     std::array<int, 3> sorted;
     bool even;  // orientation: the face is an even permutation of its sorted vertices
     int face;   // index into faces
   };
   std::vector<Eigen::Vector3i> faces;
-  faces.reserve(input.triangles.size());
+  faces.reserve(triangles.size());
   std::vector<bool> dropped;
   std::unordered_map<uint64_t, std::vector<Kept>> seen;  // hash of the sorted triple
-  for (const auto& t : input.triangles) {
+  for (const auto& t : triangles) {
     const Eigen::Vector3i f(remap[t[0]], remap[t[1]], remap[t[2]]);
     if (f[0] == f[1] || f[1] == f[2] || f[0] == f[2]) {
       ++report.removed_degenerate;
@@ -121,29 +115,42 @@ RepairedMesh repairMesh(const TriangleMesh& input, double merge_tolerance, const
     faces.push_back(f);
     dropped.push_back(false);
   }
-  {
-    size_t kept = 0;
-    for (size_t i = 0; i < faces.size(); ++i)
-      if (!dropped[i]) faces[kept++] = faces[i];
-    faces.resize(kept);
-  }
+  size_t kept = 0;
+  for (size_t i = 0; i < faces.size(); ++i)
+    if (!dropped[i]) faces[kept++] = faces[i];
+  faces.resize(kept);
+  return faces;
+}
+
+// Keeps the merged vertices that some face uses (merged duplicates and vertices only used by
+// dropped faces disappear) and renumbers the faces.
+void compactVertices(const std::vector<Eigen::Vector3d>& merged, std::vector<Eigen::Vector3i>& faces,
+                     std::vector<Eigen::Vector3d>& vertices) {
   std::vector<int> used(merged.size(), 0);
   for (const auto& f : faces)
     for (int k = 0; k < 3; ++k) used[f[k]] = 1;
-
-  // Compact the vertices: merged duplicates and vertices only used by dropped faces disappear.
   std::vector<int> compact(merged.size(), -1);
   for (size_t i = 0; i < merged.size(); ++i)
     if (used[i]) {
-      compact[i] = static_cast<int>(out.mesh.vertices.size());
-      out.mesh.vertices.push_back(merged[i]);
+      compact[i] = static_cast<int>(vertices.size());
+      vertices.push_back(merged[i]);
     }
-  report.merged_vertices = static_cast<int>(input.vertices.size() - merged.size());
   for (auto& f : faces)
     for (int k = 0; k < 3; ++k) f[k] = compact[f[k]];
-  if (faces.empty()) throw Error(ErrorKind::Geometry, name, "", "mesh has only degenerate triangles");
+}
 
-  // 3. Edge adjacency.
+// Per face, its neighbours across manifold edges (exactly two faces); faces touching a
+// boundary or non-manifold edge mark their shell as open.
+struct EdgeAdjacency {
+  std::vector<std::array<int, 3>> neighbour;
+  std::vector<std::array<bool, 3>> same_direction;  // the neighbour runs the shared edge the same way
+  std::vector<int> neighbour_count;
+  std::vector<bool> touches_bad_edge;
+  std::vector<std::vector<int>> extra_links;  // non-manifold fans, for shell connectivity only
+  int boundary_edges = 0, nonmanifold_edges = 0;
+};
+
+EdgeAdjacency edgeAdjacency(const std::vector<Eigen::Vector3i>& faces) {
   std::vector<EdgeUse> edges;
   edges.reserve(faces.size() * 3);
   for (int fi = 0; fi < static_cast<int>(faces.size()); ++fi)
@@ -155,16 +162,15 @@ RepairedMesh repairMesh(const TriangleMesh& input, double merge_tolerance, const
   std::sort(edges.begin(), edges.end(), [](const EdgeUse& x, const EdgeUse& y) {
     return x.key != y.key ? x.key < y.key : x.face < y.face;
   });
-
-  // Per face, its neighbours across manifold edges (exactly two faces); faces touching a
-  // boundary or non-manifold edge mark their shell as open.
   const int face_count = static_cast<int>(faces.size());
-  std::vector<std::array<int, 3>> neighbour(face_count, {-1, -1, -1});
-  std::vector<std::array<bool, 3>> same_direction(face_count);
-  std::vector<int> neighbour_count(face_count, 0);
-  std::vector<bool> touches_bad_edge(face_count, false);
-  std::vector<std::vector<int>> extra_links;  // non-manifold fans, for shell connectivity only
-  int boundary_edges = 0, nonmanifold_edges = 0;
+  EdgeAdjacency adjacency;
+  adjacency.neighbour.assign(face_count, {-1, -1, -1});
+  adjacency.same_direction.resize(face_count);
+  adjacency.neighbour_count.assign(face_count, 0);
+  adjacency.touches_bad_edge.assign(face_count, false);
+  auto& neighbour = adjacency.neighbour;
+  auto& same_direction = adjacency.same_direction;
+  auto& neighbour_count = adjacency.neighbour_count;
   for (size_t i = 0; i < edges.size();) {
     size_t j = i;
     while (j < edges.size() && edges[j].key == edges[i].key) ++j;
@@ -178,35 +184,46 @@ RepairedMesh repairMesh(const TriangleMesh& input, double merge_tolerance, const
       neighbour[e1.face][neighbour_count[e1.face]] = e0.face;
       same_direction[e1.face][neighbour_count[e1.face]++] = same;
     } else {
-      if (uses == 1) ++boundary_edges; else ++nonmanifold_edges;
+      if (uses == 1) ++adjacency.boundary_edges; else ++adjacency.nonmanifold_edges;
       std::vector<int> fan;
       for (size_t k = i; k < j; ++k) {
-        touches_bad_edge[edges[k].face] = true;
+        adjacency.touches_bad_edge[edges[k].face] = true;
         fan.push_back(edges[k].face);
       }
-      if (fan.size() > 1) extra_links.push_back(std::move(fan));
+      if (fan.size() > 1) adjacency.extra_links.push_back(std::move(fan));
     }
     i = j;
   }
+  return adjacency;
+}
 
-  // 4. Shells (connected through any shared edge) and orientation propagated across manifold
-  // edges: a neighbour must run the shared edge the other way round.
+// Shells (faces connected through any shared edge) into `shell_of_triangle`, and each face's
+// orientation propagated across manifold edges (a neighbour must run the shared edge the other
+// way round): `flip` per face, and per shell whether that propagation met a contradiction.
+struct ShellOrientation {
+  std::vector<bool> flip;
+  std::vector<bool> shell_conflict;
+};
+
+ShellOrientation orientShells(const EdgeAdjacency& adjacency, std::vector<int>& shell_of_triangle) {
+  const int face_count = static_cast<int>(adjacency.neighbour.size());
+  const auto& extra_links = adjacency.extra_links;
   std::vector<std::vector<int>> fan_links(face_count);
   for (int li = 0; li < static_cast<int>(extra_links.size()); ++li)
     for (int f : extra_links[li]) fan_links[f].push_back(li);
-  out.shell_of_triangle.assign(face_count, -1);
-  std::vector<bool> flip(face_count, false);
+  shell_of_triangle.assign(face_count, -1);
+  ShellOrientation result;
+  std::vector<bool>& flip = result.flip;
+  flip.assign(face_count, false);
   std::vector<bool> oriented(face_count, false);
-  std::vector<bool> shell_conflict;
-  int flipped_faces = 0;
   for (int seed = 0; seed < face_count; ++seed) {
-    if (out.shell_of_triangle[seed] >= 0) continue;
-    const int shell = static_cast<int>(shell_conflict.size());
-    shell_conflict.push_back(false);
+    if (shell_of_triangle[seed] >= 0) continue;
+    const int shell = static_cast<int>(result.shell_conflict.size());
+    result.shell_conflict.push_back(false);
     // Orientation BFS first (manifold edges only), then connectivity over bad edges may pull
     // in faces that start their own orientation BFS inside the same shell.
     std::deque<int> shell_queue{seed};
-    out.shell_of_triangle[seed] = shell;
+    shell_of_triangle[seed] = shell;
     while (!shell_queue.empty()) {
       const int start = shell_queue.front();
       shell_queue.pop_front();
@@ -216,16 +233,16 @@ RepairedMesh repairMesh(const TriangleMesh& input, double merge_tolerance, const
         while (!queue.empty()) {
           const int f = queue.front();
           queue.pop_front();
-          for (int k = 0; k < neighbour_count[f]; ++k) {
-            const int g = neighbour[f][k];
-            const bool g_flip = flip[f] ^ same_direction[f][k];
+          for (int k = 0; k < adjacency.neighbour_count[f]; ++k) {
+            const int g = adjacency.neighbour[f][k];
+            const bool g_flip = flip[f] ^ adjacency.same_direction[f][k];
             if (oriented[g]) {
-              if (flip[g] != g_flip) shell_conflict[shell] = true;
+              if (flip[g] != g_flip) result.shell_conflict[shell] = true;
               continue;
             }
             oriented[g] = true;
             flip[g] = g_flip;
-            out.shell_of_triangle[g] = shell;
+            shell_of_triangle[g] = shell;
             queue.push_back(g);
             shell_queue.push_back(g);
           }
@@ -233,21 +250,22 @@ RepairedMesh repairMesh(const TriangleMesh& input, double merge_tolerance, const
       }
       for (int li : fan_links[start])
         for (int g : extra_links[li])
-          if (out.shell_of_triangle[g] < 0) {
-            out.shell_of_triangle[g] = shell;
+          if (shell_of_triangle[g] < 0) {
+            shell_of_triangle[g] = shell;
             shell_queue.push_back(g);
           }
     }
   }
-  const int shell_count = static_cast<int>(shell_conflict.size());
-  out.shell_closed.assign(shell_count, true);
-  for (int f = 0; f < face_count; ++f)
-    if (touches_bad_edge[f] || shell_conflict[out.shell_of_triangle[f]]) out.shell_closed[out.shell_of_triangle[f]] = false;
+  return result;
+}
 
-  // 5. Outward: a closed shell with negative signed volume is inside out. Volumes against a
-  // vertex of the mesh rather than the origin, to limit cancellation far from the origin.
+// Applies the propagated orientation, reversing closed shells of negative signed volume
+// (inside out); returns the number of faces flipped. Volumes against a vertex of the mesh
+// rather than the origin, to limit cancellation far from the origin.
+int orientOutward(const RepairedMesh& out, const std::vector<bool>& flip, std::vector<Eigen::Vector3i>& faces) {
+  const int face_count = static_cast<int>(faces.size());
   const Eigen::Vector3d reference = out.mesh.vertices.front();
-  std::vector<double> shell_six_volume(shell_count, 0.0);
+  std::vector<double> shell_six_volume(out.shell_closed.size(), 0.0);
   for (int f = 0; f < face_count; ++f) {
     const int b = flip[f] ? 2 : 1, c = flip[f] ? 1 : 2;
     const Eigen::Vector3d pa = out.mesh.vertices[faces[f][0]] - reference;
@@ -255,6 +273,7 @@ RepairedMesh repairMesh(const TriangleMesh& input, double merge_tolerance, const
     const Eigen::Vector3d pc = out.mesh.vertices[faces[f][c]] - reference;
     shell_six_volume[out.shell_of_triangle[f]] += pa.dot(pb.cross(pc));
   }
+  int flipped_faces = 0;
   for (int f = 0; f < face_count; ++f) {
     const int s = out.shell_of_triangle[f];
     const bool reverse_shell = out.shell_closed[s] && shell_six_volume[s] < 0;
@@ -263,11 +282,10 @@ RepairedMesh repairMesh(const TriangleMesh& input, double merge_tolerance, const
       ++flipped_faces;
     }
   }
-  report.reoriented = flipped_faces > 0;
-  report.shells = shell_count;
-  report.closed = std::all_of(out.shell_closed.begin(), out.shell_closed.end(), [](bool c) { return c; });
-  out.mesh.triangles = std::move(faces);
+  return flipped_faces;
+}
 
+std::string repairNote(const RepairReport& report, int flipped_faces, const EdgeAdjacency& adjacency, int conflicts) {
   std::string note;
   auto add = [&note](const std::string& part) { note += (note.empty() ? "" : "; ") + part; };
   if (report.merged_vertices) add("merged " + std::to_string(report.merged_vertices) + " duplicate vertices");
@@ -275,12 +293,52 @@ RepairedMesh repairMesh(const TriangleMesh& input, double merge_tolerance, const
   if (report.removed_duplicate_faces)
     add("removed " + std::to_string(report.removed_duplicate_faces) + " duplicate triangles");
   if (flipped_faces) add("flipped " + std::to_string(flipped_faces) + " triangles to orient outward");
-  if (boundary_edges) add(std::to_string(boundary_edges) + " boundary edges");
-  if (nonmanifold_edges) add(std::to_string(nonmanifold_edges) + " non-manifold edges");
-  const int conflicts = static_cast<int>(std::count(shell_conflict.begin(), shell_conflict.end(), true));
+  if (adjacency.boundary_edges) add(std::to_string(adjacency.boundary_edges) + " boundary edges");
+  if (adjacency.nonmanifold_edges) add(std::to_string(adjacency.nonmanifold_edges) + " non-manifold edges");
   if (conflicts) add(std::to_string(conflicts) + " non-orientable shells");
-  if (shell_count > 1) add(std::to_string(shell_count) + " shells");
-  report.note = note;
+  if (report.shells > 1) add(std::to_string(report.shells) + " shells");
+  return note;
+}
+
+}  // namespace
+
+RepairedMesh repairMesh(const TriangleMesh& input, double merge_tolerance, const std::string& name) {
+  requireUsableInput(input, name);
+  RepairedMesh out;
+  RepairReport& report = out.report;
+
+  // 1. Shared vertices.
+  std::vector<Eigen::Vector3d> merged;
+  merged.reserve(input.vertices.size());
+  const std::vector<int> remap = mergeVertices(input.vertices, merge_tolerance, merged);
+
+  // 2. Faces, without collapsed faces and repeats, on the vertices they use.
+  std::vector<Eigen::Vector3i> faces = distinctFaces(input.triangles, remap, report);
+  compactVertices(merged, faces, out.mesh.vertices);
+  report.merged_vertices = static_cast<int>(input.vertices.size() - merged.size());
+  if (faces.empty()) throw Error(ErrorKind::Geometry, name, "", "mesh has only degenerate triangles");
+
+  // 3. Edge adjacency.
+  const EdgeAdjacency adjacency = edgeAdjacency(faces);
+
+  // 4. Shells and their orientation; a shell is closed when no face of it touches a boundary
+  // or non-manifold edge and its orientation is consistent.
+  const ShellOrientation orientation = orientShells(adjacency, out.shell_of_triangle);
+  const int shell_count = static_cast<int>(orientation.shell_conflict.size());
+  out.shell_closed.assign(shell_count, true);
+  for (int f = 0; f < static_cast<int>(faces.size()); ++f)
+    if (adjacency.touches_bad_edge[f] || orientation.shell_conflict[out.shell_of_triangle[f]])
+      out.shell_closed[out.shell_of_triangle[f]] = false;
+
+  // 5. Outward.
+  const int flipped_faces = orientOutward(out, orientation.flip, faces);
+  report.reoriented = flipped_faces > 0;
+  report.shells = shell_count;
+  report.closed = std::all_of(out.shell_closed.begin(), out.shell_closed.end(), [](bool c) { return c; });
+  out.mesh.triangles = std::move(faces);
+  const int conflicts =
+      static_cast<int>(std::count(orientation.shell_conflict.begin(), orientation.shell_conflict.end(), true));
+  report.note = repairNote(report, flipped_faces, adjacency, conflicts);
   return out;
 }
 

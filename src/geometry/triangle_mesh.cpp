@@ -4,6 +4,9 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/convex_hull_3.h>
 
+#include <algorithm>
+#include <array>
+#include <numeric>
 #include <unordered_map>
 
 namespace sg::geometry {
@@ -12,6 +15,34 @@ namespace {
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Point = Kernel::Point_3;
 using Hull = CGAL::Surface_mesh<Point>;
+// convex_hull_3 returns its vertices and faces in an order that depends on where its
+// triangulation's faces happened to be allocated: the same points give the same hull in
+// another order after an unrelated change of the heap's history (another thread count,
+// another build). The samples drawn on the hull follow that order, so the fit would change
+// with it. Sorted, the order depends on the geometry alone: vertices by coordinates, each
+// triangle rotated to start at its smallest index (orientation kept), triangles sorted.
+void canonicalizeOrder(TriangleMesh& mesh) {
+  std::vector<int> order(mesh.vertices.size());
+  std::iota(order.begin(), order.end(), 0);
+  auto key = [&](int i) { return std::array<double, 3>{mesh.vertices[i].x(), mesh.vertices[i].y(), mesh.vertices[i].z()}; };
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return key(a) < key(b); });
+  std::vector<int> new_index(order.size());
+  std::vector<Eigen::Vector3d> vertices(order.size());
+  for (size_t i = 0; i < order.size(); ++i) {
+    new_index[static_cast<size_t>(order[i])] = static_cast<int>(i);
+    vertices[i] = mesh.vertices[static_cast<size_t>(order[i])];
+  }
+  for (auto& t : mesh.triangles) {
+    Eigen::Vector3i r(new_index[t[0]], new_index[t[1]], new_index[t[2]]);
+    while (r[0] > r[1] || r[0] > r[2]) r = Eigen::Vector3i(r[1], r[2], r[0]);
+    t = r;
+  }
+  std::sort(mesh.triangles.begin(), mesh.triangles.end(), [](const Eigen::Vector3i& a, const Eigen::Vector3i& b) {
+    return std::array<int, 3>{a[0], a[1], a[2]} < std::array<int, 3>{b[0], b[1], b[2]};
+  });
+  mesh.vertices = std::move(vertices);
+}
+
 }  // namespace
 
 Eigen::AlignedBox3d meshBounds(const TriangleMesh& mesh) {
@@ -80,6 +111,7 @@ TriangleMesh convexHull(const std::vector<Eigen::Vector3d>& points) {
     }
     if (k == 3) result.triangles.push_back(tri);
   }
+  canonicalizeOrder(result);
   return result;
 }
 

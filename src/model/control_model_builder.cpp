@@ -238,7 +238,7 @@ std::vector<LinkBalls> placeSpheres(const robot::RobotModel& robot, const robot:
     if (placement.arm < 0) {
       const Eigen::Isometry3d pose = robot.zeroPose(link.link);
       model.body_links.push_back({link.link, pose});
-      for (const auto& s : link.spheres) model.body.push_back({link.link, pose * s.center, s.radius, margin});
+      for (const auto& s : link.spheres) model.body.push_back({{pose * s.center, s.radius}, link.link, margin});
       if (body_links.count(link.link) == 0)
         warn(options, "link " + link.link + " is in no arm: its spheres are static body spheres (zero pose)");
       continue;
@@ -246,7 +246,7 @@ std::vector<LinkBalls> placeSpheres(const robot::RobotModel& robot, const robot:
     config::ArmModel& arm = model.arms[static_cast<size_t>(placement.arm)];
     if (placement.attached) arm.attached_links.push_back({link.link, placement.frame, placement.offset});
     for (const auto& s : link.spheres) {
-      arm_spheres.push_back({link.link, placement.frame, placement.offset * s.center, s.radius, margin});
+      arm_spheres.push_back({{placement.offset * s.center, s.radius}, link.link, placement.frame, margin});
       arm_of_sphere.push_back(placement.arm);
     }
   }
@@ -268,17 +268,11 @@ std::vector<config::LinkMetrics> linkMetrics(const fit::SphereSet& spheres) {
     const fit::Metrics& m = link.metrics;
     if (m.n == 0) continue;
     config::LinkMetrics out;
+    static_cast<config::SphereMetrics&>(out) = m;
+    // Totals' terms, not in the YAML: the model reads back as it was built.
+    out.geometry_volume = out.union_volume = out.excess_volume = out.surface_area = 0;
     out.link = link.link;
     out.n = static_cast<int>(link.spheres.size());
-    out.surface_coverage = m.surface_coverage;
-    out.gap_max = m.gap_max;
-    out.gap_p95 = m.gap_p95;
-    out.volume_ratio = m.volume_ratio;
-    out.excess_ratio = m.excess_ratio;
-    out.protrusion_max = m.protrusion_max;
-    out.fit_seconds = m.fit_seconds;
-    out.certified_gap_bound = m.certified_gap_bound;
-    out.certification_growth = m.certification_growth;
     metrics.push_back(out);
   }
   return metrics;

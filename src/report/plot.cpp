@@ -1,6 +1,7 @@
 #include "report/plot.h"
 
 #include <algorithm>
+#include <tuple>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -140,9 +141,37 @@ std::string formatNumber(double value, int decimals) {
   return s;
 }
 
-Image renderLinePlot(const LinePlot& plot, int width, int height) {
-  Image image(width, height, style::kBackground);
+namespace {
 
+// Legend entries: every named series, then each distinct marker legend. A legend text shared
+// by markers of several colours (start of each arm) shows its shape in neutral ink.
+std::vector<LegendEntry> linePlotLegend(const LinePlot& plot) {
+  std::vector<LegendEntry> legend;
+  for (const auto& s : plot.series)
+    if (!s.name.empty()) legend.push_back({s.name, s.color, s.width, s.style, std::nullopt, {}});
+  for (const auto& p : plot.points) {
+    if (p.legend.empty()) continue;
+    auto it = std::find_if(legend.begin(), legend.end(), [&](const LegendEntry& e) { return e.marker && e.name == p.legend; });
+    if (it == legend.end())
+      legend.push_back({p.legend, p.color, 1, LineStyle::Solid, p.shape, p.color});
+    else if (!(it->marker_color == p.color))
+      it->marker_color = style::kMutedInk;
+  }
+  return legend;
+}
+
+// Where a line plot's parts go: the plot area (left, top, its size), the data range it
+// shows, and the ticks.
+struct LinePlotLayout {
+  int title_h = 0, pad_right = 18;
+  int left = 0, top = 0, area_w = 0, area_h = 0;
+  double x_lo = 0, x_hi = 1, y_lo = 0, y_hi = 1;
+  Ticks xt, yt;
+  double px(double x) const { return (x - x_lo) / (x_hi - x_lo) * area_w; }
+  double py(double y) const { return area_h - (y - y_lo) / (y_hi - y_lo) * area_h; }
+};
+
+LinePlotLayout layOutLinePlot(const LinePlot& plot, const std::vector<LegendEntry>& legend, int width, int height) {
   Range xr, yr;
   for (const auto& s : plot.series) {
     for (size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
@@ -156,65 +185,53 @@ Image renderLinePlot(const LinePlot& plot, int width, int height) {
     yr.add(p.y);
   }
   for (const auto& t : plot.thresholds) yr.add(t.y);
+  LinePlotLayout l;
+  std::tie(l.x_lo, l.x_hi) = plot.x_range ? *plot.x_range : paddedRange(xr, false);
+  std::tie(l.y_lo, l.y_hi) = plot.y_range ? *plot.y_range : paddedRange(yr, plot.y_include_zero);
 
-  auto [x_lo, x_hi] = plot.x_range ? *plot.x_range : paddedRange(xr, false);
-  auto [y_lo, y_hi] = plot.y_range ? *plot.y_range : paddedRange(yr, plot.y_include_zero);
-
-  // Legend entries: every named series, then each distinct marker legend.
-  std::vector<LegendEntry> legend;
-  for (const auto& s : plot.series)
-    if (!s.name.empty()) legend.push_back({s.name, s.color, s.width, s.style, std::nullopt, {}});
-  // A legend text shared by markers of several colours (start of each arm) shows its
-  // shape in neutral ink.
-  for (const auto& p : plot.points) {
-    if (p.legend.empty()) continue;
-    auto it = std::find_if(legend.begin(), legend.end(), [&](const LegendEntry& e) { return e.marker && e.name == p.legend; });
-    if (it == legend.end())
-      legend.push_back({p.legend, p.color, 1, LineStyle::Solid, p.shape, p.color});
-    else if (!(it->marker_color == p.color))
-      it->marker_color = style::kMutedInk;
-  }
-
-  const int title_h = plot.title.empty() ? 8 : 34;
-  const int pad_right = 18;
+  l.title_h = plot.title.empty() ? 8 : 34;
   // The legend's width depends on the left margin and the margin on the tick labels, which
   // depend on the area's height: estimate the margin, then settle the ticks.
-  const int legend_h = legendHeight(legend, width - 90 - pad_right);
-  const int top = title_h + legend_h + (legend_h > 0 ? 8 : 4);
+  const int legend_h = legendHeight(legend, width - 90 - l.pad_right);
+  l.top = l.title_h + legend_h + (legend_h > 0 ? 8 : 4);
   const int bottom = height - (plot.x_label.empty() ? 28 : 50);
-  const int area_h = std::max(10, bottom - top);
-  Ticks yt = niceTicks(y_lo, y_hi, std::max(3, area_h / 45));
+  l.area_h = std::max(10, bottom - l.top);
+  l.yt = niceTicks(l.y_lo, l.y_hi, std::max(3, l.area_h / 45));
   if (!plot.y_range && !plot.equal_aspect) {
-    y_lo = yt.lo;
-    y_hi = yt.hi;
+    l.y_lo = l.yt.lo;
+    l.y_hi = l.yt.hi;
   }
   int tick_w = 0;
-  for (double v : yt.values) tick_w = std::max(tick_w, measureText(formatNumber(v, yt.decimals), style::kTick).width);
-  const int left = 14 + (plot.y_label.empty() ? 0 : 22) + tick_w + 8;
-  const int right = width - pad_right;
-  const int area_w = std::max(10, right - left);
+  for (double v : l.yt.values) tick_w = std::max(tick_w, measureText(formatNumber(v, l.yt.decimals), style::kTick).width);
+  l.left = 14 + (plot.y_label.empty() ? 0 : 22) + tick_w + 8;
+  const int right = width - l.pad_right;
+  l.area_w = std::max(10, right - l.left);
 
   if (plot.equal_aspect) {
     // Widen the tighter axis about its centre until both have the same metres per pixel.
-    const double sx = (x_hi - x_lo) / area_w, sy = (y_hi - y_lo) / area_h;
+    const double sx = (l.x_hi - l.x_lo) / l.area_w, sy = (l.y_hi - l.y_lo) / l.area_h;
     const double s = std::max(sx, sy) * 1.08;
-    const double cx = (x_lo + x_hi) / 2, cy = (y_lo + y_hi) / 2;
-    x_lo = cx - s * area_w / 2;
-    x_hi = cx + s * area_w / 2;
-    y_lo = cy - s * area_h / 2;
-    y_hi = cy + s * area_h / 2;
-    yt = niceTicks(y_lo, y_hi, std::max(3, area_h / 45));
+    const double cx = (l.x_lo + l.x_hi) / 2, cy = (l.y_lo + l.y_hi) / 2;
+    l.x_lo = cx - s * l.area_w / 2;
+    l.x_hi = cx + s * l.area_w / 2;
+    l.y_lo = cy - s * l.area_h / 2;
+    l.y_hi = cy + s * l.area_h / 2;
+    l.yt = niceTicks(l.y_lo, l.y_hi, std::max(3, l.area_h / 45));
   }
-  const Ticks xt = niceTicks(x_lo, x_hi, std::max(3, area_w / 75));
+  l.xt = niceTicks(l.x_lo, l.x_hi, std::max(3, l.area_w / 75));
   if (!plot.x_range && !plot.equal_aspect) {
-    x_lo = xt.lo;
-    x_hi = xt.hi;
+    l.x_lo = l.xt.lo;
+    l.x_hi = l.xt.hi;
   }
+  return l;
+}
 
-  auto px = [&](double x) { return (x - x_lo) / (x_hi - x_lo) * area_w; };
-  auto py = [&](double y) { return area_h - (y - y_lo) / (y_hi - y_lo) * area_h; };
-
-  // The plot area is drawn on its own image, so lines leaving the range are clipped by it.
+// The plot area on its own image, so that lines leaving the range are clipped by it: bands,
+// grid, thresholds, series, markers with their labels, threshold labels.
+Image drawLinePlotArea(const LinePlot& plot, const LinePlotLayout& l) {
+  const int area_w = l.area_w, area_h = l.area_h;
+  auto px = [&](double x) { return l.px(x); };
+  auto py = [&](double y) { return l.py(y); };
   Image area(area_w, area_h, style::kPanel);
   for (const auto& b : plot.bands) {
     const double a = py(std::max(b.y0, b.y1)), c = py(std::min(b.y0, b.y1));
@@ -225,10 +242,10 @@ Image renderLinePlot(const LinePlot& plot, int width, int height) {
       drawText(area, b.label, 6, std::clamp((a + c) / 2, 8.0, area_h - 8.0), Anchor::Left, s);
     }
   }
-  for (double v : xt.values)
-    if (v >= x_lo - 1e-12 && v <= x_hi + 1e-12) drawLine(area, {px(v), 0}, {px(v), double(area_h)}, style::kGrid, 1);
-  for (double v : yt.values)
-    if (v >= y_lo - 1e-12 && v <= y_hi + 1e-12) drawLine(area, {0, py(v)}, {double(area_w), py(v)}, style::kGrid, 1);
+  for (double v : l.xt.values)
+    if (v >= l.x_lo - 1e-12 && v <= l.x_hi + 1e-12) drawLine(area, {px(v), 0}, {px(v), double(area_h)}, style::kGrid, 1);
+  for (double v : l.yt.values)
+    if (v >= l.y_lo - 1e-12 && v <= l.y_hi + 1e-12) drawLine(area, {0, py(v)}, {double(area_w), py(v)}, style::kGrid, 1);
   for (const auto& t : plot.thresholds) drawLine(area, {0, py(t.y)}, {double(area_w), py(t.y)}, t.color, 1, t.style);
 
   for (const auto& s : plot.series) {
@@ -274,26 +291,39 @@ Image renderLinePlot(const LinePlot& plot, int width, int height) {
     fillRect(area, area_w - 9 - e.width, ty - 1, area_w - 3, ty + e.height + e.descent + 1, style::kPanel, 0.85);
     drawText(area, t.label, area_w - 6, ty, Anchor::TopRight, s);
   }
-  paste(image, area, left, top);
-  drawRect(image, left - 1, top - 1, left + area_w, top + area_h, style::kPanelBorder, 1);
+  return area;
+}
 
-  // Ticks and their labels.
-  for (double v : xt.values) {
-    if (v < x_lo - 1e-12 || v > x_hi + 1e-12) continue;
-    const double x = left + px(v);
-    drawLine(image, {x, double(top + area_h)}, {x, double(top + area_h + 5)}, style::kAxis, 1);
-    drawText(image, formatNumber(v, xt.decimals), x, top + area_h + 8, Anchor::Top, style::kTick);
+// Ticks and their labels, the axis labels and the title around the area.
+void drawLinePlotAxes(Image& image, const LinePlot& plot, const LinePlotLayout& l, int height) {
+  for (double v : l.xt.values) {
+    if (v < l.x_lo - 1e-12 || v > l.x_hi + 1e-12) continue;
+    const double x = l.left + l.px(v);
+    drawLine(image, {x, double(l.top + l.area_h)}, {x, double(l.top + l.area_h + 5)}, style::kAxis, 1);
+    drawText(image, formatNumber(v, l.xt.decimals), x, l.top + l.area_h + 8, Anchor::Top, style::kTick);
   }
-  for (double v : yt.values) {
-    if (v < y_lo - 1e-12 || v > y_hi + 1e-12) continue;
-    const double y = top + py(v);
-    drawLine(image, {double(left - 5), y}, {double(left - 1), y}, style::kAxis, 1);
-    drawText(image, formatNumber(v, yt.decimals), left - 8, y, Anchor::Right, style::kTick);
+  for (double v : l.yt.values) {
+    if (v < l.y_lo - 1e-12 || v > l.y_hi + 1e-12) continue;
+    const double y = l.top + l.py(v);
+    drawLine(image, {double(l.left - 5), y}, {double(l.left - 1), y}, style::kAxis, 1);
+    drawText(image, formatNumber(v, l.yt.decimals), l.left - 8, y, Anchor::Right, style::kTick);
   }
-  if (!plot.x_label.empty()) drawText(image, plot.x_label, left + area_w / 2.0, height - 8, Anchor::Bottom, style::kLabel);
-  if (!plot.y_label.empty()) drawTextVertical(image, plot.y_label, 16, top + area_h / 2.0, style::kLabel);
-  if (!plot.title.empty()) drawText(image, plot.title, left, 9, Anchor::TopLeft, style::kSubtitle);
-  drawLegend(image, legend, left, title_h, width - left - pad_right);
+  if (!plot.x_label.empty()) drawText(image, plot.x_label, l.left + l.area_w / 2.0, height - 8, Anchor::Bottom, style::kLabel);
+  if (!plot.y_label.empty()) drawTextVertical(image, plot.y_label, 16, l.top + l.area_h / 2.0, style::kLabel);
+  if (!plot.title.empty()) drawText(image, plot.title, l.left, 9, Anchor::TopLeft, style::kSubtitle);
+}
+
+}  // namespace
+
+Image renderLinePlot(const LinePlot& plot, int width, int height) {
+  Image image(width, height, style::kBackground);
+  const std::vector<LegendEntry> legend = linePlotLegend(plot);
+  const LinePlotLayout layout = layOutLinePlot(plot, legend, width, height);
+  paste(image, drawLinePlotArea(plot, layout), layout.left, layout.top);
+  drawRect(image, layout.left - 1, layout.top - 1, layout.left + layout.area_w, layout.top + layout.area_h,
+           style::kPanelBorder, 1);
+  drawLinePlotAxes(image, plot, layout, height);
+  drawLegend(image, legend, layout.left, layout.title_h, width - layout.left - layout.pad_right);
   return image;
 }
 

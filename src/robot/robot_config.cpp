@@ -121,6 +121,60 @@ std::string emitYaml(const YAML::Node& node) {
   return out.c_str();
 }
 
+std::vector<ArmSpec> parseArms(const Reader& r, const YAML::Node& arms) {
+  if (!arms) r.fail("arms", "missing: name each arm with its base and tip link, e.g. arms: {left: {base: torso, tip: left_hand}}");
+  r.requireMap(arms, "arms");
+  if (arms.size() == 0) r.fail("arms", "must name at least one arm");
+  std::vector<ArmSpec> specs;
+  for (const auto& entry : arms) {
+    ArmSpec arm;
+    arm.name = entry.first.as<std::string>();
+    const std::string key = "arms." + arm.name;
+    r.requireMap(entry.second, key);
+    r.allowOnly(entry.second, key + ".", {"base", "tip", "tool"});
+    if (!entry.second["base"]) r.fail(key + ".base", "missing (the link the arm is mounted on)");
+    if (!entry.second["tip"]) r.fail(key + ".tip", "missing (the arm's last link)");
+    arm.base = r.string(entry.second["base"], key + ".base");
+    arm.tip = r.string(entry.second["tip"], key + ".tip");
+    if (entry.second["tool"]) arm.tool = r.string(entry.second["tool"], key + ".tool");
+    specs.push_back(std::move(arm));
+  }
+  return specs;
+}
+
+// The `fit:` section (`arm_count`: mirroring needs two arms).
+FitSettings parseFitSettings(const Reader& r, const YAML::Node& fit, size_t arm_count) {
+  r.requireMap(fit, "fit");
+  r.allowOnly(fit, "fit.",
+              {"method", "spheres_per_arm", "spheres_per_link", "spheres_total", "tolerance", "link_spheres", "links",
+               "mirror", "seed"});
+  FitSettings f;
+  if (fit["method"]) {
+    const std::string m = r.string(fit["method"], "fit.method");
+    if (m != "optimized" && m != "cylinder") r.fail("fit.method", "must be 'optimized' or 'cylinder', not '" + m + "'");
+    f.method = m == "optimized" ? FitMethod::Optimized : FitMethod::Cylinder;
+  }
+  int budgets = 0;
+  if (fit["spheres_per_arm"]) f.spheres_per_arm = r.positiveInteger(fit["spheres_per_arm"], "fit.spheres_per_arm"), ++budgets;
+  if (fit["spheres_per_link"]) f.spheres_per_link = r.positiveInteger(fit["spheres_per_link"], "fit.spheres_per_link"), ++budgets;
+  if (fit["spheres_total"]) f.spheres_total = r.positiveInteger(fit["spheres_total"], "fit.spheres_total"), ++budgets;
+  if (fit["tolerance"]) f.tolerance = r.positive(fit["tolerance"], "fit.tolerance"), ++budgets;
+  if (budgets > 1)
+    r.fail("fit", "give at most one of spheres_per_arm, spheres_per_link, spheres_total, tolerance (use link_spheres for exceptions)");
+  if (const YAML::Node ls = fit["link_spheres"]) {
+    r.requireMap(ls, "fit.link_spheres");
+    for (const auto& entry : ls) {
+      const std::string link = entry.first.as<std::string>();
+      f.link_spheres[link] = r.positiveInteger(entry.second, "fit.link_spheres." + link);
+    }
+  }
+  if (fit["links"]) f.links = r.stringList(fit["links"], "fit.links");
+  if (fit["mirror"]) f.mirror = r.boolean(fit["mirror"], "fit.mirror");
+  if (fit["seed"]) f.seed = r.integer(fit["seed"], "fit.seed");
+  if (f.mirror && arm_count != 2) r.fail("fit.mirror", "needs exactly two arms");
+  return f;
+}
+
 }  // namespace
 
 const ArmSpec* RobotConfig::findArm(const std::string& name) const {
@@ -156,23 +210,7 @@ RobotConfig parseRobotConfig(const std::string& yaml, const std::filesystem::pat
     config.geometry = g == "collision" ? GeometryKind::Collision : GeometryKind::Visual;
   }
 
-  const YAML::Node arms = root["arms"];
-  if (!arms) r.fail("arms", "missing: name each arm with its base and tip link, e.g. arms: {left: {base: torso, tip: left_hand}}");
-  r.requireMap(arms, "arms");
-  if (arms.size() == 0) r.fail("arms", "must name at least one arm");
-  for (const auto& entry : arms) {
-    ArmSpec arm;
-    arm.name = entry.first.as<std::string>();
-    const std::string key = "arms." + arm.name;
-    r.requireMap(entry.second, key);
-    r.allowOnly(entry.second, key + ".", {"base", "tip", "tool"});
-    if (!entry.second["base"]) r.fail(key + ".base", "missing (the link the arm is mounted on)");
-    if (!entry.second["tip"]) r.fail(key + ".tip", "missing (the arm's last link)");
-    arm.base = r.string(entry.second["base"], key + ".base");
-    arm.tip = r.string(entry.second["tip"], key + ".tip");
-    if (entry.second["tool"]) arm.tool = r.string(entry.second["tool"], key + ".tool");
-    config.arms.push_back(std::move(arm));
-  }
+  config.arms = parseArms(r, root["arms"]);
 
   if (root["body_links"]) config.body_links = r.stringList(root["body_links"], "body_links");
   if (root["exclude_links"]) config.exclude_links = r.stringList(root["exclude_links"], "exclude_links");
@@ -200,36 +238,7 @@ RobotConfig parseRobotConfig(const std::string& yaml, const std::filesystem::pat
     }
   }
 
-  if (const YAML::Node fit = root["fit"]) {
-    r.requireMap(fit, "fit");
-    r.allowOnly(fit, "fit.",
-                {"method", "spheres_per_arm", "spheres_per_link", "spheres_total", "tolerance", "link_spheres", "links",
-                 "mirror", "seed"});
-    FitSettings& f = config.fit;
-    if (fit["method"]) {
-      const std::string m = r.string(fit["method"], "fit.method");
-      if (m != "optimized" && m != "cylinder") r.fail("fit.method", "must be 'optimized' or 'cylinder', not '" + m + "'");
-      f.method = m == "optimized" ? FitMethod::Optimized : FitMethod::Cylinder;
-    }
-    int budgets = 0;
-    if (fit["spheres_per_arm"]) f.spheres_per_arm = r.positiveInteger(fit["spheres_per_arm"], "fit.spheres_per_arm"), ++budgets;
-    if (fit["spheres_per_link"]) f.spheres_per_link = r.positiveInteger(fit["spheres_per_link"], "fit.spheres_per_link"), ++budgets;
-    if (fit["spheres_total"]) f.spheres_total = r.positiveInteger(fit["spheres_total"], "fit.spheres_total"), ++budgets;
-    if (fit["tolerance"]) f.tolerance = r.positive(fit["tolerance"], "fit.tolerance"), ++budgets;
-    if (budgets > 1)
-      r.fail("fit", "give at most one of spheres_per_arm, spheres_per_link, spheres_total, tolerance (use link_spheres for exceptions)");
-    if (const YAML::Node ls = fit["link_spheres"]) {
-      r.requireMap(ls, "fit.link_spheres");
-      for (const auto& entry : ls) {
-        const std::string link = entry.first.as<std::string>();
-        f.link_spheres[link] = r.positiveInteger(entry.second, "fit.link_spheres." + link);
-      }
-    }
-    if (fit["links"]) f.links = r.stringList(fit["links"], "fit.links");
-    if (fit["mirror"]) f.mirror = r.boolean(fit["mirror"], "fit.mirror");
-    if (fit["seed"]) f.seed = r.integer(fit["seed"], "fit.seed");
-    if (f.mirror && config.arms.size() != 2) r.fail("fit.mirror", "needs exactly two arms");
-  }
+  if (const YAML::Node fit = root["fit"]) config.fit = parseFitSettings(r, fit, config.arms.size());
 
   // The control-point YAML's reader, with this file's error class and message form.
   const config::strict::Source controller_source{file.string(), ErrorKind::RobotConfig, false};

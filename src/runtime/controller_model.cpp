@@ -106,26 +106,14 @@ ControllerModel::ControllerModel(const config::ControlModel& model, RuntimeOptio
       if (sphere.frame < 0 || sphere.frame > dof) fail(sphere_element + ".frame", "out of range 0.." + std::to_string(dof));
       if (!(sphere.radius >= 0.0) || !(sphere.margin >= 0.0) || !sphere.center.allFinite())
         fail(sphere_element, "radius and margin must be >= 0 and the center finite");
-      ModelSphere model_sphere;
-      model_sphere.link = sphere.link;
-      model_sphere.frame = sphere.frame;
-      model_sphere.center = sphere.center;
-      model_sphere.radius = sphere.radius;
-      model_sphere.margin = sphere.margin;
+      ModelSphere model_sphere{sphere};
       model_sphere.reach = sphereReach(arm.chain, sphere.frame, sphere.center, options_.position_tolerance);
       arm.spheres.push_back(model_sphere);
     }
     arms_.push_back(std::move(arm));
   }
   if (arm_count_ == 1) arms_.emplace_back();  // the empty right arm: dof 0, its mount the root
-  for (const config::BodySphere& sphere : model.body) {
-    ModelBodySphere body_sphere;
-    body_sphere.link = sphere.link;
-    body_sphere.center = sphere.center;
-    body_sphere.radius = sphere.radius;
-    body_sphere.margin = sphere.margin;
-    body_.push_back(body_sphere);
-  }
+  for (const config::BodySphere& sphere : model.body) body_.push_back(ModelBodySphere{sphere});
 
   // One arm: coinciding centers (an arm sphere on a body sphere) are pushed up, away from
   // a base below.
@@ -155,7 +143,7 @@ int ControllerModel::pairCount(PairKind kind) const {
   return count;
 }
 
-void ControllerModel::buildPairs(const config::ControlModel& model, const std::string& source) {
+void ControllerModel::buildGroups() {
   // Groups: the spheres of one frame of one arm, and the body spheres of one link.
   auto finishGroup = [](SphereGroup& group, const std::vector<std::pair<Eigen::Vector3d, double>>& members) {
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
@@ -207,7 +195,10 @@ void ControllerModel::buildPairs(const config::ControlModel& model, const std::s
     finishGroup(group, members);
     groups_.push_back(group);
   }
+}
 
+void ControllerModel::buildPairs(const config::ControlModel& model, const std::string& source) {
+  buildGroups();
   std::set<LinkPair> ignored;
   for (const config::IgnoredPair& pair : model.ignored_pairs) ignored.insert(orderedPair(pair.link_a, pair.link_b));
   auto isIgnored = [&](const std::string& a, const std::string& b) { return ignored.count(orderedPair(a, b)) > 0; };

@@ -60,12 +60,9 @@ struct RuntimeOptions {
   int history_capacity = 2048;
 };
 
-struct ModelSphere {
-  std::string link;
-  int frame = 0;                                     // 0 = arm base link, k = link of joint k
-  Eigen::Vector3d center = Eigen::Vector3d::Zero();  // in that frame
-  double radius = 0;
-  double margin = 0;
+// A control sphere (config::ControlSphere: center in the frame of `frame`, 0 = arm base
+// link, k = link of joint k) with what the runtime derives from its arm.
+struct ModelSphere : config::ControlSphere {
   // Upper bound of the distance from the sphere center to any joint axis point of joints
   // 1..frame, over all configurations: bounds every second derivative of the center (the
   // guard's curvature term, see guard.h) and the center's speed per unit joint speed.
@@ -73,12 +70,8 @@ struct ModelSphere {
   int group = -1;                                    // index into ControllerModel::groups()
 };
 
-struct ModelBodySphere {
-  std::string link;
-  Eigen::Vector3d center = Eigen::Vector3d::Zero();  // root frame
-  double radius = 0;
-  double margin = 0;
-  int group = -1;
+struct ModelBodySphere : config::BodySphere {      // center in the root frame
+  int group = -1;                                    // index into ControllerModel::groups()
 };
 
 struct ModelArm {
@@ -161,6 +154,8 @@ class ControllerModel {
   int pairCount(PairKind kind) const;
 
  private:
+  // The sphere groups of the broad phase (one per arm frame and per body link).
+  void buildGroups();
   void buildPairs(const config::ControlModel& model, const std::string& source);
 
   int arm_count_ = 2;

@@ -75,7 +75,7 @@ inline config::ControlModel syntheticModel(unsigned seed = 0) {
     model.arms.push_back(arm);
   }
   model.body_links.push_back({"torso", poseOf({0, 0, 0.5}, {0, 0, value(0.0)})});
-  model.body.push_back({"torso", Eigen::Vector3d(0, value(1.0 / 3.0), 0.5), positive(0.2), positive(0.025)});
+  model.body.push_back({{Eigen::Vector3d(0, value(1.0 / 3.0), 0.5), positive(0.2)}, "torso", positive(0.025)});
   model.ignored_pairs.push_back({"left_link1", "right_link1", "never"});
   model.ignored_pairs.push_back({"left_base", "torso", "adjacent"});
   model.ignored_pairs.push_back({"left_hand", "left_link7", "default"});

@@ -1,6 +1,9 @@
 // Repair of bad meshes: triangle soups, degenerate and doubled faces, inverted or mixed
 // orientation, open shells, several shells, non-manifold edges.
 #include <gtest/gtest.h>
+#include <random>
+#include <memory>
+#include <algorithm>
 
 #include "geometry/mesh_repair.h"
 #include "geometry/mesh_shape.h"
@@ -214,6 +217,32 @@ TEST(ConvexHull, CubeCornersAndDegenerateInputs) {
   EXPECT_TRUE(convexHull({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}).empty());
   EXPECT_TRUE(convexHull({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}, {0.3, 0.2, 0}}).empty());
   EXPECT_TRUE(convexHull({{0, 0, 0}, {1, 1, 1}, {2, 2, 2}, {3, 3, 3}}).empty());
+}
+
+// The hull's vertex and triangle order depends on the points alone: the same points in
+// another order, or after other allocations moved the heap, give the same mesh word for word
+// (samples drawn on the hull follow its order, so the fit's result would follow it too).
+TEST(ConvexHull, OrderDependsOnThePointsAlone) {
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> normal;
+  std::vector<Eigen::Vector3d> points;
+  for (int i = 0; i < 300; ++i) {
+    Eigen::Vector3d p(normal(rng), normal(rng), normal(rng));
+    points.push_back(p.normalized() * (i % 3 == 0 ? 0.5 : 1.0));  // a third inside
+  }
+  const TriangleMesh reference = convexHull(points);
+  ASSERT_GT(reference.triangles.size(), 100u);
+  for (int trial = 0; trial < 4; ++trial) {
+    std::shuffle(points.begin(), points.end(), rng);
+    std::vector<std::unique_ptr<std::vector<char>>> clutter;  // a different heap for each trial
+    for (int k = 0; k < 50 * (trial + 1); ++k) clutter.push_back(std::make_unique<std::vector<char>>(40 + 17 * k));
+    const TriangleMesh hull = convexHull(points);
+    ASSERT_EQ(hull.vertices.size(), reference.vertices.size());
+    ASSERT_EQ(hull.triangles.size(), reference.triangles.size());
+    for (size_t i = 0; i < hull.vertices.size(); ++i) EXPECT_EQ(hull.vertices[i], reference.vertices[i]) << i;
+    for (size_t i = 0; i < hull.triangles.size(); ++i) EXPECT_EQ(hull.triangles[i], reference.triangles[i]) << i;
+  }
+  EXPECT_GT(meshSignedVolume(reference), 0.0);  // still outward
 }
 
 }  // namespace

@@ -133,7 +133,7 @@ config::ControlModel twoArms() {
     config::ArmModel arm;
     arm.name = side == 0 ? "left" : "right";
     arm.chain = kin::Chain(side == 0 ? "lb" : "rb", mount, {joint}, joint.link, Eigen::Isometry3d::Identity());
-    for (int k = 1; k <= 2; ++k) arm.spheres.push_back({joint.link, 1, Eigen::Vector3d(0.12 * k, 0, 0), 0.04, 0.025});
+    for (int k = 1; k <= 2; ++k) arm.spheres.push_back({{Eigen::Vector3d(0.12 * k, 0, 0), 0.04}, joint.link, 1, 0.025});
     model.arms.push_back(arm);
   }
   return model;

@@ -343,7 +343,7 @@ TEST(HomeCheck, NamesThePairThatRepelsAtHomeWithItsBetaAndGap) {
   // 7.5 cm above): gap 4 cm, β 0.8; every other sphere is farther (the third: 20.5 cm).
   config::ControlModel with_body = test::makeTestModel(0.6);
   with_body.body_links.push_back({"torso", Eigen::Isometry3d::Identity()});
-  with_body.body.push_back({"torso", Eigen::Vector3d(0.14, 0.3, 0.575), 0.05, 0.025});
+  with_body.body.push_back({{Eigen::Vector3d(0.14, 0.3, 0.575), 0.05}, "torso", 0.025});
   const auto body = repulsionAtHome(with_body, ScenarioSet(with_body, upright));
   ASSERT_TRUE(body.has_value());
   EXPECT_NEAR(body->beta, 0.8, 1e-9);
