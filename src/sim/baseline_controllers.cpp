@@ -1,15 +1,21 @@
 #include "sim/baseline_controllers.h"
 
-#include <Eigen/Cholesky>
+#include "runtime/formulas.h"
+
 #include <algorithm>
 #include <limits>
 
 namespace sg::sim {
 
 Eigen::VectorXd dampedPseudoInverseSolve(const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& x, double damping) {
-  Eigen::MatrixXd jjt = jacobian * jacobian.transpose();
-  jjt.diagonal().array() += damping * damping;
-  return jacobian.transpose() * jjt.ldlt().solve(x);
+  // The runtime's solve (runtime/formulas.h), so that the baselines track a plan exactly as
+  // the controllers under test do.
+  const runtime::TipJacobian tip_jacobian = jacobian;
+  const runtime::Twist twist = x;
+  runtime::GramFactor<6> factor;
+  runtime::JointVector solution;
+  runtime::dampedLeastSquares<6>(tip_jacobian, twist, damping, factor, solution);
+  return solution;
 }
 
 void NominalController::step(const std::array<ArmTickState, 2>& arms, ControllerOutput& out) {

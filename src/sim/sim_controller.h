@@ -60,7 +60,8 @@ struct ApfParameters {
 std::unique_ptr<SimController> makeController(ControllerKind kind, const config::ControlModel& model,
                                               const ApfParameters& apf = {});
 
-// Damped least-squares J⁺ẋ = Jᵀ(JJᵀ + λ²I)⁻¹ẋ.
+// Damped least-squares J⁺ẋ = Jᵀ(JJᵀ + λ²I)⁻¹ẋ of a 6 × n tip Jacobian (n ≤ runtime::kMaxDof),
+// by runtime::dampedLeastSquares.
 Eigen::VectorXd dampedPseudoInverseSolve(const Eigen::MatrixXd& jacobian, const Eigen::VectorXd& x, double damping);
 
 }  // namespace sg::sim
