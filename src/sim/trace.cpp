@@ -3,6 +3,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "config/control_model.h"
+
 namespace sg::sim {
 namespace {
 void number(std::ostringstream& out, double value) {
@@ -21,7 +23,9 @@ std::string traceCsv(const Trace& trace) {
   out << "t";
   const size_t dof0 = trace.samples.empty() ? 0 : static_cast<size_t>(trace.samples.front().q[0].size());
   const size_t dof1 = trace.samples.empty() ? 0 : static_cast<size_t>(trace.samples.front().q[1].size());
-  for (int a = 0; a < 2; ++a) {
+  // A one-arm robot's second arm is the simulation's placeholder: no columns of its own.
+  const int arms = trace.arm_names[1] == config::kPlaceholderArmName ? 1 : 2;
+  for (int a = 0; a < arms; ++a) {
     const std::string& arm = trace.arm_names[a];
     for (size_t k = 0; k < (a == 0 ? dof0 : dof1); ++k) out << "," << arm << "_q" << k + 1;
     out << "," << arm << "_ee_x," << arm << "_ee_y," << arm << "_ee_z";
@@ -30,7 +34,7 @@ std::string traceCsv(const Trace& trace) {
   out << ",beta_min,repulsive_speed,gamma,true_distance,sphere_gap,status\n";
   for (const auto& s : trace.samples) {
     number(out, s.t);
-    for (int a = 0; a < 2; ++a) {
+    for (int a = 0; a < arms; ++a) {
       for (int k = 0; k < s.q[a].size(); ++k) {
         out << ",";
         number(out, s.q[a][k]);

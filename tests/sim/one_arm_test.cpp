@@ -5,12 +5,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
+#include <string>
 
 #include "common/error.h"
 #include "sim/scenario.h"
 #include "sim/sequential_check.h"
 #include "sim/sim_controller.h"
 #include "sim/simulator.h"
+#include "sim/trace.h"
 #include "sim_fixtures.h"
 
 namespace sg::sim {
@@ -84,6 +87,30 @@ TEST(OneArmSimulation, GuardStopsShortOfTheBodyWhereTheNominalRunGoesThrough) {
   EXPECT_GE(smallestSphereGap(swept), -1e-9);
   EXPECT_TRUE(swept.metrics.arms[0].reached) << "sweep: the guard must not hold the arm where it can pass";
   EXPECT_EQ(sequentialOrder(simulator, model, sweep, options), SequentialOrder::Alone);
+}
+
+// The trace's CSV has the arm's columns only: nothing of the placeholder, and every row as
+// wide as the header.
+TEST(OneArmSimulation, TraceCsvHasNoPlaceholderColumns) {
+  const config::ControlModel model = oneArmModel();
+  const ScenarioSet set(model, SimulationConfig{});
+  const Simulator simulator(model, nullptr);
+  SimulationOptions options;
+  options.duration = 0.5;
+  auto guarded = makeController(ControllerKind::Guarded, model);
+  const std::string csv = traceCsv(simulator.run(set.sweep(), *guarded, options).trace);
+  std::istringstream lines(csv);
+  std::string header, row;
+  std::getline(lines, header);
+  EXPECT_EQ(header.find(config::kPlaceholderArmName), std::string::npos) << header;
+  EXPECT_EQ(header.rfind("t,arm_q1,", 0), 0u) << header;
+  const auto columns = std::count(header.begin(), header.end(), ',');
+  int rows = 0;
+  while (std::getline(lines, row)) {
+    EXPECT_EQ(std::count(row.begin(), row.end(), ','), columns) << row;
+    ++rows;
+  }
+  EXPECT_GT(rows, 10);
 }
 
 }  // namespace
