@@ -10,9 +10,29 @@ set(_sg_package_dir ${CMAKE_INSTALL_LIBDIR}/cmake/sphereguard)
 install(TARGETS ${_sg_runtime_targets} EXPORT sphereguardTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT runtime
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT runtime)
-foreach(dir common kinematics config runtime)
-  install(DIRECTORY ${PROJECT_SOURCE_DIR}/src/${dir} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/sphereguard
-    COMPONENT runtime FILES_MATCHING PATTERN "*.h" PATTERN "parallel_for.h" EXCLUDE)
+# Only what a robot controller includes: the runtime's API, the chain, the control-point model
+# and its reader, the error type, and the headers those include (tests/runtime's consumer test
+# compiles each installed header on its own, so a missing one fails there). The tool-side
+# headers (the other tools' formats, the strict YAML helpers, hashing, the parallel loop) stay
+# in the build tree.
+set(_sg_public_headers
+  common/error.h
+  kinematics/chain.h
+  config/sphere.h
+  config/sphere_metrics.h
+  config/control_model.h
+  config/control_yaml.h
+  runtime/runtime_types.h
+  runtime/controller_io.h
+  runtime/formulas.h
+  runtime/guard.h
+  runtime/controller_model.h
+  runtime/workspace.h
+  runtime/controller.h)
+foreach(header ${_sg_public_headers})
+  get_filename_component(_sg_header_dir ${header} DIRECTORY)
+  install(FILES ${PROJECT_SOURCE_DIR}/src/${header} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/sphereguard/${_sg_header_dir}
+    COMPONENT runtime)
 endforeach()
 install(EXPORT sphereguardTargets NAMESPACE sphereguard:: DESTINATION ${_sg_package_dir} COMPONENT runtime)
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/sphereguardConfig.cmake.in

@@ -16,8 +16,8 @@
 #include <string>
 #include <thread>
 
-#include "common/error.h"
-#include "runtime/controller.h"
+#include <sphereguard/common/error.h>
+#include <sphereguard/runtime/controller.h>
 
 namespace {
 

@@ -3,6 +3,9 @@ add_library(sphereguard_common error.cpp atomic_file.cpp sha256.cpp)
 add_library(sphereguard::common ALIAS sphereguard_common)
 target_include_directories(sphereguard_common PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
+  # Installed: <sphereguard/runtime/controller.h>; the headers reach each other through the
+  # second root.
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/sphereguard>)
 set_target_properties(sphereguard_common PROPERTIES EXPORT_NAME common OUTPUT_NAME sphereguard_common)
 

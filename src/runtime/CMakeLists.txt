@@ -15,6 +15,9 @@ target_link_libraries(sphereguard_runtime PUBLIC sphereguard::kinematics sphereg
   Eigen3::Eigen)
 target_include_directories(sphereguard_runtime PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
+  # Installed: <sphereguard/runtime/controller.h>; the headers reach each other through the
+  # second root.
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/sphereguard>)
 set_target_properties(sphereguard_runtime PROPERTIES EXPORT_NAME runtime OUTPUT_NAME sphereguard_runtime)
 # The per-tick code: fully optimized whatever the build type's level (the controller runs in

@@ -16,6 +16,14 @@ test -f "$work/prefix/include/sphereguard/runtime/controller.h"
 test -f "$work/prefix/lib/cmake/sphereguard/sphereguardConfig.cmake" ||
   test -f "$work/prefix/lib64/cmake/sphereguard/sphereguardConfig.cmake"
 
+# The installed headers are closed under #include: one file including every one of them
+# compiles against the installed tree alone.
+headers=$(cd "$work/prefix/include" && find sphereguard -name '*.h' | sort)
+echo "installed headers: $(echo "$headers" | wc -l)"
+for header in $headers; do printf '#include <%s>\n' "$header"; done > "$work/all_headers.cpp"
+"$compiler" -std=c++20 -fsyntax-only $(pkg-config --cflags eigen3) -I"$work/prefix/include" \
+  -I"$work/prefix/include/sphereguard" "$work/all_headers.cpp"
+
 cmake -S "$source_dir/examples/runtime_loop" -B "$work/build" -G "$generator" \
   -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER="$compiler" -DCMAKE_CXX_FLAGS="$flags" \
   -DCMAKE_PREFIX_PATH="$work/prefix" -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF
