@@ -8,6 +8,7 @@ add_library(sphereguard_runtime
   guard.cpp
   joint_limits.cpp
   pair_scan.cpp
+  segment_distance.cpp
   workspace.cpp
   yielding.cpp)
 add_library(sphereguard::runtime ALIAS sphereguard_runtime)

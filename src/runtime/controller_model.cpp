@@ -1,13 +1,15 @@
 #include "runtime/controller_model.h"
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
-#include <string>
 #include <cmath>
 #include <limits>
 #include <set>
+#include <string>
 #include <utility>
 
 #include "common/error.h"
+#include "runtime/segment_distance.h"
 
 namespace sg::runtime {
 namespace {
@@ -149,11 +151,28 @@ void ControllerModel::buildGroups() {
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
     for (const auto& member : members) sum += member.first;
     group.center = sum / static_cast<double>(members.size());
+    Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
     for (const auto& member : members) {
-      const double offset = (member.first - group.center).norm();
-      group.spread = std::max(group.spread, offset);
-      group.radius = std::max(group.radius, offset + member.second);
+      group.spread = std::max(group.spread, (member.first - group.center).norm());
+      group.radius = std::max(group.radius, (member.first - group.center).norm() + member.second);
+      scatter += (member.first - group.center) * (member.first - group.center).transpose();
     }
+    // The capsule's axis: the centers' principal direction, from the first to the last
+    // center along it (the group's center lies on it, so the capsule is never wider than
+    // the bounding sphere about that center).
+    const Eigen::Vector3d axis = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(scatter).eigenvectors().col(2);
+    double first = 0.0, last = 0.0;
+    for (const auto& member : members) {
+      const double along = axis.dot(member.first - group.center);
+      first = std::min(first, along);
+      last = std::max(last, along);
+    }
+    group.axis_start = group.center + first * axis;
+    group.axis_end = group.center + last * axis;
+    for (const auto& member : members)
+      group.capsule_radius =
+          std::max(group.capsule_radius,
+                   std::sqrt(pointSegmentDistance2(member.first, group.axis_start, group.axis_end)) + member.second);
   };
   for (int a = 0; a < kArmCount; ++a) {
     auto& spheres = arms_[static_cast<size_t>(a)].spheres;
@@ -237,6 +256,7 @@ void ControllerModel::buildPairs(const config::ControlModel& model, const std::s
         pair.pair = {arm_a, i, arm_b, j};
         pair.radius_sum = a.radius + b.radius;
         pair.weight = weightOf(a.margin, b.margin, "spheres " + *a.link + "/" + *b.link);
+        pair.margin_sum = a.margin + b.margin;
         block.min_weight = std::min(block.min_weight, pair.weight);
         pairs_.push_back(pair);
       }

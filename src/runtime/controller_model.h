@@ -88,8 +88,14 @@ struct SphereGroup {
   int arm = kBodyArm;                                // kLeft, kRight or kBodyArm
   int frame = 0;                                     // the arm frame (0 for the body)
   Eigen::Vector3d center = Eigen::Vector3d::Zero();  // in that frame (root frame for the body)
-  double radius = 0;                                 // ≥ ‖c_i − center‖ + r_i for its spheres
-  double spread = 0;                                 // ≥ ‖c_i − center‖
+  double spread = 0;                                 // ≥ ‖c_i − center‖ (speed bounds)
+  double radius = 0;                                 // ≥ ‖c_i − center‖ + r_i: the bounding sphere
+  // The bounding capsule: every sphere lies within capsule_radius of the segment
+  // [axis_start, axis_end] (same frame), dist(c_i, segment) + r_i ≤ capsule_radius. The
+  // segment runs along the spheres' principal axis: a link's row of spheres fits it far
+  // tighter than the bounding sphere, which is cheaper to test and is tried first.
+  Eigen::Vector3d axis_start = Eigen::Vector3d::Zero(), axis_end = Eigen::Vector3d::Zero();
+  double capsule_radius = 0;
   double reach = 0;                                  // max reach of its spheres
   int first_member = 0, member_count = 0;            // its spheres: groupMembers()[first, first + count)
 };
@@ -101,6 +107,7 @@ struct EvaluatedPair {
   SpherePair pair;
   double radius_sum = 0;
   double weight = 0;                                 // 1/(m_a + m_b)
+  double margin_sum = 0;                             // m_a + m_b: β < L ⟺ d < radius_sum + L·margin_sum
 };
 
 // The pairs between two groups, a contiguous range of pairs().

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "runtime/formulas.h"
+#include "runtime/segment_distance.h"
 
 namespace sg::runtime {
 namespace {
@@ -28,17 +29,19 @@ double memberRadius(const ControllerModel& model, const SphereGroup& group, int 
   return model.arm(group.arm).spheres[static_cast<size_t>(sphere)].radius;
 }
 
-// Marks the spheres of `group` for which `is_safe(sphere, gap bound to the other group)` holds.
+// Marks the spheres of `group` for which `is_safe(sphere, gap bound to the other group's capsule)` holds.
 template <class IsSafe>
 void markSafeSpheres(const ControllerModel& model, Workspace& workspace, const SphereGroup& group, int other_index,
                      IsSafe is_safe) {
   const SphereGroup& other = groupOf(model, other_index);
-  const Eigen::Vector3d other_center = workspace.group_centers.col(other_index);
+  const Eigen::Vector3d other_start = workspace.group_starts.col(other_index);
+  const Eigen::Vector3d other_end = workspace.group_ends.col(other_index);
   auto& safe = workspace.sphere_safe[safeSlot(group.arm)];
   for (int m = 0; m < group.member_count; ++m) {
     const int sphere = model.groupMembers()[static_cast<size_t>(group.first_member + m)];
-    const double gap = (memberCenter(model, workspace, group, sphere) - other_center).norm() -
-                       memberRadius(model, group, sphere) - other.radius;
+    const double gap =
+        std::sqrt(pointSegmentDistance2(memberCenter(model, workspace, group, sphere), other_start, other_end)) -
+        memberRadius(model, group, sphere) - other.capsule_radius;
     safe[sphere] = is_safe(sphere, gap);
   }
 }
@@ -97,11 +100,30 @@ void offerGuardPair(Workspace& workspace, const SpherePair& pair, double key) {
 void updateGroupCenters(const ControllerModel& model, Workspace& workspace) {
   for (size_t g = 0; g < model.groups().size(); ++g) {
     const SphereGroup& group = model.groups()[g];
-    workspace.group_centers.col(static_cast<Eigen::Index>(g)) =
-        group.arm == kBodyArm
-            ? group.center
-            : workspace.arms[static_cast<size_t>(group.arm)].pose.frames[static_cast<size_t>(group.frame)] * group.center;
+    const auto column = static_cast<Eigen::Index>(g);
+    if (group.arm == kBodyArm) {
+      workspace.group_centers.col(column) = group.center;
+      workspace.group_starts.col(column) = group.axis_start;
+      workspace.group_ends.col(column) = group.axis_end;
+      continue;
+    }
+    const Eigen::Isometry3d& frame =
+        workspace.arms[static_cast<size_t>(group.arm)].pose.frames[static_cast<size_t>(group.frame)];
+    workspace.group_centers.col(column) = frame * group.center;
+    workspace.group_starts.col(column) = frame * group.axis_start;
+    workspace.group_ends.col(column) = frame * group.axis_end;
   }
+}
+
+double groupSphereGapBound(const ControllerModel& model, const Workspace& workspace, int group_a, int group_b) {
+  return (workspace.group_centers.col(group_a) - workspace.group_centers.col(group_b)).norm() -
+         groupOf(model, group_a).radius - groupOf(model, group_b).radius;
+}
+
+double groupCapsuleGapBound(const ControllerModel& model, const Workspace& workspace, int group_a, int group_b) {
+  const double axes = std::sqrt(segmentSegmentDistance2(workspace.group_starts.col(group_a), workspace.group_ends.col(group_a),
+                                                        workspace.group_starts.col(group_b), workspace.group_ends.col(group_b)));
+  return axes - groupOf(model, group_a).capsule_radius - groupOf(model, group_b).capsule_radius;
 }
 
 Eigen::Vector3d pairCenterA(const ControllerModel& model, const Workspace& workspace, const SpherePair& pair) {
@@ -116,105 +138,175 @@ Eigen::Vector3d pairCenterB(const ControllerModel& model, const Workspace& works
 
 namespace {
 
-// Keeps the kNearPairs smallest β offered, sorted ascending (insertion into a tiny array).
-void offerNearPair(ClosestPair& closest, const SpherePair& pair, double beta) {
-  int at = closest.near_count;
-  if (at == ClosestPair::kNearPairs) {
-    if (!(beta < closest.near_beta[ClosestPair::kNearPairs - 1])) return;
-    --at;
-  } else {
-    ++closest.near_count;
+constexpr double kBoundTolerance = 1e-12;
+
+// β with its pair's index in pairs(): candidates compare by (β, index), so that equal β
+// resolve to the lowest index whatever order the blocks are visited in.
+struct RankedBeta {
+  double beta = std::numeric_limits<double>::infinity();
+  int index = std::numeric_limits<int>::max();
+  bool operator<(const RankedBeta& other) const {
+    return beta < other.beta || (beta == other.beta && index < other.index);
   }
-  for (; at > 0 && beta < closest.near_beta[static_cast<size_t>(at - 1)]; --at) {
-    closest.near[static_cast<size_t>(at)] = closest.near[static_cast<size_t>(at - 1)];
-    closest.near_beta[static_cast<size_t>(at)] = closest.near_beta[static_cast<size_t>(at - 1)];
+};
+
+// The search's running state: the best candidates found so far.
+struct ClosestSearch {
+  ClosestPair result;
+  RankedBeta best, cross;
+  std::array<RankedBeta, kArmCount> elbow;
+  std::array<int, ClosestPair::kNearPairs> near_index{};
+  bool track_elbows = false;
+
+  // Keeps the kNearPairs smallest β below 1, sorted ascending (insertion into a tiny array).
+  void offerNear(const SpherePair& pair, RankedBeta ranked) {
+    int at = result.near_count;
+    if (at == ClosestPair::kNearPairs) {
+      if (!(ranked < RankedBeta{result.near_beta[ClosestPair::kNearPairs - 1],
+                                near_index[ClosestPair::kNearPairs - 1]}))
+        return;
+      --at;
+    } else {
+      ++result.near_count;
+    }
+    for (; at > 0 && ranked < RankedBeta{result.near_beta[static_cast<size_t>(at - 1)],
+                                         near_index[static_cast<size_t>(at - 1)]};
+         --at) {
+      result.near[static_cast<size_t>(at)] = result.near[static_cast<size_t>(at - 1)];
+      result.near_beta[static_cast<size_t>(at)] = result.near_beta[static_cast<size_t>(at - 1)];
+      near_index[static_cast<size_t>(at)] = near_index[static_cast<size_t>(at - 1)];
+    }
+    result.near[static_cast<size_t>(at)] = pair;
+    result.near_beta[static_cast<size_t>(at)] = ranked.beta;
+    near_index[static_cast<size_t>(at)] = ranked.index;
   }
-  closest.near[static_cast<size_t>(at)] = pair;
-  closest.near_beta[static_cast<size_t>(at)] = beta;
+
+  void offerElbow(int arm, const SpherePair& pair, RankedBeta ranked) {
+    if (!(ranked < elbow[static_cast<size_t>(arm)])) return;
+    elbow[static_cast<size_t>(arm)] = ranked;
+    result.elbow_beta[static_cast<size_t>(arm)] = ranked.beta;
+    result.elbow_pair[static_cast<size_t>(arm)] = pair;
+  }
+
+  // Below what β a pair of `block` could still change the result: the largest of the
+  // thresholds it competes for (each at most 1, since only β < 1 is reported exactly).
+  double limitFor(const ControllerModel& model, const PairBlock& block) const {
+    double limit = result.near_count == ClosestPair::kNearPairs ? result.near_beta[ClosestPair::kNearPairs - 1] : 1.0;
+    if (block.kind == PairKind::Cross) {
+      limit = std::max(limit, std::min(cross.beta, 1.0));
+      if (track_elbows)
+        limit = std::max({limit, std::min(elbow[kLeft].beta, 1.0), std::min(elbow[kRight].beta, 1.0)});
+    } else if (track_elbows && model.armCount() == 1 && block.kind == PairKind::Body) {
+      limit = std::max(limit, std::min(elbow[kLeft].beta, 1.0));
+    }
+    return limit;
+  }
+};
+
+bool movableByNullSpace(const ControllerModel& model, int arm, int sphere) {
+  const int frame = model.arm(arm).spheres[static_cast<size_t>(sphere)].frame;
+  return frame > 0 && frame < model.dof(arm);
+}
+
+// The centers of one side of a block: an arm's (this tick's) or the body's.
+const Eigen::Matrix3Xd& sideCenters(const Workspace& workspace, int arm) {
+  return arm == kBodyArm ? workspace.body_centers : workspace.arms[static_cast<size_t>(arm)].centers;
+}
+
+// Every pair of `block` whose β can be below `limit` offered to the search. The broad
+// phase's sphere level skips spheres far from the other group; a pair is skipped on its
+// squared distance alone when β < limit ⟺ d < radius_sum + limit·margin_sum fails (a hair of
+// tolerance keeps every pair whose computed β could reach the limit), so most far pairs
+// cost no square root. The limit tightens as better pairs are found.
+void evaluateBlock(const ControllerModel& model, Workspace& workspace, const PairBlock& block, double limit,
+                   ClosestSearch& search) {
+  const bool cross = block.kind == PairKind::Cross;
+  const bool lone_arm_body = model.armCount() == 1 && block.kind == PairKind::Body;
+  const SphereGroup& group_a = groupOf(model, block.group_a);
+  const SphereGroup& group_b = groupOf(model, block.group_b);
+  const bool sphere_level = std::isfinite(limit) && sphereLevelPays(group_a, group_b);
+  if (sphere_level) {
+    // A sphere whose gap to the other group's capsule already puts β above the limit.
+    auto far = [&](int, double gap) { return gap * block.min_weight > limit; };
+    markSafeSpheres(model, workspace, group_a, block.group_b, far);
+    markSafeSpheres(model, workspace, group_b, block.group_a, far);
+  }
+  const Eigen::Matrix3Xd& centers_a = sideCenters(workspace, group_a.arm);
+  const Eigen::Matrix3Xd& centers_b = sideCenters(workspace, group_b.arm);
+  for (int p = block.begin; p < block.end; ++p) {
+    const EvaluatedPair& pair = model.pairs()[static_cast<size_t>(p)];
+    if (sphere_level && pairMarkedSafe(workspace, pair.pair)) continue;
+    const Eigen::Vector3d difference = centers_a.col(pair.pair.sphere_a) - centers_b.col(pair.pair.sphere_b);
+    const double squared = difference.squaredNorm();
+    if (std::isfinite(limit)) {
+      const double within = pair.radius_sum + limit * pair.margin_sum;
+      if (!(within > 0.0) || squared > within * within * (1.0 + 1e-9)) continue;
+    }
+    const RankedBeta ranked{(std::sqrt(squared) - pair.radius_sum) * pair.weight, p};
+    if (ranked.beta < 1.0) search.offerNear(pair.pair, ranked);
+    if (ranked < search.best) {
+      search.best = ranked;
+      search.result.pair = pair.pair;
+    }
+    if (cross && ranked < search.cross) {
+      search.cross = ranked;
+      search.result.cross_pair = pair.pair;
+    }
+    if (search.track_elbows) {
+      // A one-arm robot's elbow moves away from the body (there is no other arm).
+      if (lone_arm_body && movableByNullSpace(model, kLeft, pair.pair.sphere_a))
+        search.offerElbow(kLeft, pair.pair, ranked);
+      if (cross) {
+        if (movableByNullSpace(model, kLeft, pair.pair.sphere_a)) search.offerElbow(kLeft, pair.pair, ranked);
+        if (movableByNullSpace(model, kRight, pair.pair.sphere_b)) search.offerElbow(kRight, pair.pair, ranked);
+      }
+    }
+    if (std::isfinite(limit)) limit = std::min(limit, search.limitFor(model, block));
+  }
 }
 
 }  // namespace
 
+// The nearest block (smallest bound) is evaluated first and in full: it names the closest
+// pair even when nothing is within a repulsion zone, and it seeds the thresholds that let
+// the other blocks be skipped once the kNearPairs smallest β (and the cross and elbow minima)
+// are known to lie below anything they can hold.
 ClosestPair findClosestPair(const ControllerModel& model, Workspace& workspace) {
-  ClosestPair closest;
-  // The skipped blocks with the smallest bounds (overall and among left/right blocks): their
-  // bounds are ≥ 1, and they only matter when nothing evaluated comes below them.
+  ClosestSearch search;
+  search.track_elbows = model.parameters().nullspace;
+  const auto& blocks = model.blocks();
+  if (blocks.empty()) return search.result;
+  // The bounding spheres' bounds of every block pick the one to start from; a block they
+  // do not rule out is tried against its capsules before its pairs.
+  size_t nearest = 0;
+  for (size_t b = 0; b < blocks.size(); ++b) {
+    const double bound =
+        groupSphereGapBound(model, workspace, blocks[b].group_a, blocks[b].group_b) * blocks[b].min_weight;
+    workspace.block_bounds[static_cast<Eigen::Index>(b)] = bound;
+    if (bound < workspace.block_bounds[static_cast<Eigen::Index>(nearest)]) nearest = b;
+  }
+  evaluateBlock(model, workspace, blocks[nearest], std::numeric_limits<double>::infinity(), search);
+  // Blocks left out keep the result a lower bound: their bounds are ≥ what they were compared with.
   double skipped_bound = std::numeric_limits<double>::infinity();
-  double second_skipped_bound = std::numeric_limits<double>::infinity();
   double skipped_cross_bound = std::numeric_limits<double>::infinity();
-  const PairBlock* nearest_skipped = nullptr;
-  auto evaluate = [&](const PairBlock& block) {
-    const bool cross = block.kind == PairKind::Cross;
-    const bool lone_arm_body = model.armCount() == 1 && block.kind == PairKind::Body;
-    const SphereGroup& group_a = groupOf(model, block.group_a);
-    const SphereGroup& group_b = groupOf(model, block.group_b);
-    const bool sphere_level = sphereLevelPays(group_a, group_b);
-    if (sphere_level) {
-      // A sphere whose gap to the other group's bounding sphere already makes β ≥ 1.
-      auto far = [&](int, double gap) { return gap * block.min_weight >= 1.0; };
-      markSafeSpheres(model, workspace, group_a, block.group_b, far);
-      markSafeSpheres(model, workspace, group_b, block.group_a, far);
-    }
-    for (int p = block.begin; p < block.end; ++p) {
-      const EvaluatedPair& pair = model.pairs()[static_cast<size_t>(p)];
-      if (sphere_level && pairMarkedSafe(workspace, pair.pair)) continue;
-      const double beta = pairBeta(model, workspace, pair);
-      if (beta < 1.0) offerNearPair(closest, pair.pair, beta);
-      if (beta < closest.beta) {
-        closest.beta = beta;
-        closest.pair = pair.pair;
-      }
-      if (cross && beta < closest.cross_beta) {
-        closest.cross_beta = beta;
-        closest.cross_pair = pair.pair;
-      }
-      if (lone_arm_body) {
-        // A one-arm robot's elbow moves away from the body (there is no other arm).
-        const int frame = model.arm(kLeft).spheres[static_cast<size_t>(pair.pair.sphere_a)].frame;
-        if (frame > 0 && frame < model.dof(kLeft) && beta < closest.elbow_beta[kLeft]) {
-          closest.elbow_beta[kLeft] = beta;
-          closest.elbow_pair[kLeft] = pair.pair;
-        }
-      }
-      if (cross) {
-        const int frame_left = model.arm(kLeft).spheres[static_cast<size_t>(pair.pair.sphere_a)].frame;
-        const int frame_right = model.arm(kRight).spheres[static_cast<size_t>(pair.pair.sphere_b)].frame;
-        if (frame_left > 0 && frame_left < model.dof(kLeft) && beta < closest.elbow_beta[kLeft]) {
-          closest.elbow_beta[kLeft] = beta;
-          closest.elbow_pair[kLeft] = pair.pair;
-        }
-        if (frame_right > 0 && frame_right < model.dof(kRight) && beta < closest.elbow_beta[kRight]) {
-          closest.elbow_beta[kRight] = beta;
-          closest.elbow_pair[kRight] = pair.pair;
-        }
-      }
-    }
-  };
-  for (const PairBlock& block : model.blocks()) {
-    const double bound = blockBetaBound(model, workspace, block);
-    if (bound < 1.0) {
-      evaluate(block);
+  for (size_t b = 0; b < blocks.size(); ++b) {
+    if (b == nearest) continue;
+    double bound = workspace.block_bounds[static_cast<Eigen::Index>(b)];
+    // A bound equals its pair's β for one-sphere groups, to rounding: skip only clearly above.
+    const double limit = search.limitFor(model, blocks[b]) + kBoundTolerance;
+    if (!(bound > limit))
+      bound = std::max(bound, groupCapsuleGapBound(model, workspace, blocks[b].group_a, blocks[b].group_b) *
+                                  blocks[b].min_weight);
+    if (!(bound > limit)) {
+      evaluateBlock(model, workspace, blocks[b], limit, search);
       continue;
     }
-    if (bound < skipped_bound) {
-      second_skipped_bound = skipped_bound;
-      skipped_bound = bound;
-      nearest_skipped = &block;
-    } else {
-      second_skipped_bound = std::min(second_skipped_bound, bound);
-    }
-    if (block.kind == PairKind::Cross) skipped_cross_bound = std::min(skipped_cross_bound, bound);
+    skipped_bound = std::min(skipped_bound, bound);
+    if (blocks[b].kind == PairKind::Cross) skipped_cross_bound = std::min(skipped_cross_bound, bound);
   }
-  if (closest.beta >= skipped_bound && nearest_skipped != nullptr) {
-    // Nothing in a repulsion zone: name the pair of the nearest block (its exact β), and keep
-    // the result a lower bound over the blocks still skipped.
-    evaluate(*nearest_skipped);
-    closest.beta = std::min(closest.beta, second_skipped_bound);
-    closest.cross_beta = std::min(closest.cross_beta, skipped_cross_bound);
-    return closest;
-  }
-  closest.beta = std::min(closest.beta, skipped_bound);
-  closest.cross_beta = std::min(closest.cross_beta, skipped_cross_bound);
+  ClosestPair& closest = search.result;
+  closest.beta = std::min(search.best.beta, skipped_bound);
+  closest.cross_beta = std::min(search.cross.beta, skipped_cross_bound);
   return closest;
 }
 
@@ -296,13 +388,23 @@ ScanResult scanGuardPairs(const ControllerModel& model, Workspace& workspace, Sc
   for (const PairBlock& block : model.blocks()) {
     const SphereGroup& group_a = groupOf(model, block.group_a);
     const SphereGroup& group_b = groupOf(model, block.group_b);
-    // Broad phase: every pair of the block has g ≥ bound_gap, ḋ ≥ −(U_a + U_b), E ≤ E_a + E_b.
-    const double bound_gap = (workspace.group_centers.col(block.group_a) - workspace.group_centers.col(block.group_b)).norm() -
-                             group_a.radius - group_b.radius - clearance;
+    // Broad phase: every pair of the block has g ≥ bound_gap, ḋ ≥ −(U_a + U_b), E ≤ E_a + E_b,
+    // so all keep the promise (and, for Select, stay out of the guard zone) when bound_gap > 0,
+    // k·bound_gap ≥ closing and (Select) bound_gap − closing ≥ β_guard/w_min: when the groups'
+    // bounding spheres, or else capsules, are more than c + need apart (compared squared).
     const double closing = horizon * (workspace.group_speeds[block.group_a] + workspace.group_speeds[block.group_b]) +
                            workspace.group_curvatures[block.group_a] + workspace.group_curvatures[block.group_b];
-    if (bound_gap > 0.0 && gain * bound_gap - closing >= 0.0 &&
-        (!select || (bound_gap - closing) * block.min_weight >= parameters.beta_guard))
+    double need = gain > 0.0 ? closing / gain : std::numeric_limits<double>::infinity();
+    if (select) need = std::max(need, closing + parameters.beta_guard / block.min_weight);
+    const double margin = clearance + std::max(need, 0.0);
+    const double spheres_apart = group_a.radius + group_b.radius + margin;
+    if ((workspace.group_centers.col(block.group_a) - workspace.group_centers.col(block.group_b)).squaredNorm() >
+        spheres_apart * spheres_apart)
+      continue;
+    const double capsules_apart = group_a.capsule_radius + group_b.capsule_radius + margin;
+    if (segmentSegmentDistance2(workspace.group_starts.col(block.group_a), workspace.group_ends.col(block.group_a),
+                                workspace.group_starts.col(block.group_b), workspace.group_ends.col(block.group_b)) >
+        capsules_apart * capsules_apart)
       continue;
     const bool sphere_level = sphereLevelPays(group_a, group_b);
     if (sphere_level) {

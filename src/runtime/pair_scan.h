@@ -1,13 +1,16 @@
 #pragma once
 // The two passes of a tick over the evaluated sphere pairs, each with a broad phase on the
-// model's sphere groups (one bounding sphere per arm frame or body link):
+// model's sphere groups (one bounding capsule per arm frame or body link):
 //
 //  1. findClosestPair: β_min and its pair (DESIGN 2.3). A block of pairs is skipped when its
-//     groups' bounding spheres prove every pair's β ≥ 1 (no repulsion there).
+//     groups' bounding spheres prove that no pair of it can change the result: every β ≥ 1
+//     (no repulsion there), or above the kNearPairs smallest found so far (and above the
+//     left/right and elbow minima, for blocks that compete for them).
 //  2. scanGuardPairs: the guard's promise (guard.h) checked on every pair under a command,
 //     guarded or not. A block is skipped when its groups' speed bounds prove that every pair
 //     keeps the promise and stays out of the guard zone. `Select` collects the pairs to
 //     guard, most urgent first; `Verify` finds the pairs the guarded command still breaks.
+#include <algorithm>
 #include <array>
 #include <limits>
 
@@ -16,7 +19,7 @@
 
 namespace sg::runtime {
 
-// World centers of every sphere group (after the arms' forward kinematics).
+// World centers and capsule axes of every sphere group (after the arms' forward kinematics).
 void updateGroupCenters(const ControllerModel& model, Workspace& workspace);
 
 // World center of each end of a pair.
@@ -47,13 +50,19 @@ struct ClosestPair {
 
 ClosestPair findClosestPair(const ControllerModel& model, Workspace& workspace);
 
-// Lower bound of β over a block's pairs from its groups' bounding spheres.
-inline double blockBetaBound(const ControllerModel& model, const Workspace& workspace, const PairBlock& block) {
-  const SphereGroup& a = model.groups()[static_cast<size_t>(block.group_a)];
-  const SphereGroup& b = model.groups()[static_cast<size_t>(block.group_b)];
-  const double gap =
-      (workspace.group_centers.col(block.group_a) - workspace.group_centers.col(block.group_b)).norm() - a.radius - b.radius;
-  return gap * block.min_weight;
+// Lower bounds of the gap between any sphere of group a and any of group b: from their
+// bounding spheres (cheap), and from their capsules (tighter for elongated groups).
+double groupSphereGapBound(const ControllerModel& model, const Workspace& workspace, int group_a, int group_b);
+double groupCapsuleGapBound(const ControllerModel& model, const Workspace& workspace, int group_a, int group_b);
+
+// Lower bound of β over a block's pairs: the bounding spheres' when that already reaches
+// `enough`, else the larger of both.
+inline double blockBetaBound(const ControllerModel& model, const Workspace& workspace, const PairBlock& block,
+                             double enough = 1.0) {
+  const double sphere_bound = groupSphereGapBound(model, workspace, block.group_a, block.group_b) * block.min_weight;
+  if (sphere_bound >= enough) return sphere_bound;
+  return std::max(sphere_bound,
+                  groupCapsuleGapBound(model, workspace, block.group_a, block.group_b) * block.min_weight);
 }
 
 inline double pairBeta(const ControllerModel& model, const Workspace& workspace, const EvaluatedPair& pair) {

@@ -28,10 +28,15 @@ Workspace::Workspace(const ControllerModel& model) {
   for (int a = 0; a < kArmCount; ++a)
     sphere_safe[static_cast<size_t>(a)].setConstant(static_cast<Eigen::Index>(model.arm(a).spheres.size()), false);
   sphere_safe[kArmCount].setConstant(static_cast<Eigen::Index>(model.body().size()), false);
+  body_centers.resize(3, static_cast<Eigen::Index>(model.body().size()));
+  for (size_t i = 0; i < model.body().size(); ++i) body_centers.col(static_cast<Eigen::Index>(i)) = model.body()[i].center;
   const auto groups = static_cast<Eigen::Index>(model.groups().size());
   group_centers.setZero(3, groups);
+  group_starts.setZero(3, groups);
+  group_ends.setZero(3, groups);
   group_speeds.setZero(groups);
   group_curvatures.setZero(groups);
+  block_bounds.setZero(static_cast<Eigen::Index>(model.blocks().size()));
   guard.size = model.dof(kLeft) + model.dof(kRight);
   guard.rows.setZero(kMaxGuardPairs, guard.size);
   guard.lower.setZero(guard.size);

@@ -100,9 +100,12 @@ class Workspace {
   std::array<ArmWorkspace, kArmCount> arms;
   std::array<ArmMemory, kArmCount> memory;
   YieldMemory yield;
+  Eigen::Matrix3Xd body_centers;       // the body spheres' centers (fixed), beside the arms' centers
   Eigen::Matrix3Xd group_centers;      // world center of each SphereGroup
+  Eigen::Matrix3Xd group_starts, group_ends;  // world ends of each SphereGroup's capsule axis
   Eigen::VectorXd group_speeds;        // bound of the speed of every sphere of each group (guard scan)
   Eigen::VectorXd group_curvatures;    // ½H²·reach·travel² of each group (guard scan)
+  Eigen::VectorXd block_bounds;        // lower bound of β over each PairBlock (closest-pair search)
   // Scratch of the broad phase's second level: spheres of a block that its other group's
   // bounding sphere already proves safe, per arm and for the body (index kArmCount).
   std::array<Eigen::Matrix<bool, Eigen::Dynamic, 1>, kArmCount + 1> sphere_safe;

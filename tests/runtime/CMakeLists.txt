@@ -2,7 +2,7 @@
 # allocation counting, a fuzz run, and the installed package built by a user project.
 sg_add_test(test_runtime_controller
   SOURCES formulas_test.cpp controller_test.cpp orthogonal_case_test.cpp yaml_factory_test.cpp projection_test.cpp
-    nullspace_test.cpp yielding_test.cpp one_arm_test.cpp
+    nullspace_test.cpp yielding_test.cpp one_arm_test.cpp pair_scan_test.cpp
   LIBS sphereguard::runtime)
 
 # Own executable: it replaces the global operator new/delete to count allocations.
