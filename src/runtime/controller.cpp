@@ -491,6 +491,7 @@ Status update(const ControllerModel& model, Workspace& workspace, const Input& i
   }
   prepareBraking(model, workspace);
   updateGroupCenters(model, workspace);
+  updateBlockGaps(model, workspace);
   computePlanMotions(model, workspace, input);
 
   // 2. β_min and its pair.

@@ -126,6 +126,26 @@ double groupCapsuleGapBound(const ControllerModel& model, const Workspace& works
   return axes - groupOf(model, group_a).capsule_radius - groupOf(model, group_b).capsule_radius;
 }
 
+void updateBlockGaps(const ControllerModel& model, Workspace& workspace) {
+  for (size_t b = 0; b < model.blocks().size(); ++b) {
+    const auto index = static_cast<Eigen::Index>(b);
+    workspace.block_gaps[index] =
+        groupSphereGapBound(model, workspace, model.blocks()[b].group_a, model.blocks()[b].group_b);
+    workspace.block_capsule_gaps[index] = std::numeric_limits<double>::quiet_NaN();
+  }
+}
+
+double blockGap(const ControllerModel& model, Workspace& workspace, int index, double enough) {
+  const double sphere_gap = workspace.block_gaps[index];
+  if (sphere_gap > enough) return sphere_gap;
+  double& capsule_gap = workspace.block_capsule_gaps[index];
+  if (std::isnan(capsule_gap)) {
+    const PairBlock& block = model.blocks()[static_cast<size_t>(index)];
+    capsule_gap = groupCapsuleGapBound(model, workspace, block.group_a, block.group_b);
+  }
+  return std::max(sphere_gap, capsule_gap);
+}
+
 Eigen::Vector3d pairCenterA(const ControllerModel& model, const Workspace& workspace, const SpherePair& pair) {
   (void)model;
   return workspace.arms[static_cast<size_t>(pair.arm_a)].centers.col(pair.sphere_a);
@@ -279,24 +299,19 @@ ClosestPair findClosestPair(const ControllerModel& model, Workspace& workspace) 
   // The bounding spheres' bounds of every block pick the one to start from; a block they
   // do not rule out is tried against its capsules before its pairs.
   size_t nearest = 0;
-  for (size_t b = 0; b < blocks.size(); ++b) {
-    const double bound =
-        groupSphereGapBound(model, workspace, blocks[b].group_a, blocks[b].group_b) * blocks[b].min_weight;
-    workspace.block_bounds[static_cast<Eigen::Index>(b)] = bound;
-    if (bound < workspace.block_bounds[static_cast<Eigen::Index>(nearest)]) nearest = b;
-  }
+  for (size_t b = 1; b < blocks.size(); ++b)
+    if (workspace.block_gaps[static_cast<Eigen::Index>(b)] * blocks[b].min_weight <
+        workspace.block_gaps[static_cast<Eigen::Index>(nearest)] * blocks[nearest].min_weight)
+      nearest = b;
   evaluateBlock(model, workspace, blocks[nearest], std::numeric_limits<double>::infinity(), search);
   // Blocks left out keep the result a lower bound: their bounds are ≥ what they were compared with.
   double skipped_bound = std::numeric_limits<double>::infinity();
   double skipped_cross_bound = std::numeric_limits<double>::infinity();
   for (size_t b = 0; b < blocks.size(); ++b) {
     if (b == nearest) continue;
-    double bound = workspace.block_bounds[static_cast<Eigen::Index>(b)];
     // A bound equals its pair's β for one-sphere groups, to rounding: skip only clearly above.
     const double limit = search.limitFor(model, blocks[b]) + kBoundTolerance;
-    if (!(bound > limit))
-      bound = std::max(bound, groupCapsuleGapBound(model, workspace, blocks[b].group_a, blocks[b].group_b) *
-                                  blocks[b].min_weight);
+    const double bound = blockBetaBound(model, workspace, static_cast<int>(b), limit);
     if (!(bound > limit)) {
       evaluateBlock(model, workspace, blocks[b], limit, search);
       continue;
@@ -332,25 +347,24 @@ void computeArmMotion(const ModelArm& arm, const kin::ChainPose& pose, const Joi
 
 namespace {
 
-// Each sphere's velocity and curvature factor under the command in arms[·].motion, once per
-// scan instead of once per pair.
-void updateSphereMotions(const ControllerModel& model, Workspace& workspace) {
-  for (int a = 0; a < kArmCount; ++a) {
-    ArmWorkspace& arm = workspace.arms[static_cast<size_t>(a)];
-    const auto& spheres = model.arm(a).spheres;
-    for (size_t i = 0; i < spheres.size(); ++i) {
-      const auto column = static_cast<Eigen::Index>(i);
-      const auto frame = static_cast<size_t>(spheres[i].frame);
-      arm.sphere_velocities.col(column) = arm.motion.linear[frame] + arm.motion.angular[frame].cross(arm.centers.col(column));
-      arm.sphere_curvatures[column] = spheres[i].reach * arm.motion.travel[frame] * arm.motion.travel[frame];
-    }
-  }
+// A sphere's velocity and curvature factor under the command in arms[·].motion, computed
+// once per scan, and only for the spheres the broad phase does not rule out.
+void ensureSphereMotion(const ControllerModel& model, Workspace& workspace, int arm_index, int sphere) {
+  ArmWorkspace& arm = workspace.arms[static_cast<size_t>(arm_index)];
+  if (arm.sphere_motion_stamps[sphere] == workspace.scan_stamp) return;
+  arm.sphere_motion_stamps[sphere] = workspace.scan_stamp;
+  const ModelSphere& model_sphere = model.arm(arm_index).spheres[static_cast<size_t>(sphere)];
+  const auto frame = static_cast<size_t>(model_sphere.frame);
+  arm.sphere_velocities.col(sphere) = arm.motion.linear[frame] + arm.motion.angular[frame].cross(arm.centers.col(sphere));
+  arm.sphere_curvatures[sphere] = model_sphere.reach * arm.motion.travel[frame] * arm.motion.travel[frame];
 }
 
 // pairOutlook from the per-sphere caches.
-PairOutlook cachedOutlook(const ControllerModel& model, const Workspace& workspace, const EvaluatedPair& evaluated,
+PairOutlook cachedOutlook(const ControllerModel& model, Workspace& workspace, const EvaluatedPair& evaluated,
                           double half_horizon2, double clearance) {
   const SpherePair& pair = evaluated.pair;
+  ensureSphereMotion(model, workspace, pair.arm_a, pair.sphere_a);
+  if (pair.arm_b != kBodyArm) ensureSphereMotion(model, workspace, pair.arm_b, pair.sphere_b);
   const ArmWorkspace& arm_a = workspace.arms[static_cast<size_t>(pair.arm_a)];
   Eigen::Vector3d difference = arm_a.centers.col(pair.sphere_a);
   Eigen::Vector3d relative = arm_a.sphere_velocities.col(pair.sphere_a);
@@ -376,7 +390,7 @@ PairOutlook cachedOutlook(const ControllerModel& model, const Workspace& workspa
 
 ScanResult scanGuardPairs(const ControllerModel& model, Workspace& workspace, ScanPurpose purpose) {
   updateGroupMotionBounds(model, workspace);
-  updateSphereMotions(model, workspace);
+  ++workspace.scan_stamp;  // the spheres' motions of the last scan are stale
   const auto& parameters = model.parameters();
   const double gain = model.options().guard_gain;
   const double horizon = workspace.guard.horizon;  // the tick's (braking) horizon
@@ -385,27 +399,20 @@ ScanResult scanGuardPairs(const ControllerModel& model, Workspace& workspace, Sc
   const double half_horizon2 = 0.5 * horizon * horizon;
   if (select) workspace.guard_pair_count = 0;
   ScanResult result;
-  for (const PairBlock& block : model.blocks()) {
+  for (int index = 0; index < static_cast<int>(model.blocks().size()); ++index) {
+    const PairBlock& block = model.blocks()[static_cast<size_t>(index)];
     const SphereGroup& group_a = groupOf(model, block.group_a);
     const SphereGroup& group_b = groupOf(model, block.group_b);
     // Broad phase: every pair of the block has g ≥ bound_gap, ḋ ≥ −(U_a + U_b), E ≤ E_a + E_b,
     // so all keep the promise (and, for Select, stay out of the guard zone) when bound_gap > 0,
-    // k·bound_gap ≥ closing and (Select) bound_gap − closing ≥ β_guard/w_min: when the groups'
-    // bounding spheres, or else capsules, are more than c + need apart (compared squared).
+    // k·bound_gap ≥ closing and (Select) bound_gap − closing ≥ β_guard/w_min: when the block's
+    // gap bound (this tick's, shared by every scan) is above c + need.
     const double closing = horizon * (workspace.group_speeds[block.group_a] + workspace.group_speeds[block.group_b]) +
                            workspace.group_curvatures[block.group_a] + workspace.group_curvatures[block.group_b];
     double need = gain > 0.0 ? closing / gain : std::numeric_limits<double>::infinity();
     if (select) need = std::max(need, closing + parameters.beta_guard / block.min_weight);
     const double margin = clearance + std::max(need, 0.0);
-    const double spheres_apart = group_a.radius + group_b.radius + margin;
-    if ((workspace.group_centers.col(block.group_a) - workspace.group_centers.col(block.group_b)).squaredNorm() >
-        spheres_apart * spheres_apart)
-      continue;
-    const double capsules_apart = group_a.capsule_radius + group_b.capsule_radius + margin;
-    if (segmentSegmentDistance2(workspace.group_starts.col(block.group_a), workspace.group_ends.col(block.group_a),
-                                workspace.group_starts.col(block.group_b), workspace.group_ends.col(block.group_b)) >
-        capsules_apart * capsules_apart)
-      continue;
+    if (blockGap(model, workspace, index, margin) > margin) continue;
     const bool sphere_level = sphereLevelPays(group_a, group_b);
     if (sphere_level) {
       // The same test, one sphere against the other group: its speed and curvature term
@@ -416,6 +423,7 @@ ScanResult scanGuardPairs(const ControllerModel& model, Workspace& workspace, Sc
         markSafeSpheres(model, workspace, group, other, [&](int sphere, double gap) {
           double closing = other_closing;
           if (group.arm != kBodyArm) {
+            ensureSphereMotion(model, workspace, group.arm, sphere);
             const ArmWorkspace& arm = workspace.arms[static_cast<size_t>(group.arm)];
             closing += horizon * arm.sphere_velocities.col(sphere).norm() + half_horizon2 * arm.sphere_curvatures[sphere];
           }

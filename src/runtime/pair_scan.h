@@ -55,14 +55,20 @@ ClosestPair findClosestPair(const ControllerModel& model, Workspace& workspace);
 double groupSphereGapBound(const ControllerModel& model, const Workspace& workspace, int group_a, int group_b);
 double groupCapsuleGapBound(const ControllerModel& model, const Workspace& workspace, int group_a, int group_b);
 
-// Lower bound of β over a block's pairs: the bounding spheres' when that already reaches
-// `enough`, else the larger of both.
-inline double blockBetaBound(const ControllerModel& model, const Workspace& workspace, const PairBlock& block,
-                             double enough = 1.0) {
-  const double sphere_bound = groupSphereGapBound(model, workspace, block.group_a, block.group_b) * block.min_weight;
-  if (sphere_bound >= enough) return sphere_bound;
-  return std::max(sphere_bound,
-                  groupCapsuleGapBound(model, workspace, block.group_a, block.group_b) * block.min_weight);
+// This tick's gap bound of every block from its groups' bounding spheres (after
+// updateGroupCenters); the capsule bounds are left to blockGap. The positions do not change
+// within a tick, so every scan of the tick shares them.
+void updateBlockGaps(const ControllerModel& model, Workspace& workspace);
+
+// Lower bound of the gap between the spheres of block `index`: the bounding spheres' when it
+// is already above `enough` (strictly), else the larger of it and the capsules' (computed at
+// most once a tick).
+double blockGap(const ControllerModel& model, Workspace& workspace, int index, double enough);
+
+// The same as a bound of β over the block's pairs.
+inline double blockBetaBound(const ControllerModel& model, Workspace& workspace, int index, double enough = 1.0) {
+  const PairBlock& block = model.blocks()[static_cast<size_t>(index)];
+  return blockGap(model, workspace, index, enough / block.min_weight) * block.min_weight;
 }
 
 inline double pairBeta(const ControllerModel& model, const Workspace& workspace, const EvaluatedPair& pair) {
@@ -73,9 +79,10 @@ inline double pairBeta(const ControllerModel& model, const Workspace& workspace,
 
 // Calls visit(pair, beta) for every evaluated pair with β < 1 (the all_active_pairs option).
 template <class Visit>
-void forEachActivePair(const ControllerModel& model, const Workspace& workspace, Visit visit) {
-  for (const PairBlock& block : model.blocks()) {
-    if (!(blockBetaBound(model, workspace, block) < 1.0)) continue;
+void forEachActivePair(const ControllerModel& model, Workspace& workspace, Visit visit) {
+  for (int index = 0; index < static_cast<int>(model.blocks().size()); ++index) {
+    const PairBlock& block = model.blocks()[static_cast<size_t>(index)];
+    if (!(blockBetaBound(model, workspace, index) < 1.0)) continue;
     for (int p = block.begin; p < block.end; ++p) {
       const EvaluatedPair& pair = model.pairs()[static_cast<size_t>(p)];
       const double beta = pairBeta(model, workspace, pair);

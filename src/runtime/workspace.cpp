@@ -14,6 +14,7 @@ Workspace::Workspace(const ControllerModel& model) {
     arm.centers.setZero(3, static_cast<Eigen::Index>(model.arm(a).spheres.size()));
     arm.sphere_velocities.setZero(3, static_cast<Eigen::Index>(model.arm(a).spheres.size()));
     arm.sphere_curvatures.setZero(static_cast<Eigen::Index>(model.arm(a).spheres.size()));
+    arm.sphere_motion_stamps.setZero(static_cast<Eigen::Index>(model.arm(a).spheres.size()));
     arm.qdot_repulsion.setZero(dof);
     arm.qdot_plan.setZero(dof);
     arm.qdot_command.setZero(dof);
@@ -36,7 +37,8 @@ Workspace::Workspace(const ControllerModel& model) {
   group_ends.setZero(3, groups);
   group_speeds.setZero(groups);
   group_curvatures.setZero(groups);
-  block_bounds.setZero(static_cast<Eigen::Index>(model.blocks().size()));
+  block_gaps.setZero(static_cast<Eigen::Index>(model.blocks().size()));
+  block_capsule_gaps.setZero(static_cast<Eigen::Index>(model.blocks().size()));
   guard.size = model.dof(kLeft) + model.dof(kRight);
   guard.rows.setZero(kMaxGuardPairs, guard.size);
   guard.lower.setZero(guard.size);

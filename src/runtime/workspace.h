@@ -6,6 +6,7 @@
 #include "runtime/formulas.h"
 #include <Eigen/QR>
 #include <array>
+#include <cstdint>
 
 #include "kinematics/chain.h"
 #include "runtime/controller_model.h"
@@ -38,6 +39,8 @@ struct ArmWorkspace {
   ArmMotion motion;                    // velocity field of the command being checked by the guard
   Eigen::Matrix3Xd sphere_velocities;  // each sphere center's velocity under that command
   Eigen::VectorXd sphere_curvatures;   // each sphere's reach·travel², the guard's curvature factor
+  // The scan the two above were computed for (they are computed on demand; 0: never).
+  Eigen::Matrix<std::uint64_t, Eigen::Dynamic, 1> sphere_motion_stamps;
   // J_e with the columns of joints held at a position limit zeroed, its factor, and the
   // joints' held velocities (solveTwist in controller.cpp).
   TipJacobian limited_jacobian;
@@ -105,7 +108,10 @@ class Workspace {
   Eigen::Matrix3Xd group_starts, group_ends;  // world ends of each SphereGroup's capsule axis
   Eigen::VectorXd group_speeds;        // bound of the speed of every sphere of each group (guard scan)
   Eigen::VectorXd group_curvatures;    // ½H²·reach·travel² of each group (guard scan)
-  Eigen::VectorXd block_bounds;        // lower bound of β over each PairBlock (closest-pair search)
+  // This tick's lower bounds of the gap within each PairBlock: from the bounding spheres, and
+  // from the capsules (NaN until a scan needs it).
+  Eigen::VectorXd block_gaps, block_capsule_gaps;
+  std::uint64_t scan_stamp = 0;        // counts the guard's scans (see ArmWorkspace::sphere_motion_stamps)
   // Scratch of the broad phase's second level: spheres of a block that its other group's
   // bounding sphere already proves safe, per arm and for the body (index kArmCount).
   std::array<Eigen::Matrix<bool, Eigen::Dynamic, 1>, kArmCount + 1> sphere_safe;

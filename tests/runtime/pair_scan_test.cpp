@@ -118,9 +118,9 @@ void expectSearchMatchesBruteForce(const config::ControlModel& source, int trial
     std::sort(cross.begin(), cross.end());
     ASSERT_FALSE(all.empty());
     // Every block's bound is below each of its pairs' β (both the sphere and capsule bounds).
-    for (const PairBlock& block : model.blocks())
-      for (int p = block.begin; p < block.end; ++p)
-        ASSERT_LE(blockBetaBound(model, workspace, block, 1e300), bruteBeta(model, workspace, p) + 1e-12)
+    for (int b = 0; b < static_cast<int>(model.blocks().size()); ++b)
+      for (int p = model.blocks()[static_cast<size_t>(b)].begin; p < model.blocks()[static_cast<size_t>(b)].end; ++p)
+        ASSERT_LE(blockBetaBound(model, workspace, b, 1e300), bruteBeta(model, workspace, p) + 1e-12)
             << "trial " << trial << " pair " << p;
 
     ASSERT_LE(closest.beta, all.front().beta + 1e-12) << "trial " << trial;  // a lower bound, to rounding
