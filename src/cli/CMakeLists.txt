@@ -14,7 +14,6 @@ add_executable(sphereguard
   sim_command.cpp
   validate_command.cpp
   report_command.cpp
-  report_writer.cpp
   provenance.cpp
   tune_command.cpp)
 target_link_libraries(sphereguard PRIVATE CLI11::CLI11 sphereguard::common sphereguard::robot sphereguard::fit

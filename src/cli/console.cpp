@@ -3,6 +3,8 @@
 #include <iostream>
 #include <map>
 
+#include "cli/provenance.h"
+#include "report/viewer.h"
 #include "sim/home_check.h"
 
 namespace sg::cli {
@@ -31,6 +33,22 @@ void printWarnings(const std::vector<std::string>& warnings) {
 void warnIfRepulsingAtHome(const config::ControlModel& model, const sim::ScenarioSet& scenarios) {
   std::cout << "home pose: " << scenarios.homeNote() << "\n";
   if (const auto repulsion = sim::repulsionAtHome(model, scenarios)) printWarnings({sim::homeRepulsionWarning(*repulsion)});
+}
+
+void printReportFiles(const report::ReportFiles& files) {
+  std::cout << "report: wrote " << files.images.size() << " images and " << files.index.string() << "\n";
+  if (!files.viewer.empty())
+    std::cout << "report: 3D viewer " << files.viewer.string() << "\n";
+  else
+    std::cerr << "warning: report: no 3D viewer: " << report::viewerUnavailableReason() << "\n";
+}
+
+void writeAndPrintFitReport(report::FitReportRequest request) {
+  if (request.model != nullptr)
+    std::cout << "report: evaluating the sphere sets on " << request.model->name() << "'s "
+              << robot::geometryKindName(request.geometry) << " geometry..." << std::endl;
+  request.provenance = runProvenance();
+  printReportFiles(report::writeFitReportFor(request));
 }
 
 }  // namespace sg::cli

@@ -1,11 +1,13 @@
 #pragma once
-// What several commands print the same way: a built control model's summary, warnings, and
-// the home pose's note.
+// What several commands print the same way: a built control model's summary, warnings, the
+// home pose's note, and the report files written.
 #include <ostream>
 #include <string>
 #include <vector>
 
 #include "config/control_model.h"
+#include "report/report.h"
+#include "report/report_requests.h"
 
 namespace sg::sim {
 class ScenarioSet;
@@ -22,5 +24,12 @@ void printWarnings(const std::vector<std::string>& warnings);
 // sim, validate and tune: prints where the home pose came from; warns when some sphere pair
 // already repels there.
 void warnIfRepulsingAtHome(const config::ControlModel& model, const sim::ScenarioSet& scenarios);
+
+// "report: wrote N images and INDEX", and the 3D viewer or why there is none.
+void printReportFiles(const report::ReportFiles& files);
+
+// fit and report: the fit section of the report with this run's provenance, saying what it
+// evaluates and what it wrote.
+void writeAndPrintFitReport(report::FitReportRequest request);
 
 }  // namespace sg::cli

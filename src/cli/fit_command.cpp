@@ -12,12 +12,13 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <thread>
 #include <vector>
 
 #include "cli/commands.h"
 #include "cli/console.h"
-#include "cli/report_writer.h"
+#include "cli/provenance.h"
 #include "common/atomic_file.h"
 #include "common/error.h"
 #include "common/parallel_for.h"
@@ -26,6 +27,7 @@
 #include "fit/robot_fitter.h"
 #include "fit/sphere_set_io.h"
 #include "model/robot_source.h"
+#include "report/report_requests.h"
 #include "robot/arm_naming.h"
 #include "robot/robot_config.h"
 #include "robot/robot_model.h"
@@ -135,7 +137,7 @@ void runFit(const FitCommandOptions& cmd) {
   std::cout << "wrote " << (std::filesystem::path(cmd.out) / "spheres.yaml").string() << " and "
             << (std::filesystem::path(cmd.out) / "metrics.json").string() << "\n";
   if (cmd.no_report) return;
-  FitReportRequest request;
+  report::FitReportRequest request;
   request.model = &model;
   request.config = config ? &*config : nullptr;
   request.geometry = options.geometry;
@@ -144,7 +146,7 @@ void runFit(const FitCommandOptions& cmd) {
   request.threads = options.threads;
   request.out = cmd.out;
   request.warnings = plan.warnings;
-  writeFitReportFor(request);
+  writeAndPrintFitReport(std::move(request));
 }
 
 }  // namespace

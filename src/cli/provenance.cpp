@@ -3,8 +3,6 @@
 #include <chrono>
 #include <ctime>
 
-#include "common/error.h"
-#include "common/sha256.h"
 
 #ifndef SG_VERSION
 #define SG_VERSION "unknown"
@@ -49,28 +47,6 @@ report::Provenance runProvenance() {
   std::strftime(buffer, sizeof buffer, "%Y-%m-%dT%H:%M:%SZ", &utc);
   p.date = buffer;
   return p;
-}
-
-void addUrdf(report::Provenance& provenance, const std::filesystem::path& urdf) {
-  if (urdf.empty()) return;
-  provenance.urdf = std::filesystem::absolute(urdf).lexically_normal().string();
-  try {
-    provenance.urdf_sha256 = sha256HexOfFile(urdf);
-  } catch (const Error&) {
-    provenance.urdf_sha256.clear();
-  }
-}
-
-std::vector<std::string> sphereSetWarnings(const fit::SphereSet& spheres) {
-  std::vector<std::string> warnings;
-  if (!spheres.note.empty()) warnings.push_back(spheres.note);
-  for (const auto& link : spheres.links) {
-    if (link.spheres.empty()) warnings.push_back(link.link + ": no spheres");
-    if (!link.geometryClosed())
-      warnings.push_back(link.link + ": open mesh; inside tests used its convex hull");
-    if (!link.note.empty()) warnings.push_back(link.link + ": " + link.note);
-  }
-  return warnings;
 }
 
 }  // namespace sg::cli

@@ -8,14 +8,16 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "cli/commands.h"
 #include "cli/console.h"
-#include "cli/report_writer.h"
+#include "cli/provenance.h"
 #include "common/error.h"
 #include "fit/sphere_set_io.h"
 #include "model/robot_source.h"
+#include "report/report_requests.h"
 #include "robot/robot_config.h"
 #include "robot/robot_model.h"
 
@@ -68,7 +70,7 @@ void runReport(ReportOptions options) {
       compare_label = options.compare_format == "curobo" ? "cuRobo" : options.compare_format == "xrdf" ? "XRDF" : options.compare_format;
   }
 
-  FitReportRequest request;
+  report::FitReportRequest request;
   request.model = &model;
   request.config = config ? &*config : nullptr;
   request.geometry = geometry;
@@ -80,7 +82,7 @@ void runReport(ReportOptions options) {
   request.threads = options.threads;
   request.out = options.out;
   request.spheres = options.spheres;
-  writeFitReportFor(request);
+  writeAndPrintFitReport(std::move(request));
 }
 
 }  // namespace

@@ -11,11 +11,11 @@
 
 #include "cli/commands.h"
 #include "cli/console.h"
-#include "cli/report_writer.h"
 #include "cli/setup_options.h"
 #include "common/error.h"
 #include "config/control_yaml.h"
 #include "model/robot_source.h"
+#include "report/report_requests.h"
 #include "report/tuning_report.h"
 #include "sim/scenario.h"
 #include "sim/sim_setup.h"
@@ -154,7 +154,7 @@ void runTune(const TuneOptions& options) {
     input.holdout_runs = static_cast<int>(holdout.size());
     input.clearance = tuning.config.clearance;
     input.title = setup.model.robot_name + " tuning";
-    const std::filesystem::path out = options.report_out.empty() ? defaultReportOut(options.out) : std::filesystem::path(options.report_out);
+    const std::filesystem::path out = options.report_out.empty() ? report::defaultReportOut(options.out) : std::filesystem::path(options.report_out);
     const report::ReportFiles files = report::writeTuningReport(input, out / "report");
     std::cout << "report: " << files.index.string() << "\n";
   }

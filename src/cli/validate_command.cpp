@@ -10,11 +10,12 @@
 
 #include "cli/commands.h"
 #include "cli/console.h"
-#include "cli/report_writer.h"
+#include "cli/provenance.h"
 #include "cli/setup_options.h"
 #include "common/atomic_file.h"
 #include "common/error.h"
 #include "model/robot_source.h"
+#include "report/report_requests.h"
 #include "sim/conservativeness_audit.h"
 #include "sim/scenario.h"
 #include "sim/sim_setup.h"
@@ -75,9 +76,10 @@ void runValidate(const ValidateOptions& options) {
   }
   if (!options.no_report) {
     // The pictures of the standard scenarios for every controller, beside any fit section.
-    const std::filesystem::path out = options.out.empty() ? defaultReportOut(options.setup.spheres) : std::filesystem::path(options.out);
-    writeSimReportFor(setup, set.standardSet(), v.controllers, v.simulation, out, &result,
-                      simProvenance(setup, options.setup.spheres, std::to_string(options.seed)));
+    const std::filesystem::path out = options.out.empty() ? report::defaultReportOut(options.setup.spheres) : std::filesystem::path(options.out);
+    printReportFiles(report::writeSimReportFor(
+        setup, set.standardSet(), v.controllers, v.simulation, out, &result,
+        report::simProvenance(runProvenance(), setup, options.setup.spheres, std::to_string(options.seed))));
   }
   const sim::ControllerSummary* guarded = result.find(sim::ControllerKind::Guarded);
   if (guarded != nullptr && guarded->collisions > 0) {

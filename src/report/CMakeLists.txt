@@ -38,7 +38,8 @@ add_library(sphereguard_report
   provenance.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/viewer_script.cpp
   report.cpp
-  tuning_report.cpp)
+  tuning_report.cpp
+  report_requests.cpp)
 add_library(sphereguard::report ALIAS sphereguard_report)
 target_link_libraries(sphereguard_report PUBLIC sphereguard::sim sphereguard::fit sphereguard::robot sphereguard::config
   sphereguard::common Eigen3::Eigen

@@ -1,15 +1,14 @@
-#include "cli/report_writer.h"
+#include "report/report_requests.h"
 
-#include <iostream>
 #include <map>
+#include <utility>
 
-#include "cli/provenance.h"
 #include "common/error.h"
+#include "common/sha256.h"
 #include "common/parallel_for.h"
-#include "report/viewer.h"
 #include "sim/simulation_config.h"
 
-namespace sg::cli {
+namespace sg::report {
 namespace {
 
 // The configuration of the whole-robot picture: the config's simulation home pose when
@@ -43,27 +42,17 @@ std::map<std::string, double> pictureJoints(const FitReportRequest& request, std
   return joints;
 }
 
-void printReportFiles(const report::ReportFiles& files) {
-  std::cout << "report: wrote " << files.images.size() << " images and " << files.index.string() << "\n";
-  if (!files.viewer.empty())
-    std::cout << "report: 3D viewer " << files.viewer.string() << "\n";
-  else
-    std::cerr << "warning: report: no 3D viewer: " << report::viewerUnavailableReason() << "\n";
-}
-
 }  // namespace
 
-report::ReportFiles writeFitReportFor(const FitReportRequest& request) {
+ReportFiles writeFitReportFor(const FitReportRequest& request) {
   if (request.model == nullptr) throw Error(ErrorKind::Internal, "writeFitReportFor: no robot model");
-  std::cout << "report: evaluating the sphere sets on " << request.model->name() << "'s "
-            << robot::geometryKindName(request.geometry) << " geometry..." << std::endl;
-  report::FitReportInput input = report::prepareFitReport(*request.model, request.geometry, request.ours,
+  FitReportInput input = prepareFitReport(*request.model, request.geometry, request.ours,
                                                           request.compare, request.compare_label, request.seed,
                                                           request.threads);
   input.joint_values = pictureJoints(request, input.configuration_label);
   if (request.config != nullptr && !request.config->robot.empty()) input.title = request.config->robot + " sphere model";
-  report::Provenance& provenance = input.provenance;
-  provenance = runProvenance();
+  Provenance& provenance = input.provenance;
+  provenance = request.provenance;
   addUrdf(provenance, request.model->urdfPath());
   provenance.seed = std::to_string(request.seed);
   provenance.spheres = request.spheres.string();
@@ -76,14 +65,12 @@ report::ReportFiles writeFitReportFor(const FitReportRequest& request) {
   }
   provenance.warnings = request.warnings;
   for (auto& w : sphereSetWarnings(input.spheres)) provenance.warnings.push_back(std::move(w));
-  const report::ReportFiles files = report::writeFitReport(input, request.out / "report");
-  printReportFiles(files);
-  return files;
+  return writeFitReport(input, request.out / "report");
 }
 
-report::Provenance simProvenance(const sim::SimSetup& setup, const std::filesystem::path& spheres,
-                                 const std::string& seed) {
-  report::Provenance provenance = runProvenance();
+Provenance simProvenance(Provenance run, const sim::SimSetup& setup, const std::filesystem::path& spheres,
+                         const std::string& seed) {
+  Provenance provenance = std::move(run);
   addUrdf(provenance, setup.robot.urdfPath());
   provenance.seed = seed;
   provenance.spheres = spheres.string();
@@ -93,10 +80,10 @@ report::Provenance simProvenance(const sim::SimSetup& setup, const std::filesyst
   return provenance;
 }
 
-report::ReportFiles writeSimReportFor(const sim::SimSetup& setup, const std::vector<sim::Scenario>& scenarios,
-                                      const std::vector<sim::ControllerKind>& controllers,
-                                      const sim::SimulationOptions& options, const std::filesystem::path& out,
-                                      const sim::ValidationResult* validation, const report::Provenance& provenance) {
+ReportFiles writeSimReportFor(const sim::SimSetup& setup, const std::vector<sim::Scenario>& scenarios,
+                              const std::vector<sim::ControllerKind>& controllers, const sim::SimulationOptions& options,
+                              const std::filesystem::path& out, const sim::ValidationResult* validation,
+                              const Provenance& provenance) {
   const sim::Simulator simulator(setup.model, setup.truth.get());
   std::vector<sim::Trace> traces(scenarios.size() * controllers.size());
   // Two workers over the runs; each run is independent and deterministic.
@@ -105,7 +92,7 @@ report::ReportFiles writeSimReportFor(const sim::SimSetup& setup, const std::vec
     traces[job] = simulator.run(scenarios[job / controllers.size()], *controller, options).trace;
   });
 
-  report::SimReportInput input;
+  SimReportInput input;
   input.model = &setup.model;
   input.robot = &setup.robot;
   input.geometry = setup.geometry;
@@ -113,9 +100,7 @@ report::ReportFiles writeSimReportFor(const sim::SimSetup& setup, const std::vec
   input.title = setup.model.robot_name + " simulation";
   input.validation = validation;
   input.provenance = provenance;
-  const report::ReportFiles files = report::writeSimReport(input, out / "report");
-  printReportFiles(files);
-  return files;
+  return writeSimReport(input, out / "report");
 }
 
 std::filesystem::path defaultReportOut(const std::filesystem::path& spheres) {
@@ -123,4 +108,26 @@ std::filesystem::path defaultReportOut(const std::filesystem::path& spheres) {
   return parent.empty() ? std::filesystem::path(".") : parent;
 }
 
-}  // namespace sg::cli
+void addUrdf(Provenance& provenance, const std::filesystem::path& urdf) {
+  if (urdf.empty()) return;
+  provenance.urdf = std::filesystem::absolute(urdf).lexically_normal().string();
+  try {
+    provenance.urdf_sha256 = sha256HexOfFile(urdf);
+  } catch (const Error&) {
+    provenance.urdf_sha256.clear();
+  }
+}
+
+std::vector<std::string> sphereSetWarnings(const fit::SphereSet& spheres) {
+  std::vector<std::string> warnings;
+  if (!spheres.note.empty()) warnings.push_back(spheres.note);
+  for (const auto& link : spheres.links) {
+    if (link.spheres.empty()) warnings.push_back(link.link + ": no spheres");
+    if (!link.geometryClosed())
+      warnings.push_back(link.link + ": open mesh; inside tests used its convex hull");
+    if (!link.note.empty()) warnings.push_back(link.link + ": " + link.note);
+  }
+  return warnings;
+}
+
+}  // namespace sg::report
