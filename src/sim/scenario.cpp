@@ -9,40 +9,11 @@
 #include <random>
 
 #include "common/error.h"
+#include "runtime/segment_distance.h"
 #include "sim/home_search.h"
 #include "sim/sphere_gap.h"
 
 namespace sg::sim {
-
-double segmentDistance(const Eigen::Vector3d& a0, const Eigen::Vector3d& a1, const Eigen::Vector3d& b0,
-                       const Eigen::Vector3d& b1) {
-  // Closest points of two segments (Ericson, Real-Time Collision Detection, 5.1.9).
-  const Eigen::Vector3d d1 = a1 - a0, d2 = b1 - b0, r = a0 - b0;
-  const double a = d1.squaredNorm(), e = d2.squaredNorm(), f = d2.dot(r);
-  constexpr double eps = 1e-15;
-  double s = 0, t = 0;
-  if (a <= eps && e <= eps) return r.norm();
-  if (a <= eps) {
-    t = std::clamp(f / e, 0.0, 1.0);
-  } else {
-    const double c = d1.dot(r);
-    if (e <= eps) {
-      s = std::clamp(-c / a, 0.0, 1.0);
-    } else {
-      const double b = d1.dot(d2), denom = a * e - b * b;
-      s = denom > eps ? std::clamp((b * f - c * e) / denom, 0.0, 1.0) : 0.0;
-      t = (b * s + f) / e;
-      if (t < 0) {
-        t = 0;
-        s = std::clamp(-c / a, 0.0, 1.0);
-      } else if (t > 1) {
-        t = 1;
-        s = std::clamp((b - c) / a, 0.0, 1.0);
-      }
-    }
-  }
-  return ((a0 + s * d1) - (b0 + t * d2)).norm();
-}
 
 ScenarioSet::ScenarioSet(const config::ControlModel& model, SimulationConfig config)
     : model_(&model), config_(std::move(config)) {
@@ -308,8 +279,9 @@ Scenario ScenarioSet::random(uint64_t seed, int index) const {
       q[a] = drawAround(chain, home_[a], config_.random.spread, rng);
       chain.forward(q[a], target_pose[a]);
     }
-    const double path_distance = segmentDistance(home_pose[0].tip.translation(), target_pose[0].tip.translation(),
-                                                 home_pose[1].tip.translation(), target_pose[1].tip.translation());
+    const double path_distance =
+        std::sqrt(runtime::segmentSegmentDistance2(home_pose[0].tip.translation(), target_pose[0].tip.translation(),
+                                                   home_pose[1].tip.translation(), target_pose[1].tip.translation()));
     if (path_distance > config_.random.conflict_distance) {
       ++too_far;
       continue;

@@ -86,8 +86,5 @@ class ScenarioSet {
   bool one_arm_ = false;
 };
 
-// Smallest distance between segments [a0, a1] and [b0, b1].
-double segmentDistance(const Eigen::Vector3d& a0, const Eigen::Vector3d& a1, const Eigen::Vector3d& b0,
-                       const Eigen::Vector3d& b1);
 
 }  // namespace sg::sim

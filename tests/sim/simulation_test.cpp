@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "common/error.h"
+#include "runtime/segment_distance.h"
 #include "sim/baseline_controllers.h"
 #include "sim/home_check.h"
 #include "sim/home_search.h"
@@ -146,14 +147,6 @@ TEST(Controllers, PotentialFieldOpensTheGap) {
   EXPECT_GT(spheres.evaluate(after[0], after[1]).gap, before);
 }
 
-TEST(Scenario, SegmentDistance) {
-  EXPECT_NEAR(segmentDistance({0, 0, 0}, {1, 0, 0}, {0.5, 1, 0}, {0.5, 2, 0}), 1.0, 1e-12);
-  EXPECT_NEAR(segmentDistance({0, 0, 0}, {1, 0, 0}, {0.5, -1, 1}, {0.5, 1, 1}), 1.0, 1e-12);   // skew, crossing
-  EXPECT_NEAR(segmentDistance({0, 0, 0}, {1, 0, 0}, {3, 0, 0}, {4, 0, 0}), 2.0, 1e-12);        // collinear
-  EXPECT_NEAR(segmentDistance({0, 0, 0}, {0, 0, 0}, {1, 1, 0}, {1, -1, 0}), 1.0, 1e-12);       // point
-  EXPECT_NEAR(segmentDistance({0, 0, 0}, {1, 0, 0}, {2, 1, 0}, {3, 1, 0}), std::sqrt(2.0), 1e-12);
-}
-
 TEST(Scenario, DerivedTargetsAndDeterministicRandomBatch) {
   const config::ControlModel model = test::makeTestModel(0.6);
   SimulationConfig config;
@@ -181,8 +174,8 @@ TEST(Scenario, DerivedTargetsAndDeterministicRandomBatch) {
   const SphereGapEvaluator spheres(model);
   for (size_t i = 0; i < batch.size(); ++i) {
     EXPECT_TRUE(batch[i].goals[0].waypoints.back().isApprox(again[i].goals[0].waypoints.back()));
-    const double conflict = segmentDistance(e0, batch[i].goals[0].waypoints.back(), e1,
-                                            batch[i].goals[1].waypoints.back());
+    const double conflict = std::sqrt(runtime::segmentSegmentDistance2(e0, batch[i].goals[0].waypoints.back(), e1,
+                                                                       batch[i].goals[1].waypoints.back()));
     EXPECT_LE(conflict, config.random.conflict_distance);
   }
   EXPECT_FALSE(batch[0].goals[0].waypoints.back().isApprox(batch[1].goals[0].waypoints.back()));
