@@ -43,6 +43,16 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(Threads REQUIRED)
 
+# Every project header is included by its library's path under the prefix the installed
+# ones keep: #include "sphereguard/runtime/controller.h" in the tree is
+# <sphereguard/runtime/controller.h> installed. The build tree's include root holds one
+# symbolic link, sphereguard -> src/, so the sources stay in src/<library>/.
+set(SG_INCLUDE_ROOT ${PROJECT_BINARY_DIR}/include)
+file(MAKE_DIRECTORY ${SG_INCLUDE_ROOT})
+if(NOT EXISTS ${SG_INCLUDE_ROOT}/sphereguard)
+  file(CREATE_LINK ${PROJECT_SOURCE_DIR}/src ${SG_INCLUDE_ROOT}/sphereguard SYMBOLIC)
+endif()
+
 # One library target per folder of src/, in the order of DESIGN.md section 3 (lowest first).
 add_subdirectory(src/common)
 add_subdirectory(src/kinematics)
@@ -79,3 +89,4 @@ if(SPHEREGUARD_FUZZ)
 endif()
 
 include(cmake/install.cmake)
+include(cmake/docs.cmake)

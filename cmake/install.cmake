@@ -13,13 +13,12 @@ install(TARGETS ${_sg_runtime_targets} EXPORT sphereguardTargets
 # Only what a robot controller includes: the runtime's API, the chain, the control-point model
 # and its reader, the error type, and the headers those include (tests/runtime's consumer test
 # compiles each installed header on its own, so a missing one fails there). The tool-side
-# headers (the other tools' formats, the strict YAML helpers, hashing, the parallel loop) stay
-# in the build tree.
-set(_sg_public_headers
+# headers (the control document's metadata, the other tools' formats, the strict YAML helpers,
+# hashing, the parallel loop) stay in the build tree. cmake/docs.cmake documents these.
+set(SG_PUBLIC_HEADERS
   common/error.h
   kinematics/chain.h
   config/sphere.h
-  config/sphere_metrics.h
   config/control_model.h
   config/control_yaml.h
   runtime/runtime_types.h
@@ -29,7 +28,7 @@ set(_sg_public_headers
   runtime/controller_model.h
   runtime/workspace.h
   runtime/controller.h)
-foreach(header ${_sg_public_headers})
+foreach(header ${SG_PUBLIC_HEADERS})
   get_filename_component(_sg_header_dir ${header} DIRECTORY)
   install(FILES ${PROJECT_SOURCE_DIR}/src/${header} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/sphereguard/${_sg_header_dir}
     COMPONENT runtime)

@@ -7,9 +7,9 @@
 #include <cstdint>
 #include <string_view>
 
-#include "common/error.h"
-#include "config/control_yaml.h"
-#include "runtime/controller.h"
+#include "sphereguard/common/error.h"
+#include "sphereguard/config/control_yaml.h"
+#include "sphereguard/runtime/controller.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);

@@ -9,7 +9,7 @@
 #include <string>
 #include <string_view>
 
-#include "robot/mesh_loader.h"
+#include "sphereguard/robot/mesh_loader.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   // The formats sphereguard documents (README): STL, Collada and OBJ.

@@ -4,8 +4,8 @@
 #include <cstdint>
 #include <string>
 
-#include "common/error.h"
-#include "robot/urdf_reader.h"
+#include "sphereguard/common/error.h"
+#include "sphereguard/robot/urdf_reader.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string xml(reinterpret_cast<const char*>(data), size);

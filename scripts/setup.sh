@@ -16,6 +16,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev liborocos-kdl-dev libkdl-parser-dev liburdfdom-tools
   # the viewer's browser test (headless, software GL)
   chromium
+  # the runtime API's reference (`docs` target) and its completeness test
+  doxygen
   # fuzzing and sanitizers
   clang libclang-rt-14-dev
 )

@@ -17,8 +17,8 @@
 #include <set>
 #include <string>
 
-#include "fit/robot_fitter.h"
-#include "robot/robot_model.h"
+#include "sphereguard/fit/robot_fitter.h"
+#include "sphereguard/robot/robot_model.h"
 
 namespace {
 

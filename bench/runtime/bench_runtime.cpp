@@ -19,7 +19,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "runtime/controller.h"
+#include "sphereguard/runtime/controller.h"
 #include "runtime/test_models.h"
 
 namespace {

@@ -11,10 +11,10 @@
 #include <cstdio>
 #include <string>
 
-#include "report/canvas.h"
-#include "report/plot.h"
-#include "runtime/controller.h"
-#include "runtime/formulas.h"
+#include "sphereguard/report/canvas.h"
+#include "sphereguard/report/plot.h"
+#include "sphereguard/runtime/controller.h"
+#include "sphereguard/runtime/formulas.h"
 #include "runtime/test_models.h"
 
 namespace {

@@ -10,12 +10,12 @@
 #include <memory>
 #include <optional>
 
-#include "config/control_yaml.h"
-#include "robot/robot_config.h"
-#include "sim/coarse_sphere_model.h"
-#include "sim/scenario.h"
-#include "sim/simulator.h"
-#include "sim/validation.h"
+#include "sphereguard/config/control_yaml.h"
+#include "sphereguard/robot/robot_config.h"
+#include "sphereguard/sim/coarse_sphere_model.h"
+#include "sphereguard/sim/scenario.h"
+#include "sphereguard/sim/simulator.h"
+#include "sphereguard/sim/validation.h"
 
 namespace {
 

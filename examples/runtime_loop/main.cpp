@@ -116,8 +116,10 @@ int main(int argc, char** argv) {
     std::printf("%d ticks, %d with a predicted collision\n", ticks, collisions);
     return collisions == 0 ? 0 : 1;
   } catch (const sg::Error& error) {
-    std::fprintf(stderr, "error: %s\n", error.what());
-    return error.exitCode();
+    // The kind says what to do: a file the controller cannot use (ControlYaml, Io) means
+    // re-export it; anything else is a bug to report.
+    std::fprintf(stderr, "error (%s): %s\n", std::string(sg::errorKindName(error.kind())).c_str(), error.what());
+    return 2;
   } catch (const std::exception& error) {
     std::fprintf(stderr, "error: %s\n", error.what());
     return 1;

@@ -10,6 +10,7 @@ add_executable(sphereguard
   export_command.cpp
   import_command.cpp
   console.cpp
+  exit_codes.cpp
   setup_options.cpp
   sim_command.cpp
   validate_command.cpp

@@ -2,23 +2,21 @@
 // evaluated with the same metrics code as our fits, side by side with ours, link by link.
 #include <CLI/CLI.hpp>
 
-#include <algorithm>
-#include <cstdio>
 #include <iostream>
-#include <map>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "cli/commands.h"
-#include "cli/console.h"
-#include "common/error.h"
-#include "fit/robot_fitter.h"
-#include "fit/sphere_set_io.h"
-#include "model/robot_source.h"
-#include "robot/robot_config.h"
-#include "robot/robot_model.h"
+#include "sphereguard/cli/commands.h"
+#include "sphereguard/cli/console.h"
+#include "sphereguard/common/error.h"
+#include "sphereguard/fit/metrics_table.h"
+#include "sphereguard/fit/robot_fitter.h"
+#include "sphereguard/fit/sphere_set_io.h"
+#include "sphereguard/model/robot_source.h"
+#include "sphereguard/robot/robot_config.h"
+#include "sphereguard/robot/robot_model.h"
 
 namespace sg::cli {
 namespace {
@@ -29,19 +27,6 @@ struct CompareOptions {
   int threads = 0;
   std::vector<std::string> package_dirs;
 };
-
-std::string fixed(double value, int digits) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.*f", digits, value);
-  return buffer;
-}
-std::string cell(const std::string& s, size_t width) { return s.size() >= width ? s : std::string(width - s.size(), ' ') + s; }
-
-std::string columns(const fit::Metrics* m) {
-  if (m == nullptr) return cell("-", 4) + cell("-", 9) + cell("-", 9) + cell("-", 8) + cell("-", 9);
-  return cell(std::to_string(m->n), 4) + cell(fixed(100 * m->surface_coverage, 1) + "%", 9) +
-         cell(fixed(1000 * m->gap_max, 1), 9) + cell(fixed(m->excess_ratio, 3), 8) + cell(fixed(1000 * m->protrusion_max, 1), 9);
-}
 
 void runCompare(const CompareOptions& cmd) {
   std::optional<robot::RobotConfig> config;
@@ -58,27 +43,8 @@ void runCompare(const CompareOptions& cmd) {
   if (!cmd.ours.empty())
     ours = fit::evaluateSphereSet(model, fit::readOurSpheres(cmd.ours), kind, cmd.seed, {}, cmd.threads);
 
-  std::vector<std::string> order;
-  auto add = [&](const fit::SphereSet& set) {
-    for (const auto& l : set.links)
-      if (std::find(order.begin(), order.end(), l.link) == order.end()) order.push_back(l.link);
-  };
-  if (ours) add(*ours);
-  add(theirs);
-  size_t width = 8;
-  for (const auto& l : order) width = std::max(width, l.size() + 2);
-  const std::string head = cell("n", 4) + cell("coverage", 9) + cell("gap[mm]", 9) + cell("excess", 8) + cell("prot[mm]", 9);
   std::cout << "geometry: " << robot::geometryKindName(kind) << "; theirs: " << theirs.source << "\n";
-  std::cout << std::string(width, ' ') << (ours ? "  | ours" + std::string(head.size() - 4, ' ') : "") << "  | theirs\n";
-  std::cout << "link" << std::string(width - 4, ' ') << (ours ? "  |" + head : "") << "  |" << head << "\n";
-  for (const auto& link : order) {
-    std::cout << link << std::string(width - link.size(), ' ');
-    if (ours) std::cout << "  |" << columns(ours->find(link) ? &ours->find(link)->metrics : nullptr);
-    std::cout << "  |" << columns(theirs.find(link) ? &theirs.find(link)->metrics : nullptr) << "\n";
-  }
-  std::cout << "total" << std::string(width - 5, ' ');
-  if (ours) std::cout << "  |" << columns(&ours->total);
-  std::cout << "  |" << columns(&theirs.total) << "\n";
+  std::cout << fit::comparisonTable(ours ? &*ours : nullptr, theirs);
   if (!theirs.note.empty()) std::cout << "theirs: " << theirs.note << "\n";
   if (ours && !ours->note.empty()) std::cout << "ours: " << ours->note << "\n";
 }

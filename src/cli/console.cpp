@@ -1,11 +1,11 @@
-#include "cli/console.h"
+#include "sphereguard/cli/console.h"
 
 #include <iostream>
 #include <map>
 
-#include "cli/provenance.h"
-#include "report/viewer.h"
-#include "sim/home_check.h"
+#include "sphereguard/cli/provenance.h"
+#include "sphereguard/report/viewer.h"
+#include "sphereguard/sim/home_check.h"
 
 namespace sg::cli {
 

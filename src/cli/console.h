@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "config/control_model.h"
-#include "report/report.h"
-#include "report/report_requests.h"
+#include "sphereguard/config/control_model.h"
+#include "sphereguard/report/report.h"
+#include "sphereguard/report/report_requests.h"
 
 namespace sg::sim {
 class ScenarioSet;

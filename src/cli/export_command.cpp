@@ -3,22 +3,20 @@
 // sphere set `fit` wrote.
 #include <CLI/CLI.hpp>
 
-#include <algorithm>
 #include <iostream>
 #include <memory>
 
-#include "cli/commands.h"
-#include "cli/console.h"
-#include "common/atomic_file.h"
-#include "common/error.h"
-#include "config/control_yaml.h"
-#include "config/curobo_spheres.h"
-#include "config/source_hash.h"
-#include "config/spherized_urdf.h"
-#include "config/srdf.h"
-#include "fit/sphere_set_io.h"
-#include "model/curobo_export.h"
-#include "model/robot_source.h"
+#include "sphereguard/cli/commands.h"
+#include "sphereguard/cli/console.h"
+#include "sphereguard/common/atomic_file.h"
+#include "sphereguard/common/error.h"
+#include "sphereguard/config/control_document.h"
+#include "sphereguard/config/curobo_spheres.h"
+#include "sphereguard/config/spherized_urdf.h"
+#include "sphereguard/config/srdf.h"
+#include "sphereguard/model/curobo_export.h"
+#include "sphereguard/model/moveit_pairs.h"
+#include "sphereguard/model/robot_source.h"
 
 namespace sg::cli {
 namespace {
@@ -35,26 +33,8 @@ struct ExportOptions {
   bool keep_unfitted = false;
 };
 
-config::ControlModel loadModel(const ExportOptions& options, std::vector<std::string>& warnings) {
-  if (model::isControlYaml(options.spheres)) {
-    config::ControlModel model = config::readControlYaml(options.spheres);
-    if (options.strict_hash)
-      config::requireSourceHash(model, options.robot.urdf);
-    else if (auto warning = config::checkSourceHash(model, options.robot.urdf))
-      warnings.push_back(*warning);
-    return model;
-  }
-  const fit::SphereSet set = model::readFitSpheres(options.spheres, warnings);
-  const model::LoadedRobot robot = model::loadRobotSource(options.robot);
-  model::BuildOptions build;
-  build.pair_samples = options.pair_samples;
-  build.pair_seed = options.seed;
-  build.warnings = &warnings;
-  return model::buildControlModel(robot.model, model::robotConfigFor(robot, set), set, build);
-}
-
 // The robot the spheres were fitted on (for the formats that name its links and joints).
-robot::RobotModel loadRobotFor(const ExportOptions& options, const config::ControlModel& model, bool load_meshes = true) {
+robot::RobotModel loadRobotFor(const ExportOptions& options, const config::ControlDocument& model, bool load_meshes = true) {
   const std::string urdf = options.robot.urdf.empty() ? model.urdf : options.robot.urdf;
   if (urdf.empty() || !std::filesystem::is_regular_file(urdf))
     throw Error(ErrorKind::Usage, "--urdf", urdf,
@@ -65,30 +45,9 @@ robot::RobotModel loadRobotFor(const ExportOptions& options, const config::Contr
   return robot::RobotModel::load(urdf, load);
 }
 
-// MoveIt's disabled pairs from the ignored pairs. Our pairs are between moving bodies, each
-// a URDF link with the links fixed to it merged in (the hand on the flange); MoveIt checks
-// URDF links one by one, so every link with collision geometry of one body is paired with
-// every such link of the other, and the links of one body with each other (Adjacent: they
-// are bolted together).
-void writeSrdfFor(const ExportOptions& options, const config::ControlModel& model) {
+void writeSrdfFor(const ExportOptions& options, const config::ControlDocument& model) {
   const robot::RobotModel robot = loadRobotFor(options, model, /*load_meshes=*/false);  // names and elements only
-  auto bodyLinks = [&](const std::string& link) {
-    std::vector<std::string> links = model::bodyLinksWithGeometry(robot, link, robot::GeometryKind::Collision);
-    if (std::find(links.begin(), links.end(), link) == links.end()) links.insert(links.begin(), link);
-    return links;
-  };
-  std::vector<config::DisabledPair> pairs;
-  for (const auto& ignored : model.ignored_pairs) {
-    const std::string reason = config::moveitReason(ignored.reason);
-    for (const auto& a : bodyLinks(ignored.link_a))
-      for (const auto& b : bodyLinks(ignored.link_b)) pairs.push_back({a, b, reason});
-  }
-  for (const auto& link : config::spheresPerLink(model)) {
-    const auto links = bodyLinks(link.link);
-    for (size_t i = 0; i < links.size(); ++i)
-      for (size_t j = i + 1; j < links.size(); ++j) pairs.push_back({links[i], links[j], "Adjacent"});
-  }
-  config::writeSrdf(options.out, model.robot_name, pairs,
+  config::writeSrdf(options.out, model.robot_name, model::moveitDisabledPairs(robot, model),
                     "sphereguard export --format srdf: the link pairs whose spheres sphereguard never compares "
                     "(adjacent, in contact at the zero pose, always or never in contact over the sampled poses of the "
                     "arms, the joints outside them held at 0). "
@@ -98,7 +57,11 @@ void writeSrdfFor(const ExportOptions& options, const config::ControlModel& mode
 void runExport(ExportOptions options) {
   std::vector<std::string> warnings;
   model::completeFromRecord(options.spheres, options.robot, warnings);
-  config::ControlModel model = loadModel(options, warnings);
+  model::BuildOptions build;
+  build.pair_samples = options.pair_samples;
+  build.pair_seed = options.seed;
+  config::ControlDocument model =
+      model::loadControlDocument(options.spheres, options.robot, build, options.strict_hash, warnings);
   if (options.format == "ours") {
     if (!options.robot.urdf.empty())
       model::recordSources(model, options.robot.urdf, options.robot.config, model::parsePackageDirs(options.robot.package_dirs),

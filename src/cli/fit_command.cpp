@@ -2,35 +2,24 @@
 // metrics table, writes DIR/spheres.yaml and DIR/metrics.json.
 #include <CLI/CLI.hpp>
 
-#include <algorithm>
-#include <cstdio>
 #include <filesystem>
 #include <iostream>
-#include <map>
 #include <memory>
 #include <optional>
-#include <set>
-#include <sstream>
 #include <string>
-#include <utility>
-#include <thread>
 #include <vector>
 
-#include "cli/commands.h"
-#include "cli/console.h"
-#include "cli/provenance.h"
-#include "common/atomic_file.h"
-#include "common/error.h"
-#include "common/parallel_for.h"
-#include "common/sha256.h"
-#include "fit/fit_plan.h"
-#include "fit/robot_fitter.h"
-#include "fit/sphere_set_io.h"
-#include "model/robot_source.h"
-#include "report/report_requests.h"
-#include "robot/arm_naming.h"
-#include "robot/robot_config.h"
-#include "robot/robot_model.h"
+#include "sphereguard/cli/commands.h"
+#include "sphereguard/cli/console.h"
+#include "sphereguard/common/parallel_for.h"
+#include "sphereguard/fit/fit_plan.h"
+#include "sphereguard/fit/metrics_table.h"
+#include "sphereguard/fit/robot_fitter.h"
+#include "sphereguard/fit/sphere_set_io.h"
+#include "sphereguard/model/robot_source.h"
+#include "sphereguard/report/report_requests.h"
+#include "sphereguard/robot/robot_config.h"
+#include "sphereguard/robot/robot_model.h"
 
 namespace sg::cli {
 namespace {
@@ -41,67 +30,6 @@ struct FitCommandOptions {
   bool no_report = false;
   std::vector<std::string> package_dirs;
 };
-
-std::string fixed(double value, int digits) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.*f", digits, value);
-  return buffer;
-}
-
-std::string padded(const std::string& s, size_t width) { return s.size() >= width ? s : s + std::string(width - s.size(), ' '); }
-std::string rightAligned(const std::string& s, size_t width) {
-  return s.size() >= width ? s : std::string(width - s.size(), ' ') + s;
-}
-
-std::string metricsRow(const std::string& name, const fit::Metrics& m, size_t name_width) {
-  return padded(name, name_width) + rightAligned(std::to_string(m.n), 4) +
-         rightAligned(fixed(100 * m.surface_coverage, 2) + "%", 10) + rightAligned(fixed(1000 * m.gap_max, 3), 9) +
-         rightAligned(fixed(1000 * m.certified_gap_bound, 3), 9) + rightAligned(fixed(m.volume_ratio, 3), 8) +
-         rightAligned(fixed(m.excess_ratio, 3), 8) + rightAligned(fixed(1000 * m.protrusion_max, 1), 9) +
-         rightAligned(fixed(1000 * m.certification_growth, 3), 9) + rightAligned(fixed(m.fit_seconds, 2), 8) + "\n";
-}
-
-std::string metricsTable(const fit::SphereSet& set) {
-  size_t width = 8;
-  for (const auto& l : set.links) width = std::max(width, l.link.size() + 2);
-  std::string out = padded("link", width) + rightAligned("n", 4) + rightAligned("coverage", 10) +
-                    rightAligned("gap[mm]", 9) + rightAligned("cert[mm]", 9) + rightAligned("vol", 8) +
-                    rightAligned("excess", 8) + rightAligned("prot[mm]", 9) + rightAligned("grow[mm]", 9) +
-                    rightAligned("time[s]", 8) + "\n";
-  for (const auto& l : set.links) out += metricsRow(l.link, l.metrics, width);
-  out += metricsRow("total", set.total, width);
-  return out;
-}
-
-// The fit's outputs. The control-point YAML (config::writeControlYaml of
-// model::buildControlModel) is written by `export`; this is the one place to switch `fit`
-// over to writing it as well.
-// Each file is atomic, the pair is not: metrics.json goes first and records the SHA-256 of
-// the spheres.yaml it belongs to, so a run killed between the two renames leaves new
-// metrics beside old spheres, which the readers notice (and ignore, saying so).
-void writeFitOutputs(const std::filesystem::path& dir, const fit::SphereSet& set) {
-  const std::string spheres_yaml = fit::sphereSetYaml(set);
-  writeFileAtomically(dir / "metrics.json", fit::metricsJson(set, spheres_yaml));
-  writeFileAtomically(dir / "spheres.yaml", spheres_yaml);
-}
-
-// What later commands need to find this robot again from the spheres.yaml alone.
-fit::RobotRecord robotRecord(const FitCommandOptions& cmd, const std::optional<robot::RobotConfig>& config,
-                             const std::vector<robot::ArmSpec>& arms, const fit::RobotFitOptions& options) {
-  fit::RobotRecord record;
-  record.urdf = model::pathRecordedIn(cmd.urdf, cmd.out);
-  record.urdf_sha256 = sha256HexOfFile(cmd.urdf);
-  if (config) {
-    record.config = model::pathRecordedIn(cmd.config, cmd.out);
-    record.config_sha256 = sha256HexOfFile(cmd.config);
-  }
-  record.geometry = robot::geometryKindName(options.geometry);
-  for (const auto& [package, dir] : model::parsePackageDirs(cmd.package_dirs))
-    record.package_dirs.emplace_back(package, model::pathRecordedIn(dir, cmd.out));
-  for (const auto& arm : arms) record.arms.push_back({arm.name, arm.base, arm.tip, arm.tool});
-  record.body_links = options.body_links;
-  return record;
-}
 
 fit::FitRequest resolved(fit::FitRequest request) {
   request.threads = workerCount(request.threads);
@@ -124,16 +52,13 @@ void runFit(const FitCommandOptions& cmd) {
             << fit::fitMethodName(options.method) << ", seed " << options.seed << ", " << options.threads
             << " thread(s)\n";
   fit::SphereSet set = fit::fitRobot(model, options, [](const fit::LinkSpheres& link) {
-    std::cout << "  " << padded(link.link, 28) << " n=" << rightAligned(std::to_string(link.metrics.n), 2)
-              << "  excess " << fixed(link.metrics.excess_ratio, 3) << "  coverage "
-              << fixed(100 * link.metrics.surface_coverage, 2) << "%  " << fixed(link.metrics.fit_seconds, 2) << " s"
-              << (link.note.empty() ? "" : "  (" + link.note + ")") << "\n"
-              << std::flush;
+    std::cout << fit::linkProgressLine(link) << std::flush;
   });
-  set.robot = robotRecord(cmd, config, plan.arms, options);
-  std::cout << "\n" << metricsTable(set);
+  set.robot = model::fitRobotRecord(cmd.urdf, cmd.config, load.package_dirs, plan.arms, options.geometry,
+                                    options.body_links, cmd.out);
+  std::cout << "\n" << fit::metricsTable(set);
   if (!set.note.empty()) std::cout << "note: " << set.note << "\n";
-  writeFitOutputs(cmd.out, set);
+  fit::writeFitOutputs(cmd.out, set);
   std::cout << "wrote " << (std::filesystem::path(cmd.out) / "spheres.yaml").string() << " and "
             << (std::filesystem::path(cmd.out) / "metrics.json").string() << "\n";
   if (cmd.no_report) return;

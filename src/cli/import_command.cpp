@@ -5,14 +5,11 @@
 #include <iostream>
 #include <memory>
 
-#include "cli/commands.h"
-#include "cli/console.h"
-#include "common/error.h"
-#include "config/control_yaml.h"
-#include "config/curobo_spheres.h"
-#include "config/xrdf.h"
-#include "fit/sphere_set_io.h"
-#include "model/robot_source.h"
+#include "sphereguard/cli/commands.h"
+#include "sphereguard/cli/console.h"
+#include "sphereguard/common/error.h"
+#include "sphereguard/config/control_document.h"
+#include "sphereguard/model/robot_source.h"
 
 namespace sg::cli {
 namespace {
@@ -32,19 +29,9 @@ void runImport(const ImportOptions& options) {
   build.pair_samples = options.pair_samples;
   build.pair_seed = options.seed;
   build.warnings = &warnings;
-  fit::SphereSet set;
-  if (options.format == "curobo" || options.format == "xrdf") {
-    const config::CuroboSpheres curobo =
-        options.format == "xrdf" ? config::readXrdf(options.file) : config::readCuroboSpheres(options.file);
-    warnings.insert(warnings.end(), curobo.warnings.begin(), curobo.warnings.end());
-    set = model::sphereSetFromLinkSpheres(curobo.links, options.format + ": " + options.file, "imported " + options.format);
-    build.extra_ignored_pairs = curobo.self_collision_ignore;
-  } else {
-    set = fit::readUrdfSpheres(options.file);
-    if (!set.note.empty()) warnings.push_back(set.note);
-  }
+  const fit::SphereSet set = model::readForeignSpheres(options.format, options.file, build, warnings);
   const model::LoadedRobot robot = model::loadRobotSource(options.robot);
-  const config::ControlModel model = model::buildControlModel(robot.model, robot.config, set, build);
+  const config::ControlDocument model = model::buildControlModel(robot.model, robot.config, set, build);
   config::writeControlYaml(options.out, model);
   size_t spheres = 0;
   for (const auto& link : set.links) spheres += link.spheres.size();

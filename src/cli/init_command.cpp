@@ -4,25 +4,17 @@
 // to edit. Every value it writes is one the other commands would have chosen without it.
 #include <CLI/CLI.hpp>
 
-#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
-#include <optional>
-#include <set>
 #include <string>
 
-#include "cli/commands.h"
-#include "cli/console.h"
-#include "common/atomic_file.h"
-#include "common/error.h"
-#include "fit/robot_fitter.h"
-#include "model/robot_source.h"
-#include "robot/arm_naming.h"
-#include "robot/robot_config.h"
-#include "robot/robot_model.h"
-#include "sim/coarse_sphere_model.h"
-#include "sim/home_search.h"
+#include "sphereguard/cli/commands.h"
+#include "sphereguard/common/atomic_file.h"
+#include "sphereguard/common/error.h"
+#include "sphereguard/model/robot_source.h"
+#include "sphereguard/robot/robot_model.h"
+#include "sphereguard/sim/robot_config_draft.h"
 
 namespace sg::cli {
 namespace {
@@ -35,91 +27,19 @@ struct InitOptions {
   bool force = false;
 };
 
-std::string number(double value) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.3f", value);
-  std::string s = buffer;
-  if (s == "-0.000") s = "0.000";
-  return s;
-}
-
-std::string list(const std::vector<std::string>& names) {
-  std::string out = "[";
-  for (size_t i = 0; i < names.size(); ++i) out += (i ? ", " : "") + names[i];
-  return out + "]";
-}
-
-std::string configText(const InitOptions& options, const robot::RobotModel& model, const std::vector<robot::NamedArm>& arms,
-                       const std::vector<std::string>& body_links, const std::optional<sim::HomeSearch>& home) {
-  std::string out;
-  out += "# Robot config for " + model.name() + ", written by `sphereguard init` from " + options.urdf + ".\n";
-  out += "# Every value is what sphereguard chose without a config; edit what you know better.\n";
-  out += "# The format: the top of src/robot/robot_config.h.\n";
-  out += "robot: " + model.name() + "\n";
-  out += "urdf: " + model::pathRecordedIn(options.urdf, fs::path(options.out).parent_path()) + "\n\n";
-  out += "geometry: collision            # collision | visual: what the spheres must cover\n\n";
-  out += "# Arms (chains of >= 6 movable joints), named from the link and joint names, else by\n";
-  out += "# side (REP 103: +y is left); tool: the frame the planner drives (\"\" = the tip).\n";
-  out += "arms:\n";
-  for (const auto& arm : arms) {
-    out += "  # " + arm.spec.name + ": " + arm.evidence + "\n";
-    out += "  " + arm.spec.name + ": {base: " + arm.spec.base + ", tip: " + arm.spec.tip +
-           (arm.spec.tool.empty() ? "" : ", tool: " + arm.spec.tool) + "}\n";
-  }
-  out += "\n# Links with geometry outside the arms' chains, fitted on their own: static body spheres,\n";
-  out += "# or riding on the arm frame they hang from (fingers). Move one to exclude_links to leave\n";
-  out += "# it unfitted (a pedestal the arms cannot reach).\n";
-  out += "body_links: " + list(body_links) + "\n";
-  out += "exclude_links: []\n\n";
-  out += "repulsion_threshold: 0.05      # rho [m]: repulsion starts at this surface distance\n";
-  out += "# margin: 0.025                # default sphere margin [m] (rho / 2); link_margins: {LINK: m}\n";
-  out += "# acceleration_limits: 8       # [rad/s^2] every arm joint, or {joint: limit}; default v_max / 0.25 s\n\n";
-  out += "fit: {spheres_per_arm: 10, seed: 1}   # or spheres_per_link, spheres_total, tolerance\n\n";
-  out += "controller: {rate_hz: 50, v_max: 0.25, alpha: 6, damping: 0.05, mode: guarded, beta_guard: 0.3,\n";
-  out += "             guard_clearance: 0.01}\n";
-  if (home) {
-    out += "\n# Home pose (simulation): " + home->note + ",\n";
-    out += "# found on coarse mesh-slice spheres of the arms (4 per link): no arm pair within its\n";
-    out += "# influence there, tools in front of the shoulders. Check it against the body after fitting.\n";
-    out += "simulation:\n  home:\n";
-    for (size_t a = 0; a < 2; ++a) {
-      std::string values;
-      for (int k = 0; k < home->home[a].size(); ++k) values += (k ? ", " : "") + number(home->home[a][k]);
-      out += "    " + arms[a].spec.name + ": [" + values + "]\n";
-    }
-  }
-  return out;
-}
-
 void runInit(const InitOptions& options) {
   if (fs::exists(options.out) && !options.force)
     throw Error(ErrorKind::Usage, "--out", options.out, "exists (give --force to overwrite it)");
   robot::LoadOptions load;
   load.package_dirs = model::parsePackageDirs(options.package_dirs);
   const robot::RobotModel model = robot::RobotModel::load(options.urdf, load);
-  const auto arms = robot::proposeNamedArms(model);
-  if (arms.empty())
-    throw Error(ErrorKind::Arm, options.urdf, "arms", "no chain of >= 6 movable joints found: write the arms by hand");
-
-  std::set<std::string> in_arms;
-  for (const auto& arm : arms)
-    for (const auto& link : fit::armBodies(model, arm.spec.base, arm.spec.tip)) in_arms.insert(link);
-  const std::vector<std::string> body_links = fit::bodiesOutsideArms(model, in_arms, robot::GeometryKind::Collision);
-
-  std::optional<sim::HomeSearch> home;
-  if (arms.size() == 2) {
-    std::vector<robot::ArmSpec> specs{arms[0].spec, arms[1].spec};
-    config::ControlModel coarse = sim::coarseSphereModel(model, specs, robot::GeometryKind::Collision, 4);
-    home = sim::searchHomePose(coarse, {std::nullopt, std::nullopt});
-  }
-  const std::string text = configText(options, model, arms, body_links, home);
-  // What init writes must read back as a valid config of this robot.
-  const robot::RobotConfig check = robot::parseRobotConfig(text, options.out);
-  robot::checkRobotConfigAgainst(check, model);
-  writeFileAtomically(options.out, text);
-  std::cout << "wrote " << options.out << ": " << arms.size() << " arm(s)";
-  for (const auto& arm : arms) std::cout << " " << arm.spec.name << " (" << arm.spec.base << " -> " << arm.spec.tip << ")";
-  std::cout << ", " << body_links.size() << " body link(s)" << (home ? ", home pose: " + home->note : "") << "\n";
+  const sim::RobotConfigDraft draft = sim::draftRobotConfig(
+      model, options.urdf, model::pathRecordedIn(options.urdf, fs::path(options.out).parent_path()), options.out);
+  writeFileAtomically(options.out, draft.text);
+  std::cout << "wrote " << options.out << ": " << draft.arms.size() << " arm(s)";
+  for (const auto& arm : draft.arms) std::cout << " " << arm.spec.name << " (" << arm.spec.base << " -> " << arm.spec.tip << ")";
+  std::cout << ", " << draft.body_links.size() << " body link(s)" << (draft.home ? ", home pose: " + draft.home->note : "")
+            << "\n";
 }
 
 }  // namespace

@@ -9,15 +9,15 @@
 #include <string>
 #include <vector>
 
-#include "cli/commands.h"
-#include "cli/console.h"
-#include "common/error.h"
-#include "fit/robot_fitter.h"
-#include "geometry/mesh_shape.h"
-#include "model/robot_source.h"
-#include "robot/robot_config.h"
-#include "robot/robot_inspection.h"
-#include "robot/robot_model.h"
+#include "sphereguard/cli/commands.h"
+#include "sphereguard/cli/console.h"
+#include "sphereguard/common/error.h"
+#include "sphereguard/fit/robot_fitter.h"
+#include "sphereguard/geometry/mesh_shape.h"
+#include "sphereguard/model/robot_source.h"
+#include "sphereguard/robot/robot_config.h"
+#include "sphereguard/robot/robot_inspection.h"
+#include "sphereguard/robot/robot_model.h"
 
 namespace sg::cli {
 

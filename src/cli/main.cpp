@@ -2,9 +2,10 @@
 
 #include <iostream>
 
-#include "cli/commands.h"
-#include "cli/provenance.h"
-#include "common/error.h"
+#include "sphereguard/cli/commands.h"
+#include "sphereguard/cli/exit_codes.h"
+#include "sphereguard/cli/provenance.h"
+#include "sphereguard/common/error.h"
 
 namespace sg::cli {
 int& commandExitStatus() {
@@ -20,7 +21,7 @@ int main(int argc, char** argv) {
       "simulation against the real meshes, and link the runtime controller into your loop."};
   app.require_subcommand(1);
   sg::cli::recordCommandLine(argc, argv);
-  app.footer("\nRun 'sphereguard COMMAND --help' for the options of one command.\n\n" + sg::exitCodeTable());
+  app.footer("\nRun 'sphereguard COMMAND --help' for the options of one command.\n\n" + sg::cli::exitCodeTable());
 
   sg::cli::registerInspectCommand(app);
   sg::cli::registerMakeDemoRobotCommand(app);
@@ -37,11 +38,11 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : static_cast<int>(sg::ErrorKind::Usage);
+    return app.exit(e) == 0 ? 0 : sg::cli::exitCodeOf(sg::ErrorKind::Usage);
   } catch (const sg::Error& e) {
     std::cout.flush();
     std::cerr << "sphereguard: error: " << e.what() << "\n";
-    return e.exitCode();
+    return sg::cli::exitCodeOf(e.kind());
   } catch (const std::exception& e) {
     std::cout.flush();
     std::cerr << "sphereguard: error: " << e.what() << "\n";

@@ -6,9 +6,9 @@
 #include <iostream>
 #include <memory>
 
-#include "cli/commands.h"
-#include "common/error.h"
-#include "robot/demo_robot.h"
+#include "sphereguard/cli/commands.h"
+#include "sphereguard/common/error.h"
+#include "sphereguard/robot/demo_robot.h"
 
 namespace sg::cli {
 

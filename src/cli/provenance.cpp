@@ -1,4 +1,4 @@
-#include "cli/provenance.h"
+#include "sphereguard/cli/provenance.h"
 
 #include <chrono>
 #include <ctime>

@@ -1,7 +1,7 @@
 #pragma once
 // What the report's provenance block says about the run: the command line as typed, the
 // build, the date. main() records the command line; report/report_requests.h adds the inputs.
-#include "report/provenance.h"
+#include "sphereguard/report/provenance.h"
 
 namespace sg::cli {
 

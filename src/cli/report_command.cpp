@@ -11,15 +11,15 @@
 #include <utility>
 #include <vector>
 
-#include "cli/commands.h"
-#include "cli/console.h"
-#include "cli/provenance.h"
-#include "common/error.h"
-#include "fit/sphere_set_io.h"
-#include "model/robot_source.h"
-#include "report/report_requests.h"
-#include "robot/robot_config.h"
-#include "robot/robot_model.h"
+#include "sphereguard/cli/commands.h"
+#include "sphereguard/cli/console.h"
+#include "sphereguard/cli/provenance.h"
+#include "sphereguard/common/error.h"
+#include "sphereguard/fit/sphere_set_io.h"
+#include "sphereguard/model/robot_source.h"
+#include "sphereguard/report/report_requests.h"
+#include "sphereguard/robot/robot_config.h"
+#include "sphereguard/robot/robot_model.h"
 
 namespace sg::cli {
 

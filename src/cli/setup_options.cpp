@@ -1,10 +1,10 @@
-#include "cli/setup_options.h"
+#include "sphereguard/cli/setup_options.h"
 
 #include <CLI/CLI.hpp>
 
-#include "cli/console.h"
-#include "model/robot_source.h"
-#include "sim/sim_setup.h"
+#include "sphereguard/cli/console.h"
+#include "sphereguard/model/robot_source.h"
+#include "sphereguard/sim/sim_setup.h"
 
 namespace sg::cli {
 

@@ -1,7 +1,7 @@
 #pragma once
 // The options by which sim, validate, audit and tune find their robot: --spheres, then
 // --urdf, --config and --package-dir, which default to what the spheres file records.
-#include "sim/sim_setup.h"
+#include "sphereguard/sim/sim_setup.h"
 
 namespace CLI {
 class App;

@@ -6,15 +6,15 @@
 #include <memory>
 #include <string>
 
-#include "cli/commands.h"
-#include "cli/console.h"
-#include "cli/setup_options.h"
-#include "common/atomic_file.h"
-#include "common/error.h"
-#include "model/robot_source.h"
-#include "sim/scenario.h"
-#include "sim/sim_setup.h"
-#include "sim/simulator.h"
+#include "sphereguard/cli/commands.h"
+#include "sphereguard/cli/console.h"
+#include "sphereguard/cli/setup_options.h"
+#include "sphereguard/common/atomic_file.h"
+#include "sphereguard/common/error.h"
+#include "sphereguard/model/robot_source.h"
+#include "sphereguard/sim/scenario.h"
+#include "sphereguard/sim/sim_setup.h"
+#include "sphereguard/sim/simulator.h"
 
 namespace sg::cli {
 namespace {
@@ -34,10 +34,7 @@ void runSim(const SimOptions& options) {
   warnIfRepulsingAtHome(setup.model, scenarios);
   const sim::Scenario scenario =
       scenarios.parse(!options.scenario.empty() ? options.scenario : scenarios.oneArm() ? "sweep" : "same_target");
-  sim::SimulationOptions sim_options;
-  sim_options.duration = options.duration > 0 ? options.duration : setup.simulation.duration;
-  sim_options.planner = setup.simulation.planner;
-  sim_options.metrics.tolerance = setup.simulation.planner.tolerance;
+  sim::SimulationOptions sim_options = sim::simulationOptionsFor(setup.simulation, options.duration);
   // A CSV shows the whole requested duration, not just until the arms settle.
   if (!options.csv.empty()) sim_options.settle_time = 0;
   const sim::Simulator simulator(setup.model, setup.truth.get());

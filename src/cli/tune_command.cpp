@@ -3,24 +3,24 @@
 // control-point YAML.
 #include <CLI/CLI.hpp>
 
-#include <cstdio>
 #include <iostream>
 #include <memory>
 #include <optional>
 #include <string>
 
-#include "cli/commands.h"
-#include "cli/console.h"
-#include "cli/setup_options.h"
-#include "common/error.h"
-#include "config/control_yaml.h"
-#include "model/robot_source.h"
-#include "report/report_requests.h"
-#include "report/tuning_report.h"
-#include "sim/scenario.h"
-#include "sim/sim_setup.h"
-#include "sim/tuner.h"
-#include "sim/tuning_config.h"
+#include "sphereguard/cli/commands.h"
+#include "sphereguard/cli/console.h"
+#include "sphereguard/cli/setup_options.h"
+#include "sphereguard/common/error.h"
+#include "sphereguard/config/control_document.h"
+#include "sphereguard/model/robot_source.h"
+#include "sphereguard/report/report_requests.h"
+#include "sphereguard/report/tuning_report.h"
+#include "sphereguard/sim/scenario.h"
+#include "sphereguard/sim/sim_setup.h"
+#include "sphereguard/sim/tuner.h"
+#include "sphereguard/sim/tuning_config.h"
+#include "sphereguard/sim/tuning_plan.h"
 
 namespace sg::cli {
 namespace {
@@ -28,11 +28,9 @@ namespace {
 struct TuneOptions {
   sim::SimSetupOptions setup;
   std::string out;
-  std::optional<int> batch, holdout_batch, evaluations, screening;
+  sim::TuningOverrides overrides;
   uint64_t seed = 1;
   std::optional<uint64_t> holdout_seed;
-  std::optional<double> clearance, training_clearance;
-  std::string algorithm;
   int threads = 2;
   double duration = 0;
   std::string report_out;
@@ -43,29 +41,7 @@ sim::TuningConfig tuningConfig(const TuneOptions& options, const sim::SimSetup& 
   sim::TuningConfig config;
   if (setup.robot_config)
     config = sim::parseTuningConfig(setup.robot_config->tuning_yaml, setup.robot_config->file.string());
-  if (options.batch) config.batch = *options.batch;
-  if (options.holdout_batch) config.holdout_batch = *options.holdout_batch;
-  if (options.evaluations) config.evaluations = *options.evaluations;
-  if (options.screening) config.screening = *options.screening;
-  if (options.clearance) config.clearance = *options.clearance;
-  if (options.training_clearance) config.training_clearance = *options.training_clearance;
-  if (!options.algorithm.empty()) {
-    const auto algorithm = sim::tuningAlgorithmFromName(options.algorithm);
-    if (!algorithm) throw Error(ErrorKind::Usage, "--algorithm", options.algorithm, "expected cobyla, sbplx or neldermead");
-    config.algorithm = *algorithm;
-  }
-  if (config.batch < 1) throw Error(ErrorKind::Usage, "--batch", std::to_string(config.batch), "must be >= 1");
-  if (config.holdout_batch < 0)
-    throw Error(ErrorKind::Usage, "--holdout-batch", std::to_string(config.holdout_batch), "must be >= 0");
-  if (config.evaluations < 1)
-    throw Error(ErrorKind::Usage, "--evaluations", std::to_string(config.evaluations), "must be >= 1");
-  if (config.screening && *config.screening < 0)
-    throw Error(ErrorKind::Usage, "--screening", std::to_string(*config.screening), "must be >= 0");
-  if (config.clearance < 0) throw Error(ErrorKind::Usage, "--clearance", std::to_string(config.clearance), "must be >= 0");
-  if (config.searchClearance() < config.clearance)
-    throw Error(ErrorKind::Usage, "--training-clearance", std::to_string(config.searchClearance()),
-                "must be >= --clearance");
-  return config;
+  return sim::withOverrides(config, options.overrides);
 }
 
 void printComparison(const std::string& batch, const sim::BatchScore& defaults, const sim::BatchScore& tuned) {
@@ -76,55 +52,20 @@ void printComparison(const std::string& batch, const sim::BatchScore& defaults, 
 void runTune(const TuneOptions& options) {
   if (options.threads < 1) throw Error(ErrorKind::Usage, "--threads", std::to_string(options.threads), "must be >= 1");
   const sim::SimSetup setup = loadSetup(options.setup);
-  sim::TuningOptions tuning;
-  tuning.config = tuningConfig(options, setup);
-  // A guard that keeps the sphere gaps at least the required clearance keeps the true
-  // clearance on any batch (the spheres enclose the meshes), so the search needs no reserve
-  // for batches it has not seen: it demands just the clearance (unless told otherwise).
-  const bool guard_keeps_clearance = setup.model.controller.mode == config::ControllerMode::Guarded &&
-                                     setup.model.controller.guard_clearance >= tuning.config.clearance;
-  if (guard_keeps_clearance && !tuning.config.training_clearance) tuning.config.training_clearance = tuning.config.clearance;
-  tuning.threads = options.threads;
-  tuning.simulation.duration = options.duration > 0 ? options.duration : setup.simulation.duration;
-  tuning.simulation.planner = setup.simulation.planner;
-  tuning.simulation.metrics.tolerance = setup.simulation.planner.tolerance;
-
-  // Scenarios are drawn once from the untuned model (they depend on the radii, which tuning
-  // does not change), so every evaluation sees the same batch.
+  const sim::TuningConfig config = tuningConfig(options, setup);
   const sim::ScenarioSet set(setup.model, setup.simulation);
   warnIfRepulsingAtHome(setup.model, set);
-  std::vector<sim::Scenario> training = set.standardSet();
-  for (auto& s : set.randomBatch(options.seed, tuning.config.batch)) training.push_back(std::move(s));
-  const uint64_t holdout_seed = options.holdout_seed.value_or(options.seed + 1000003);
-  if (holdout_seed == options.seed)
-    throw Error(ErrorKind::Usage, "--holdout-seed", std::to_string(holdout_seed), "must differ from --seed");
-  const std::vector<sim::Scenario> holdout = set.randomBatch(holdout_seed, tuning.config.holdout_batch);
-
-  const auto groups = sim::marginGroups(setup.model);
-  std::cout << "tune: " << training.size() << " training scenarios (" << set.standardSet().size() << " standard + "
-            << tuning.config.batch << " random, seed " << options.seed << "), " << holdout.size()
-            << " held-out (seed " << holdout_seed << "); controller "
-            << config::controllerModeName(setup.model.controller.mode) << ", " << tuning.config.evaluations
-            << " evaluations (the config's setting, " << tuning.config.screeningCount()
-            << " screening points, then a local " << sim::tuningAlgorithmName(tuning.config.algorithm)
-            << " search) over rho, alpha, v_max and "
-            << groups.size() << " margin scales; required: no contact, clearance >= "
-            << tuning.config.clearance * 1000 << " mm (the search demands " << tuning.config.searchClearance() * 1000
-            << " mm on its batch";
-  if (guard_keeps_clearance)
-    std::cout << ": the guard keeps sphere gaps >= " << setup.model.controller.guard_clearance * 1000 << " mm";
-  std::cout << ")" << std::endl;
-  const int budget = tuning.config.evaluations;
-  tuning.seed = options.seed;
-  tuning.progress = [budget](const sim::TuningEvaluation& e) {
-    char head[48];
-    std::snprintf(head, sizeof head, "  eval %3d/%d %-7s ", e.index, budget,
-                  e.index == 1 ? "start" : e.screening ? "screen" : "local");
-    std::cout << head << sim::formatParameters(e.parameters) << "\n      -> " << sim::formatScore(e.score)
-              << (e.score.feasible ? "" : "  [infeasible]") << (e.best_so_far ? "  [best]" : "") << std::endl;
+  const sim::TuningPlan plan =
+      sim::planTuning(setup, set, config, options.seed, options.holdout_seed, options.threads, options.duration);
+  sim::TuningOptions tuning = plan.tuning;
+  const std::vector<sim::Scenario>& training = plan.training;
+  const std::vector<sim::Scenario>& holdout = plan.holdout;
+  std::cout << sim::describeTuningPlan(plan, setup.model) << std::endl;
+  tuning.progress = [budget = tuning.config.evaluations](const sim::TuningEvaluation& e) {
+    std::cout << sim::formatEvaluation(e, budget) << std::endl;
   };
   const sim::TuningResult result = sim::tune(setup.model, setup.truth.get(), training, tuning);
-  config::ControlModel tuned = sim::applyParameters(setup.model, result.groups, result.best);
+  config::ControlDocument tuned = sim::applyParameters(setup.model, result.groups, result.best);
   model::recordSources(tuned, setup.robot.urdfPath(), setup.robot_config ? setup.robot_config->file : std::filesystem::path(),
                 setup.package_dirs, options.out);
 
@@ -142,7 +83,7 @@ void runTune(const TuneOptions& options) {
   printComparison("held-out (" + std::to_string(holdout.size()) + " scenarios, never seen by the search):",
                   holdout_default, holdout_tuned);
 
-  config::ControlModel written = tuned;
+  config::ControlDocument written = tuned;
   config::dropPlaceholderArms(written);  // a one-arm robot's simulation placeholder is no arm of the file
   config::writeControlYaml(options.out, written);
   std::cout << "wrote the tuned control-point YAML: " << options.out << "\n";
@@ -188,17 +129,17 @@ void registerTuneCommand(CLI::App& app) {
       "  (the URDF and config are the ones the spheres file records; --urdf / --config override them)");
   addSetupOptions(cmd, options->setup, "simulation and tuning sections", true);
   cmd->add_option("--out", options->out, "The tuned control-point YAML (written atomically)")->required();
-  cmd->add_option("--batch", options->batch, "Random training scenarios (default: the config's, 30)");
+  cmd->add_option("--batch", options->overrides.batch, "Random training scenarios (default: the config's, 30)");
   cmd->add_option("--seed", options->seed, "Seed of the training batch")->capture_default_str();
-  cmd->add_option("--holdout-batch", options->holdout_batch, "Held-out scenarios (default: the config's, 30)");
+  cmd->add_option("--holdout-batch", options->overrides.holdout_batch, "Held-out scenarios (default: the config's, 30)");
   cmd->add_option("--holdout-seed", options->holdout_seed, "Seed of the held-out batch (default: seed + 1000003)");
-  cmd->add_option("--evaluations", options->evaluations, "Batches the search may simulate (default: the config's, 60)");
-  cmd->add_option("--screening", options->screening,
+  cmd->add_option("--evaluations", options->overrides.evaluations, "Batches the search may simulate (default: the config's, 60)");
+  cmd->add_option("--screening", options->overrides.screening,
                   "Of those, Latin-hypercube points tried before the local search (default: a quarter)");
-  cmd->add_option("--clearance", options->clearance, "Minimum true mesh distance required [m] (default 0.01)");
-  cmd->add_option("--training-clearance", options->training_clearance,
+  cmd->add_option("--clearance", options->overrides.clearance, "Minimum true mesh distance required [m] (default 0.01)");
+  cmd->add_option("--training-clearance", options->overrides.training_clearance,
                   "What the search demands on its own batch [m] (default: twice --clearance)");
-  cmd->add_option("--algorithm", options->algorithm, "cobyla (default) | sbplx | neldermead");
+  cmd->add_option("--algorithm", options->overrides.algorithm, "cobyla (default) | sbplx | neldermead");
   cmd->add_option("--threads", options->threads, "Worker threads")->capture_default_str();
   cmd->add_option("--duration", options->duration, "Simulated seconds per run (default: the config's, 20)");
   cmd->add_option("--geometry", options->setup.geometry, "Ground-truth geometry: collision | visual (default: the model's)");

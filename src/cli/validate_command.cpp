@@ -8,18 +8,19 @@
 #include <mutex>
 #include <string>
 
-#include "cli/commands.h"
-#include "cli/console.h"
-#include "cli/provenance.h"
-#include "cli/setup_options.h"
-#include "common/atomic_file.h"
-#include "common/error.h"
-#include "model/robot_source.h"
-#include "report/report_requests.h"
-#include "sim/conservativeness_audit.h"
-#include "sim/scenario.h"
-#include "sim/sim_setup.h"
-#include "sim/validation.h"
+#include "sphereguard/cli/commands.h"
+#include "sphereguard/cli/console.h"
+#include "sphereguard/cli/exit_codes.h"
+#include "sphereguard/cli/provenance.h"
+#include "sphereguard/cli/setup_options.h"
+#include "sphereguard/common/atomic_file.h"
+#include "sphereguard/common/error.h"
+#include "sphereguard/model/robot_source.h"
+#include "sphereguard/report/report_requests.h"
+#include "sphereguard/sim/conservativeness_audit.h"
+#include "sphereguard/sim/scenario.h"
+#include "sphereguard/sim/sim_setup.h"
+#include "sphereguard/sim/validation.h"
 
 namespace sg::cli {
 namespace {
@@ -49,16 +50,13 @@ void runValidate(const ValidateOptions& options) {
   const sim::SimSetup setup = loadSetup(options.setup);
   const sim::ScenarioSet set(setup.model, setup.simulation);
   warnIfRepulsingAtHome(setup.model, set);
-  std::vector<sim::Scenario> scenarios = set.standardSet();
-  for (auto& s : set.randomBatch(options.seed, options.batch)) scenarios.push_back(std::move(s));
+  const std::vector<sim::Scenario> scenarios = set.standardAndRandom(options.seed, options.batch);
 
   sim::ValidationOptions v;
   v.batch = options.batch;
   v.seed = options.seed;
   v.threads = options.threads;
-  v.simulation.duration = options.duration > 0 ? options.duration : setup.simulation.duration;
-  v.simulation.planner = setup.simulation.planner;
-  v.simulation.metrics.tolerance = setup.simulation.planner.tolerance;
+  v.simulation = sim::simulationOptionsFor(setup.simulation, options.duration);
   v.sequential_check = !options.no_sequential_check;
   v.progress = [](const std::string& line) { std::cerr << line << std::endl; };
   std::cout << "validate: " << scenarios.size() << " scenarios (" << set.standardSet().size() << " standard, "
@@ -104,7 +102,7 @@ void runAudit(const AuditCommandOptions& options) {
   const sim::SimSetup setup = loadSetup(options.setup);
   const sim::AuditResult result = sim::auditConservativeness(setup.model, *setup.truth, options.audit);
   std::cout << sim::formatAudit(result);
-  if (result.violations > 0) commandExitStatus() = static_cast<int>(ErrorKind::Validation);
+  if (result.violations > 0) commandExitStatus() = exitCodeOf(ErrorKind::Validation);
 }
 
 }  // namespace

@@ -2,11 +2,8 @@
 add_library(sphereguard_common error.cpp atomic_file.cpp sha256.cpp)
 add_library(sphereguard::common ALIAS sphereguard_common)
 target_include_directories(sphereguard_common PUBLIC
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
-  # Installed: <sphereguard/runtime/controller.h>; the headers reach each other through the
-  # second root.
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/sphereguard>)
+  $<BUILD_INTERFACE:${SG_INCLUDE_ROOT}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 set_target_properties(sphereguard_common PROPERTIES EXPORT_NAME common OUTPUT_NAME sphereguard_common)
 
 # The one parallel loop of the tool side (fit, sim, report), on oneTBB. Its own target, not
@@ -14,5 +11,5 @@ set_target_properties(sphereguard_common PROPERTIES EXPORT_NAME common OUTPUT_NA
 find_package(TBB REQUIRED)
 add_library(sphereguard_parallel parallel_for.cpp)
 add_library(sphereguard::parallel ALIAS sphereguard_parallel)
-target_include_directories(sphereguard_parallel PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>)
+target_include_directories(sphereguard_parallel PUBLIC $<BUILD_INTERFACE:${SG_INCLUDE_ROOT}>)
 target_link_libraries(sphereguard_parallel PRIVATE TBB::tbb)

@@ -1,4 +1,4 @@
-#include "common/atomic_file.h"
+#include "sphereguard/common/atomic_file.h"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -10,7 +10,7 @@
 #include <sstream>
 #include <string>
 
-#include "common/error.h"
+#include "sphereguard/common/error.h"
 
 namespace sg {
 

@@ -1,4 +1,4 @@
-#include "common/error.h"
+#include "sphereguard/common/error.h"
 
 #include <array>
 #include <utility>
@@ -27,18 +27,18 @@ std::string_view errorKindName(ErrorKind kind) {
   return "internal";
 }
 
+std::span<const ErrorKind> allErrorKinds() {
+  static const auto kinds = [] {
+    std::array<ErrorKind, kKinds.size()> list{};
+    for (size_t i = 0; i < kKinds.size(); ++i) list[i] = kKinds[i].first;
+    return list;
+  }();
+  return kinds;
+}
+
 Error::Error(ErrorKind kind, const std::string& message) : std::runtime_error(message), kind_(kind) {}
 
 Error::Error(ErrorKind kind, const std::string& file, const std::string& element, const std::string& what)
     : std::runtime_error(file + (element.empty() ? "" : ": " + element) + ": " + what), kind_(kind) {}
-
-std::string exitCodeTable() {
-  std::string table = "Exit codes:\n  0  success\n  1  unexpected failure\n";
-  for (const auto& [k, name] : kKinds) {
-    std::string code = std::to_string(static_cast<int>(k));
-    table += "  " + code + std::string(code.size() < 2 ? 2 : 1, ' ') + std::string(name) + "\n";
-  }
-  return table;
-}
 
 }  // namespace sg

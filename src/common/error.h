@@ -1,44 +1,53 @@
 #pragma once
-// The one error type every layer throws. Each kind has its own process exit code so that
-// scripts can tell a broken URDF from a broken mesh or a stale control-point YAML.
+/// @file
+/// The one error type every layer throws, the runtime included.
+///
+/// An error's kind says which input was wrong, so that a caller can react to it: a robot
+/// controller to a control-point file it cannot use (ControlYaml, Io), the tools to a broken
+/// URDF, mesh or config. The kinds carry no numbers: the `sphereguard` command gives each
+/// one its process exit code (src/cli/exit_codes.h), which is the CLI's contract, not the
+/// library's.
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <string_view>
 
 namespace sg {
 
-enum class ErrorKind : int {
-  Usage = 2,          // bad command line
-  Urdf = 3,           // URDF XML / tree problems (malformed, loops, two roots)
-  Mesh = 4,           // a mesh file missing, unsupported, corrupt, NaN vertices
-  Geometry = 5,       // a link with no usable geometry, zero volume
-  Arm = 6,            // arm base/tip missing or not a serial chain
-  RobotConfig = 7,    // configs/*.yaml: unknown keys, bad values
-  ControlYaml = 8,    // control-point YAML: schema violations, wrong version
-  HashMismatch = 9,   // control-point YAML written for another URDF / meshes
-  Io = 10,            // cannot read or write a file
-  Fit = 11,           // the fit could not meet its requirement
-  Validation = 12,    // validate: the guarded controller let the meshes touch
-  Internal = 70,      // a bug: please report
+/// What was wrong.
+enum class ErrorKind {
+  Usage,         ///< a bad argument (command line, or a value a caller passed)
+  Urdf,          ///< URDF XML / tree problems (malformed, loops, two roots)
+  Mesh,          ///< a mesh file missing, unsupported, corrupt, NaN vertices
+  Geometry,      ///< a link with no usable geometry, zero volume
+  Arm,           ///< arm base/tip missing or not a serial chain
+  RobotConfig,   ///< configs/*.yaml: unknown keys, bad values
+  ControlYaml,   ///< a control-point YAML or model: schema violations, wrong version, inconsistent model
+  HashMismatch,  ///< a control-point YAML written for another URDF / meshes
+  Io,            ///< a file that cannot be read or written
+  Fit,           ///< the fit could not meet its requirement
+  Validation,    ///< validate: the guarded controller let the meshes touch
+  Internal,      ///< a bug: please report
 };
 
-// Short lower-case name of the kind ("urdf", "mesh", ...), used in --help and messages.
+/// Short lower-case name of the kind ("urdf", "mesh", ...), used in --help and messages.
 std::string_view errorKindName(ErrorKind kind);
 
+/// Every kind, in the order of the enumeration.
+std::span<const ErrorKind> allErrorKinds();
+
+/// An error with its kind; what() is one line.
 class Error : public std::runtime_error {
  public:
+  /// An error whose message is `message` as it is.
   Error(ErrorKind kind, const std::string& message);
-  // "FILE: ELEMENT: WHAT" — the one-line form every user-facing error takes.
+  /// "FILE: ELEMENT: WHAT": the one-line form every user-facing error takes.
   Error(ErrorKind kind, const std::string& file, const std::string& element, const std::string& what);
 
-  ErrorKind kind() const { return kind_; }
-  int exitCode() const { return static_cast<int>(kind_); }
+  ErrorKind kind() const { return kind_; }  ///< what was wrong
 
  private:
   ErrorKind kind_;
 };
-
-// The table of exit codes, for --help and the README.
-std::string exitCodeTable();
 
 }  // namespace sg

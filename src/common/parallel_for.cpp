@@ -1,4 +1,4 @@
-#include "common/parallel_for.h"
+#include "sphereguard/common/parallel_for.h"
 
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>

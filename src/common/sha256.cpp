@@ -1,8 +1,8 @@
-#include "common/sha256.h"
+#include "sphereguard/common/sha256.h"
 
 #include <cstring>
 
-#include "common/atomic_file.h"
+#include "sphereguard/common/atomic_file.h"
 
 namespace sg {
 namespace {

@@ -20,9 +20,6 @@ add_library(sphereguard_config
 add_library(sphereguard::config ALIAS sphereguard_config)
 target_link_libraries(sphereguard_config PUBLIC sphereguard::kinematics sphereguard::common yaml-cpp)
 target_include_directories(sphereguard_config PUBLIC
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
-  # Installed: <sphereguard/runtime/controller.h>; the headers reach each other through the
-  # second root.
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/sphereguard>)
+  $<BUILD_INTERFACE:${SG_INCLUDE_ROOT}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 set_target_properties(sphereguard_config PROPERTIES EXPORT_NAME config OUTPUT_NAME sphereguard_config)

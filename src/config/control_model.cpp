@@ -1,4 +1,4 @@
-#include "config/control_model.h"
+#include "sphereguard/config/control_model.h"
 
 namespace sg::config {
 

@@ -7,11 +7,12 @@
 
 #include <yaml-cpp/eventhandler.h>
 
-#include "common/atomic_file.h"
-#include "common/error.h"
-#include "config/control_yaml.h"
-#include "config/controller_parameters_yaml.h"
-#include "config/strict_yaml.h"
+#include "sphereguard/common/atomic_file.h"
+#include "sphereguard/common/error.h"
+#include "sphereguard/config/control_document.h"
+#include "sphereguard/config/control_yaml.h"
+#include "sphereguard/config/controller_parameters_yaml.h"
+#include "sphereguard/config/strict_yaml.h"
 
 namespace sg::config {
 namespace {
@@ -44,30 +45,13 @@ int frameIndex(const Source& source, const YAML::Node& node, const std::string& 
   return static_cast<int>(frame);
 }
 
-ArmModel readArm(const Source& source, const std::string& name, const YAML::Node& node, const std::string& path,
-                 std::vector<RpyAsRead>& rpys, std::vector<AxisAsRead>& axes) {
-  const MapView map(source, node, path,
-                    {"base_link", "tip_link", "tool_frame", "mount", "tip_offset", "dof", "joints", "lower", "upper",
-                     "max_velocity", "max_acceleration", "attached_links", "spheres"});
-  ArmModel arm;
-  arm.name = name;
-  const std::string base_link = nonEmptyName(source, map.required("base_link"), map.child("base_link"));
-  const std::string tip_link = nonEmptyName(source, map.required("tip_link"), map.child("tip_link"));
-  arm.tool_frame = strict::string(source, map.required("tool_frame"), map.child("tool_frame"));
-  const Eigen::Isometry3d mount = strict::pose(source, map.required("mount"), map.child("mount"), &rpys);
-  const Eigen::Isometry3d tip_offset = strict::pose(source, map.required("tip_offset"), map.child("tip_offset"), &rpys);
-
-  const YAML::Node dof_node = map.required("dof");
-  const long long dof_value = strict::integer(source, dof_node, map.child("dof"));
-  if (dof_value < 1 || dof_value > 64) fail(source, dof_node.Mark(), map.child("dof"), "must be between 1 and 64");
-  const int dof = static_cast<int>(dof_value);
-  const std::string dof_text = "dof = " + std::to_string(dof);
-
+// An arm's joints, in chain order; `frame_links` gets each joint's link (the base is in it).
+std::vector<kin::ChainJoint> readJoints(const Source& source, const MapView& map, const std::string& arm, int dof,
+                                        std::set<std::string>& frame_links, std::vector<RpyAsRead>& rpys) {
   const YAML::Node joints_node = strict::sequence(source, map.required("joints"), map.child("joints"));
-  strict::requireLength(source, joints_node, map.child("joints"), static_cast<size_t>(dof), dof_text);
+  strict::requireLength(source, joints_node, map.child("joints"), static_cast<size_t>(dof), "dof = " + std::to_string(dof));
   std::vector<kin::ChainJoint> joints;
   std::set<std::string> joint_names;
-  std::set<std::string> frame_links{base_link};
   for (size_t i = 0; i < joints_node.size(); ++i) {
     const std::string joint_path = indexPath(map.child("joints"), i);
     const MapView joint_map(source, joints_node[i], joint_path, {"name", "type", "link", "origin", "axis"});
@@ -83,17 +67,22 @@ ArmModel readArm(const Source& source, const std::string& name, const YAML::Node
     joint.link = nonEmptyName(source, joint_map.required("link"), joint_map.child("link"));
     if (!frame_links.insert(joint.link).second)
       fail(source, joint_map.required("link").Mark(), joint_map.child("link"),
-           "link '" + joint.link + "' is already a frame of arm '" + name + "'");
+           "link '" + joint.link + "' is already a frame of arm '" + arm + "'");
     joint.origin = strict::pose(source, joint_map.required("origin"), joint_map.child("origin"), &rpys);
     const YAML::Node axis_node = joint_map.required("axis");
     joint.axis = strict::vector3(source, axis_node, joint_map.child("axis"));
     if (joint.axis.norm() < 1e-9) fail(source, axis_node.Mark(), joint_map.child("axis"), "must not be the zero vector");
     joints.push_back(joint);
   }
+  return joints;
+}
 
+// The per-joint lists lower, upper, max_velocity and (optional) max_acceleration.
+void readJointLimits(const Source& source, const MapView& map, std::vector<kin::ChainJoint>& joints) {
+  const std::string dof_text = "dof = " + std::to_string(joints.size());
   auto limitList = [&](const char* key) {
     const YAML::Node list = strict::sequence(source, map.required(key), map.child(key));
-    strict::requireLength(source, list, map.child(key), static_cast<size_t>(dof), dof_text);
+    strict::requireLength(source, list, map.child(key), joints.size(), dof_text);
     return list;
   };
   const YAML::Node lower = limitList("lower");
@@ -123,11 +112,11 @@ ArmModel readArm(const Source& source, const std::string& name, const YAML::Node
   } else {
     for (auto& joint : joints) joint.max_acceleration = kin::defaultAcceleration(joint.max_velocity);
   }
-  std::vector<Eigen::Vector3d> axes_read;
-  for (const auto& joint : joints) axes_read.push_back(joint.axis);
-  arm.chain = kin::Chain(base_link, mount, std::move(joints), tip_link, tip_offset);
-  for (size_t i = 0; i < axes_read.size(); ++i) axes.push_back({arm.chain.joints()[i].axis, axes_read[i]});
+}
 
+// The links riding on the arm's frames; returns each one's frame by name.
+std::map<std::string, int> readAttachedLinks(const Source& source, const MapView& map, const std::set<std::string>& frame_links,
+                                             ArmModel& arm, std::vector<RpyAsRead>& rpys) {
   const YAML::Node attached = strict::sequence(source, map.required("attached_links"), map.child("attached_links"));
   std::map<std::string, int> attached_frames;
   for (size_t i = 0; i < attached.size(); ++i) {
@@ -137,15 +126,20 @@ ArmModel readArm(const Source& source, const std::string& name, const YAML::Node
     link.link = nonEmptyName(source, entry.required("link"), entry.child("link"));
     if (frame_links.count(link.link) > 0)
       fail(source, entry.required("link").Mark(), entry.child("link"),
-           "link '" + link.link + "' is a frame of arm '" + name + "' already, not an attached link");
+           "link '" + link.link + "' is a frame of arm '" + arm.name + "' already, not an attached link");
     if (attached_frames.count(link.link) > 0)
       fail(source, entry.required("link").Mark(), entry.child("link"), "duplicate attached link '" + link.link + "'");
-    link.frame = frameIndex(source, entry.required("frame"), entry.child("frame"), name, dof);
+    link.frame = frameIndex(source, entry.required("frame"), entry.child("frame"), arm.name, arm.chain.dof());
     link.offset = strict::pose(source, entry.required("offset"), entry.child("offset"), &rpys);
     attached_frames[link.link] = link.frame;
     arm.attached_links.push_back(link);
   }
+  return attached_frames;
+}
 
+// The arm's control points: each on a link of the arm, with the frame that link is on.
+void readArmSpheres(const Source& source, const MapView& map, const std::map<std::string, int>& attached_frames,
+                    ArmModel& arm) {
   const YAML::Node spheres = strict::sequence(source, map.required("spheres"), map.child("spheres"));
   for (size_t i = 0; i < spheres.size(); ++i) {
     const std::string sphere_path = indexPath(map.child("spheres"), i);
@@ -154,26 +148,55 @@ ArmModel readArm(const Source& source, const std::string& name, const YAML::Node
     const YAML::Node link_node = entry.required("link");
     sphere.link = nonEmptyName(source, link_node, entry.child("link"));
     const YAML::Node frame_node = entry.required("frame");
-    sphere.frame = frameIndex(source, frame_node, entry.child("frame"), name, dof);
+    sphere.frame = frameIndex(source, frame_node, entry.child("frame"), arm.name, arm.chain.dof());
     const int chain_frame = arm.chain.frameOfLink(sphere.link);
     const auto attached_it = attached_frames.find(sphere.link);
     if (chain_frame < 0 && attached_it == attached_frames.end())
       fail(source, link_node.Mark(), entry.child("link"),
-           "link '" + sphere.link + "' is not in arm '" + name + "' (neither a frame of its chain nor an attached link)");
+           "link '" + sphere.link + "' is not in arm '" + arm.name + "' (neither a frame of its chain nor an attached link)");
     const int expected_frame = chain_frame >= 0 ? chain_frame : attached_it->second;
     if (sphere.frame != expected_frame)
       fail(source, frame_node.Mark(), entry.child("frame"),
-           "link '" + sphere.link + "' is on frame " + std::to_string(expected_frame) + " of arm '" + name + "', not " +
-               std::to_string(sphere.frame));
+           "link '" + sphere.link + "' is on frame " + std::to_string(expected_frame) + " of arm '" + arm.name +
+               "', not " + std::to_string(sphere.frame));
     sphere.center = strict::vector3(source, entry.required("center"), entry.child("center"));
     sphere.radius = strict::positive(source, entry.required("radius"), entry.child("radius"));
     sphere.margin = strict::nonNegative(source, entry.required("margin"), entry.child("margin"));
     arm.spheres.push_back(sphere);
   }
+}
+
+ArmModel readArm(const Source& source, const std::string& name, const YAML::Node& node, const std::string& path,
+                 std::vector<RpyAsRead>& rpys, std::vector<AxisAsRead>& axes) {
+  const MapView map(source, node, path,
+                    {"base_link", "tip_link", "tool_frame", "mount", "tip_offset", "dof", "joints", "lower", "upper",
+                     "max_velocity", "max_acceleration", "attached_links", "spheres"});
+  ArmModel arm;
+  arm.name = name;
+  const std::string base_link = nonEmptyName(source, map.required("base_link"), map.child("base_link"));
+  const std::string tip_link = nonEmptyName(source, map.required("tip_link"), map.child("tip_link"));
+  arm.tool_frame = strict::string(source, map.required("tool_frame"), map.child("tool_frame"));
+  const Eigen::Isometry3d mount = strict::pose(source, map.required("mount"), map.child("mount"), &rpys);
+  const Eigen::Isometry3d tip_offset = strict::pose(source, map.required("tip_offset"), map.child("tip_offset"), &rpys);
+
+  const YAML::Node dof_node = map.required("dof");
+  const long long dof = strict::integer(source, dof_node, map.child("dof"));
+  if (dof < 1 || dof > 64) fail(source, dof_node.Mark(), map.child("dof"), "must be between 1 and 64");
+
+  std::set<std::string> frame_links{base_link};
+  std::vector<kin::ChainJoint> joints = readJoints(source, map, name, static_cast<int>(dof), frame_links, rpys);
+  readJointLimits(source, map, joints);
+  std::vector<Eigen::Vector3d> axes_read;
+  for (const auto& joint : joints) axes_read.push_back(joint.axis);
+  arm.chain = kin::Chain(base_link, mount, std::move(joints), tip_link, tip_offset);
+  for (size_t i = 0; i < axes_read.size(); ++i) axes.push_back({arm.chain.joints()[i].axis, axes_read[i]});
+
+  const std::map<std::string, int> attached_frames = readAttachedLinks(source, map, frame_links, arm, rpys);
+  readArmSpheres(source, map, attached_frames, arm);
   return arm;
 }
 
-void readBody(const Source& source, const YAML::Node& node, const std::string& path, ControlModel& model) {
+void readBody(const Source& source, const YAML::Node& node, const std::string& path, ControlDocument& model) {
   const MapView map(source, node, path, {"links", "spheres"});
   const YAML::Node links = strict::sequence(source, map.required("links"), map.child("links"));
   std::set<std::string> names;
@@ -243,7 +266,7 @@ void readIgnoredPairs(const Source& source, const YAML::Node& node, const std::s
   }
 }
 
-void readMetrics(const Source& source, const YAML::Node& node, const std::string& path, ControlModel& model) {
+void readMetrics(const Source& source, const YAML::Node& node, const std::string& path, ControlDocument& model) {
   const YAML::Node list = strict::sequence(source, node, path);
   for (size_t i = 0; i < list.size(); ++i) {
     const MapView entry(source, list[i], indexPath(path, i),
@@ -268,7 +291,7 @@ void readMetrics(const Source& source, const YAML::Node& node, const std::string
   }
 }
 
-ControlModel readDocument(const Source& source, const YAML::Node& root) {
+ControlDocument readDocument(const Source& source, const YAML::Node& root) {
   const MapView map(source, root, "",
                     {"format", "version", "robot", "urdf", "robot_config", "package_dirs", "source_hash", "source_files",
                      "geometry", "arms", "body", "ignored_pairs", "controller", "metrics"});
@@ -284,7 +307,7 @@ ControlModel readDocument(const Source& source, const YAML::Node& root) {
          "unsupported version " + std::to_string(version) + " (this sphereguard reads version " +
              std::to_string(kFormatVersion) + ")");
 
-  ControlModel model;
+  ControlDocument model;
   model.robot_name = nonEmptyName(source, map.required("robot"), "robot");
   model.urdf = strict::string(source, map.required("urdf"), "urdf");
   if (const auto node = map.optional("robot_config")) model.robot_config = strict::string(source, *node, "robot_config");
@@ -343,7 +366,7 @@ class DocumentStarts : public YAML::EventHandler {
 
 }  // namespace
 
-ControlModel parseControlYaml(std::string_view text, const std::string& file_label) {
+ControlDocument parseControlDocument(std::string_view text, const std::string& file_label) {
   const Source source{file_label};
   const std::string yaml(text);
   YAML::Node document;
@@ -367,6 +390,16 @@ ControlModel parseControlYaml(std::string_view text, const std::string& file_lab
   } catch (const YAML::Exception& e) {  // defensive: our accessors should never let one through
     fail(source, e.mark, "", "unexpected YAML structure: " + e.msg);
   }
+}
+
+ControlDocument readControlDocument(const std::filesystem::path& path) {
+  return parseControlDocument(readFile(path), path.string());
+}
+
+// The runtime's reader checks the whole file as the tools' does, then keeps the model.
+ControlModel parseControlYaml(std::string_view text, const std::string& file_label) {
+  ControlDocument document = parseControlDocument(text, file_label);
+  return std::move(static_cast<ControlModel&>(document));
 }
 
 ControlModel readControlYaml(const std::filesystem::path& path) { return parseControlYaml(readFile(path), path.string()); }

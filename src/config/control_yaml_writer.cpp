@@ -1,11 +1,11 @@
 // The writer of the control-point YAML: plain string building in a fixed key order, so
-// the bytes depend only on the model (see control_yaml.h for the round-trip guarantee).
-#include "common/atomic_file.h"
-#include "common/error.h"
-#include "config/control_yaml.h"
-#include "config/number_text.h"
-#include "config/rpy.h"
-#include "config/yaml_text.h"
+// the bytes depend only on the model (see control_document.h for the round-trip guarantee).
+#include "sphereguard/common/atomic_file.h"
+#include "sphereguard/common/error.h"
+#include "sphereguard/config/control_document.h"
+#include "sphereguard/config/number_text.h"
+#include "sphereguard/config/rpy.h"
+#include "sphereguard/config/yaml_text.h"
 
 namespace sg::config {
 namespace {
@@ -90,7 +90,7 @@ bool yieldArmToWrite(const ControlModel& model) {
 
 }  // namespace
 
-std::string toControlYamlText(const ControlModel& model) {
+std::string toControlYamlText(const ControlDocument& model) {
   const std::vector<RpyAsRead>& rpys = model.rpy_as_read;
   std::string out;
   out += "# sphereguard control points (docs/control_points.md): the runtime controller's model of one robot.\n";
@@ -157,10 +157,10 @@ std::string toControlYamlText(const ControlModel& model) {
   return out;
 }
 
-void writeControlYaml(const std::filesystem::path& path, const ControlModel& model) {
+void writeControlYaml(const std::filesystem::path& path, const ControlDocument& model) {
   const std::string text = toControlYamlText(model);
   // Never write a file our own reader would reject: validate the exact bytes first.
-  parseControlYaml(text, path.string() + " (model being written)");
+  parseControlDocument(text, path.string() + " (model being written)");
   writeFileAtomically(path, text);
 }
 

@@ -1,8 +1,8 @@
-#include "config/controller_parameters_yaml.h"
+#include "sphereguard/config/controller_parameters_yaml.h"
 
 #include <algorithm>
 
-#include "config/control_yaml.h"
+#include "sphereguard/config/control_yaml.h"
 
 namespace sg::config {
 

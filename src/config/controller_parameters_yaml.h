@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "config/control_model.h"
-#include "config/strict_yaml.h"
+#include "sphereguard/config/control_model.h"
+#include "sphereguard/config/strict_yaml.h"
 
 namespace sg::config {
 

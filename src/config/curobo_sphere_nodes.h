@@ -6,8 +6,8 @@
 
 #include <string>
 
-#include "config/curobo_spheres.h"
-#include "config/strict_yaml.h"
+#include "sphereguard/config/curobo_spheres.h"
+#include "sphereguard/config/strict_yaml.h"
 
 namespace sg::config {
 

@@ -1,16 +1,16 @@
-#include "config/curobo_spheres.h"
+#include "sphereguard/config/curobo_spheres.h"
 
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
 #include <optional>
 
-#include "common/atomic_file.h"
-#include "common/error.h"
-#include "config/curobo_sphere_nodes.h"
-#include "config/number_text.h"
-#include "config/strict_yaml.h"
-#include "config/yaml_text.h"
+#include "sphereguard/common/atomic_file.h"
+#include "sphereguard/common/error.h"
+#include "sphereguard/config/curobo_sphere_nodes.h"
+#include "sphereguard/config/number_text.h"
+#include "sphereguard/config/strict_yaml.h"
+#include "sphereguard/config/yaml_text.h"
 
 namespace sg::config {
 

@@ -8,8 +8,8 @@
 #include <utility>
 #include <vector>
 
-#include "config/control_model.h"
-#include "config/link_spheres.h"
+#include "sphereguard/config/control_model.h"
+#include "sphereguard/config/link_spheres.h"
 
 namespace sg::config {
 

@@ -1,4 +1,4 @@
-#include "config/link_spheres.h"
+#include "sphereguard/config/link_spheres.h"
 
 #include <Eigen/Geometry>
 #include <cmath>

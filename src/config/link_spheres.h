@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "config/control_model.h"
+#include "sphereguard/config/control_model.h"
 
 namespace sg::config {
 

@@ -1,4 +1,4 @@
-#include "config/number_text.h"
+#include "sphereguard/config/number_text.h"
 
 #include <charconv>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "config/rpy.h"
+#include "sphereguard/config/rpy.h"
 
 #include <cmath>
 

@@ -1,10 +1,10 @@
-#include "config/source_hash.h"
+#include "sphereguard/config/source_hash.h"
 
 #include <algorithm>
 
-#include "common/atomic_file.h"
-#include "common/error.h"
-#include "common/sha256.h"
+#include "sphereguard/common/atomic_file.h"
+#include "sphereguard/common/error.h"
+#include "sphereguard/common/sha256.h"
 
 namespace sg::config {
 namespace fs = std::filesystem;
@@ -48,7 +48,7 @@ SourceFiles hashSourceFiles(const fs::path& urdf, const std::vector<fs::path>& o
   return result;
 }
 
-std::optional<std::string> checkSourceHash(const ControlModel& model, const fs::path& urdf_override) {
+std::optional<std::string> checkSourceHash(const ControlDocument& model, const fs::path& urdf_override) {
   if (model.source_hash.empty() || model.source_files.empty())
     return "no source hash recorded: cannot tell whether the URDF or meshes changed";
   const fs::path urdf = urdf_override.empty() ? fs::path(model.urdf) : urdf_override;
@@ -72,7 +72,7 @@ std::optional<std::string> checkSourceHash(const ControlModel& model, const fs::
          " and its meshes now hash to " + now + " (the robot changed since the fit: fit and export again)";
 }
 
-void requireSourceHash(const ControlModel& model, const fs::path& urdf_override) {
+void requireSourceHash(const ControlDocument& model, const fs::path& urdf_override) {
   if (auto warning = checkSourceHash(model, urdf_override))
     throw Error(ErrorKind::HashMismatch, urdf_override.empty() ? model.urdf : urdf_override.string(), "source_hash",
                 *warning);

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "config/control_model.h"
+#include "sphereguard/config/control_document.h"
 
 namespace sg::config {
 
@@ -28,9 +28,9 @@ SourceFiles hashSourceFiles(const std::filesystem::path& urdf, const std::vector
 // else model.urdf; the other files are model.source_files (after the first) resolved
 // against the URDF's folder. Returns a one-line warning when the hash no longer matches,
 // when a file cannot be read, or when the model records no hash; nullopt when it matches.
-std::optional<std::string> checkSourceHash(const ControlModel& model, const std::filesystem::path& urdf_override = {});
+std::optional<std::string> checkSourceHash(const ControlDocument& model, const std::filesystem::path& urdf_override = {});
 
 // checkSourceHash, but a mismatch throws sg::Error(HashMismatch) (the --strict-hash use).
-void requireSourceHash(const ControlModel& model, const std::filesystem::path& urdf_override = {});
+void requireSourceHash(const ControlDocument& model, const std::filesystem::path& urdf_override = {});
 
 }  // namespace sg::config

@@ -1,12 +1,12 @@
-#include "config/spherized_urdf.h"
+#include "sphereguard/config/spherized_urdf.h"
 
 #include <algorithm>
 #include <map>
 
-#include "common/atomic_file.h"
-#include "common/error.h"
-#include "config/number_text.h"
-#include "config/xml_text.h"
+#include "sphereguard/common/atomic_file.h"
+#include "sphereguard/common/error.h"
+#include "sphereguard/config/number_text.h"
+#include "sphereguard/config/xml_text.h"
 
 namespace sg::config {
 namespace {

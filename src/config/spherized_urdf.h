@@ -9,8 +9,8 @@
 #include <string_view>
 #include <vector>
 
-#include "config/control_model.h"
-#include "config/link_spheres.h"
+#include "sphereguard/config/control_model.h"
+#include "sphereguard/config/link_spheres.h"
 
 namespace sg::config {
 

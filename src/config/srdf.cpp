@@ -1,13 +1,13 @@
-#include "config/srdf.h"
+#include "sphereguard/config/srdf.h"
 
 #include <algorithm>
 #include <set>
 #include <tuple>
 #include <utility>
 
-#include "common/atomic_file.h"
-#include "common/error.h"
-#include "config/xml_text.h"
+#include "sphereguard/common/atomic_file.h"
+#include "sphereguard/common/error.h"
+#include "sphereguard/config/xml_text.h"
 
 namespace sg::config {
 

@@ -1,11 +1,11 @@
-#include "config/strict_yaml.h"
+#include "sphereguard/config/strict_yaml.h"
 
 #include <cmath>
 #include <set>
 
-#include "common/error.h"
-#include "config/number_text.h"
-#include "config/rpy.h"
+#include "sphereguard/common/error.h"
+#include "sphereguard/config/number_text.h"
+#include "sphereguard/config/rpy.h"
 
 namespace sg::config::strict {
 

@@ -12,8 +12,8 @@
 
 #include <Eigen/Geometry>
 
-#include "common/error.h"
-#include "config/control_model.h"
+#include "sphereguard/common/error.h"
+#include "sphereguard/config/control_document.h"
 
 namespace sg::config::strict {
 

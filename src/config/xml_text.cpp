@@ -1,4 +1,4 @@
-#include "config/xml_text.h"
+#include "sphereguard/config/xml_text.h"
 
 namespace sg::config {
 

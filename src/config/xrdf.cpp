@@ -1,9 +1,9 @@
-#include "config/xrdf.h"
+#include "sphereguard/config/xrdf.h"
 
-#include "common/atomic_file.h"
-#include "config/curobo_sphere_nodes.h"
-#include "config/number_text.h"
-#include "config/yaml_text.h"
+#include "sphereguard/common/atomic_file.h"
+#include "sphereguard/config/curobo_sphere_nodes.h"
+#include "sphereguard/config/number_text.h"
+#include "sphereguard/config/yaml_text.h"
 
 namespace sg::config {
 

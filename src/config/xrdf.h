@@ -10,8 +10,8 @@
 #include <utility>
 #include <vector>
 
-#include "config/curobo_spheres.h"
-#include "config/link_spheres.h"
+#include "sphereguard/config/curobo_spheres.h"
+#include "sphereguard/config/link_spheres.h"
 
 namespace sg::config {
 

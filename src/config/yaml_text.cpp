@@ -1,11 +1,11 @@
-#include "config/yaml_text.h"
+#include "sphereguard/config/yaml_text.h"
 
 #include <algorithm>
 #include <array>
 #include <cctype>
 #include <cstdio>
 
-#include "config/number_text.h"
+#include "sphereguard/config/number_text.h"
 
 namespace sg::config {
 namespace {

@@ -1,10 +1,10 @@
-#include "fit/certification.h"
+#include "sphereguard/fit/certification.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "fit/coverage_samples.h"
+#include "sphereguard/fit/coverage_samples.h"
 
 namespace sg::fit {
 namespace {

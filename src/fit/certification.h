@@ -7,9 +7,9 @@
 #include <cstdint>
 #include <vector>
 
-#include "fit/sphere_set.h"
-#include "geometry/mesh_shape.h"
-#include "geometry/triangle_mesh.h"
+#include "sphereguard/fit/sphere_set.h"
+#include "sphereguard/geometry/mesh_shape.h"
+#include "sphereguard/geometry/triangle_mesh.h"
 
 namespace sg::fit {
 

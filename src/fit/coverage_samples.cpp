@@ -1,4 +1,4 @@
-#include "fit/coverage_samples.h"
+#include "sphereguard/fit/coverage_samples.h"
 
 #include <algorithm>
 #include <cmath>

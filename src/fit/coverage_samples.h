@@ -7,8 +7,8 @@
 
 #include <Eigen/Core>
 
-#include "fit/sphere_set.h"
-#include "geometry/mesh_shape.h"
+#include "sphereguard/fit/sphere_set.h"
+#include "sphereguard/geometry/mesh_shape.h"
 
 namespace sg::fit {
 

@@ -1,4 +1,4 @@
-#include "fit/cylinder_model.h"
+#include "sphereguard/fit/cylinder_model.h"
 
 #include <algorithm>
 #include <cmath>

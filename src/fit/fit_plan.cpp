@@ -1,10 +1,10 @@
-#include "fit/fit_plan.h"
+#include "sphereguard/fit/fit_plan.h"
 
 #include <algorithm>
 #include <set>
 
-#include "common/error.h"
-#include "robot/arm_naming.h"
+#include "sphereguard/common/error.h"
+#include "sphereguard/robot/arm_naming.h"
 
 namespace sg::fit {
 namespace {

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "fit/robot_fitter.h"
-#include "robot/robot_config.h"
-#include "robot/robot_model.h"
+#include "sphereguard/fit/robot_fitter.h"
+#include "sphereguard/robot/robot_config.h"
+#include "sphereguard/robot/robot_model.h"
 
 namespace sg::fit {
 

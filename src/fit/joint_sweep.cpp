@@ -1,4 +1,4 @@
-#include "fit/joint_sweep.h"
+#include "sphereguard/fit/joint_sweep.h"
 
 #include <algorithm>
 #include <cmath>

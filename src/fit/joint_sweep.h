@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "fit/sphere_set.h"
+#include "sphereguard/fit/sphere_set.h"
 
 namespace sg::fit {
 

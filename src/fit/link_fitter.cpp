@@ -1,4 +1,4 @@
-#include "fit/link_fitter.h"
+#include "sphereguard/fit/link_fitter.h"
 
 #include <nlopt.h>
 
@@ -10,9 +10,9 @@
 
 #include <Eigen/Eigenvalues>
 
-#include "common/error.h"
-#include "fit/coverage_samples.h"
-#include "fit/cylinder_model.h"
+#include "sphereguard/common/error.h"
+#include "sphereguard/fit/coverage_samples.h"
+#include "sphereguard/fit/cylinder_model.h"
 
 // The method: k-means++ starts and the cylinder model, screened by coarse LD_MMA rounds; the
 // best 3 refined jointly (centers and radii) with the last rounds on a lattice of the

@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "fit/sphere_set.h"
-#include "geometry/mesh_shape.h"
-#include "robot/robot_config.h"
+#include "sphereguard/fit/sphere_set.h"
+#include "sphereguard/geometry/mesh_shape.h"
+#include "sphereguard/robot/robot_config.h"
 
 namespace sg::fit {
 

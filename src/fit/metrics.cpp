@@ -1,4 +1,4 @@
-#include "fit/metrics.h"
+#include "sphereguard/fit/metrics.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 
 #include <Eigen/Geometry>
 
-#include "fit/coverage_samples.h"
+#include "sphereguard/fit/coverage_samples.h"
 
 namespace sg::fit {
 namespace {

@@ -4,8 +4,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "fit/sphere_set.h"
-#include "geometry/mesh_shape.h"
+#include "sphereguard/fit/sphere_set.h"
+#include "sphereguard/geometry/mesh_shape.h"
 
 namespace sg::fit {
 

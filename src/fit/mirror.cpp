@@ -1,4 +1,4 @@
-#include "fit/mirror.h"
+#include "sphereguard/fit/mirror.h"
 
 #include <algorithm>
 #include <limits>

@@ -1,4 +1,4 @@
-#include "fit/robot_fitter.h"
+#include "sphereguard/fit/robot_fitter.h"
 
 #include <algorithm>
 #include <atomic>
@@ -14,11 +14,11 @@
 #include <sstream>
 #include <thread>
 
-#include "common/error.h"
-#include "fit/coverage_samples.h"
-#include "fit/joint_sweep.h"
-#include "fit/mirror.h"
-#include "common/parallel_for.h"
+#include "sphereguard/common/error.h"
+#include "sphereguard/fit/coverage_samples.h"
+#include "sphereguard/fit/joint_sweep.h"
+#include "sphereguard/fit/mirror.h"
+#include "sphereguard/common/parallel_for.h"
 
 namespace sg::fit {
 namespace {

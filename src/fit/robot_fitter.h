@@ -8,11 +8,11 @@
 #include <string>
 #include <vector>
 
-#include "fit/certification.h"
-#include "fit/link_fitter.h"
-#include "fit/metrics.h"
-#include "fit/sphere_set.h"
-#include "robot/robot_model.h"
+#include "sphereguard/fit/certification.h"
+#include "sphereguard/fit/link_fitter.h"
+#include "sphereguard/fit/metrics.h"
+#include "sphereguard/fit/sphere_set.h"
+#include "sphereguard/robot/robot_model.h"
 
 namespace sg::fit {
 

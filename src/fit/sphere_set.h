@@ -7,8 +7,8 @@
 #include <utility>
 #include <vector>
 
-#include "config/sphere.h"
-#include "config/sphere_metrics.h"
+#include "sphereguard/config/sphere.h"
+#include "sphereguard/config/sphere_metrics.h"
 
 namespace sg::fit {
 

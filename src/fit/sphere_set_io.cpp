@@ -1,4 +1,4 @@
-#include "fit/sphere_set_io.h"
+#include "sphereguard/fit/sphere_set_io.h"
 
 #include <yaml-cpp/yaml.h>
 
@@ -7,12 +7,12 @@
 #include <utility>
 #include <nlohmann/json.hpp>
 
-#include "common/atomic_file.h"
-#include "common/error.h"
-#include "common/sha256.h"
-#include "config/curobo_spheres.h"
-#include "config/xrdf.h"
-#include "robot/robot_model.h"
+#include "sphereguard/common/atomic_file.h"
+#include "sphereguard/common/error.h"
+#include "sphereguard/common/sha256.h"
+#include "sphereguard/config/curobo_spheres.h"
+#include "sphereguard/config/xrdf.h"
+#include "sphereguard/robot/robot_model.h"
 
 namespace sg::fit {
 namespace {
@@ -333,6 +333,12 @@ bool readMetricsJson(const std::filesystem::path& path, SphereSet& set, std::str
       metricsFromJson(j["links"][link.link], link.metrics);
   if (j.contains("total") && j["total"].is_object()) metricsFromJson(j["total"], set.total);
   return true;
+}
+
+void writeFitOutputs(const std::filesystem::path& dir, const SphereSet& set) {
+  const std::string spheres_yaml = sphereSetYaml(set);
+  writeFileAtomically(dir / "metrics.json", metricsJson(set, spheres_yaml));
+  writeFileAtomically(dir / "spheres.yaml", spheres_yaml);
 }
 
 }  // namespace sg::fit

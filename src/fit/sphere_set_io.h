@@ -6,7 +6,7 @@
 #include <string>
 #include <string_view>
 
-#include "fit/sphere_set.h"
+#include "sphereguard/fit/sphere_set.h"
 
 namespace sg::fit {
 
@@ -38,5 +38,11 @@ std::string metricsJson(const SphereSet& set, std::string_view spheres_yaml = {}
 // file records the SHA-256 of another spheres.yaml, nothing is read and false is returned
 // (the caller says so). Throws sg::Error(Io) naming the file when it is not such a file.
 bool readMetricsJson(const std::filesystem::path& path, SphereSet& set, std::string_view spheres_yaml = {});
+
+// fit's outputs: DIR/metrics.json, then DIR/spheres.yaml. Each file is atomic, the pair is
+// not: metrics.json goes first and records the SHA-256 of the spheres.yaml it belongs to, so
+// a run killed between the two renames leaves new metrics beside old spheres, which the
+// readers notice (and ignore, saying so). (The control-point YAML is `export`'s.)
+void writeFitOutputs(const std::filesystem::path& dir, const SphereSet& set);
 
 }  // namespace sg::fit

@@ -1,4 +1,4 @@
-#include "geometry/hole_filling.h"
+#include "sphereguard/geometry/hole_filling.h"
 
 #include <algorithm>
 #include <unordered_map>

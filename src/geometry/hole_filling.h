@@ -5,7 +5,7 @@
 // instead of its convex hull, which over concave links is far larger than the link.
 #include <string>
 
-#include "geometry/triangle_mesh.h"
+#include "sphereguard/geometry/triangle_mesh.h"
 
 namespace sg::geometry {
 

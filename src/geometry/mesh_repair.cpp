@@ -1,4 +1,4 @@
-#include "geometry/mesh_repair.h"
+#include "sphereguard/geometry/mesh_repair.h"
 
 #include <algorithm>
 #include <array>
@@ -6,7 +6,7 @@
 #include <deque>
 #include <unordered_map>
 
-#include "common/error.h"
+#include "sphereguard/common/error.h"
 
 namespace sg::geometry {
 

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "geometry/mesh_shape.h"
-#include "geometry/triangle_mesh.h"
+#include "sphereguard/geometry/mesh_shape.h"
+#include "sphereguard/geometry/triangle_mesh.h"
 
 namespace sg::geometry {
 

@@ -1,4 +1,4 @@
-#include "geometry/mesh_shape.h"
+#include "sphereguard/geometry/mesh_shape.h"
 
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
@@ -12,10 +12,10 @@
 #include <cstdio>
 #include <random>
 
-#include "common/error.h"
-#include "geometry/hole_filling.h"
-#include "geometry/mesh_repair.h"
-#include "geometry/triangle_queries.h"
+#include "sphereguard/common/error.h"
+#include "sphereguard/geometry/hole_filling.h"
+#include "sphereguard/geometry/mesh_repair.h"
+#include "sphereguard/geometry/triangle_queries.h"
 
 namespace sg::geometry {
 

@@ -10,7 +10,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-#include "geometry/triangle_mesh.h"
+#include "sphereguard/geometry/triangle_mesh.h"
 
 namespace sg::geometry {
 

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <random>
 
-#include "common/error.h"
-#include "geometry/mesh_shape.h"
+#include "sphereguard/common/error.h"
+#include "sphereguard/geometry/mesh_shape.h"
 
 namespace sg::geometry {
 

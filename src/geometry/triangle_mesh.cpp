@@ -1,4 +1,4 @@
-#include "geometry/triangle_mesh.h"
+#include "sphereguard/geometry/triangle_mesh.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>

@@ -1,4 +1,4 @@
-#include "geometry/triangle_queries.h"
+#include "sphereguard/geometry/triangle_queries.h"
 
 #include <algorithm>
 #include <limits>

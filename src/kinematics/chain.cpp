@@ -1,4 +1,4 @@
-#include "kinematics/chain.h"
+#include "sphereguard/kinematics/chain.h"
 
 #include <cassert>
 #include <cmath>

@@ -4,8 +4,9 @@
 add_library(sphereguard_model
   control_model_builder.cpp
   robot_source.cpp
-  curobo_export.cpp)
+  curobo_export.cpp
+  moveit_pairs.cpp)
 add_library(sphereguard::model ALIAS sphereguard_model)
 target_link_libraries(sphereguard_model PUBLIC sphereguard::fit sphereguard::robot sphereguard::config
   sphereguard::common PRIVATE yaml-cpp)
-target_include_directories(sphereguard_model PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>)
+target_include_directories(sphereguard_model PUBLIC $<BUILD_INTERFACE:${SG_INCLUDE_ROOT}>)

@@ -1,4 +1,4 @@
-#include "model/control_model_builder.h"
+#include "sphereguard/model/control_model_builder.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,11 +8,13 @@
 #include <random>
 #include <set>
 
-#include "common/error.h"
-#include "config/control_yaml.h"
-#include "config/source_hash.h"
-#include "robot/arm_naming.h"
-#include "robot/tree_kinematics.h"
+#include "sphereguard/common/error.h"
+#include "sphereguard/config/curobo_spheres.h"
+#include "sphereguard/config/source_hash.h"
+#include "sphereguard/config/xrdf.h"
+#include "sphereguard/fit/sphere_set_io.h"
+#include "sphereguard/robot/arm_naming.h"
+#include "sphereguard/robot/tree_kinematics.h"
 
 namespace sg::model {
 namespace {
@@ -280,7 +282,7 @@ std::vector<config::LinkMetrics> linkMetrics(const fit::SphereSet& spheres) {
 
 // The URDF and the meshes of the fitted geometry, hashed (a missing mesh is left out, said).
 void hashSources(const robot::RobotModel& robot, robot::GeometryKind kind, const BuildOptions& options,
-                 config::ControlModel& model) {
+                 config::ControlDocument& model) {
   std::vector<std::filesystem::path> meshes;
   for (const auto& link : robot.links())
     for (const auto& element : link.geometry(kind).elements)
@@ -323,9 +325,9 @@ void addExtraIgnoredPairs(const robot::RobotModel& robot, const std::vector<Link
 
 }  // namespace
 
-config::ControlModel buildControlModel(const robot::RobotModel& robot, const robot::RobotConfig& config,
-                                       const fit::SphereSet& spheres, const BuildOptions& options) {
-  config::ControlModel model;
+config::ControlDocument buildControlModel(const robot::RobotModel& robot, const robot::RobotConfig& config,
+                                          const fit::SphereSet& spheres, const BuildOptions& options) {
+  config::ControlDocument model;
   model.robot_name = config.robot.empty() ? robot.name() : config.robot;
   model.urdf = robot.urdfPath().string();
   model.geometry = robot::geometryKindName(config.geometry);
@@ -345,6 +347,20 @@ config::ControlModel buildControlModel(const robot::RobotModel& robot, const rob
   }
   addExtraIgnoredPairs(robot, balls, options, model);
   return model;
+}
+
+fit::SphereSet readForeignSpheres(const std::string& format, const std::filesystem::path& file, BuildOptions& build,
+                                  std::vector<std::string>& warnings) {
+  if (format == "curobo" || format == "xrdf") {
+    const config::CuroboSpheres curobo = format == "xrdf" ? config::readXrdf(file) : config::readCuroboSpheres(file);
+    warnings.insert(warnings.end(), curobo.warnings.begin(), curobo.warnings.end());
+    build.extra_ignored_pairs.insert(build.extra_ignored_pairs.end(), curobo.self_collision_ignore.begin(),
+                                     curobo.self_collision_ignore.end());
+    return sphereSetFromLinkSpheres(curobo.links, format + ": " + file.string(), "imported " + format);
+  }
+  fit::SphereSet set = fit::readUrdfSpheres(file);
+  if (!set.note.empty()) warnings.push_back(set.note);
+  return set;
 }
 
 fit::SphereSet sphereSetFromLinkSpheres(const std::vector<config::LinkSphereList>& links, const std::string& source,

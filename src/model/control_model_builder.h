@@ -16,11 +16,11 @@
 #include <string>
 #include <vector>
 
-#include "config/control_model.h"
-#include "config/link_spheres.h"
-#include "fit/sphere_set.h"
-#include "robot/robot_config.h"
-#include "robot/robot_model.h"
+#include "sphereguard/config/control_document.h"
+#include "sphereguard/config/link_spheres.h"
+#include "sphereguard/fit/sphere_set.h"
+#include "sphereguard/robot/robot_config.h"
+#include "sphereguard/robot/robot_model.h"
 
 namespace sg::model {
 
@@ -38,12 +38,18 @@ struct BuildOptions {
 
 // Throws sg::Error(Arm) when a config arm cannot be built as a chain and sg::Error(Urdf)
 // when the sphere set names a link that is not in the URDF.
-config::ControlModel buildControlModel(const robot::RobotModel& robot, const robot::RobotConfig& config,
-                                       const fit::SphereSet& spheres, const BuildOptions& options = {});
+config::ControlDocument buildControlModel(const robot::RobotModel& robot, const robot::RobotConfig& config,
+                                          const fit::SphereSet& spheres, const BuildOptions& options = {});
 
 // Another tool's per-link sphere lists (config::readCuroboSpheres) as a sphere set.
 fit::SphereSet sphereSetFromLinkSpheres(const std::vector<config::LinkSphereList>& links, const std::string& source,
                                         const std::string& method);
+
+// The sphere set of another tool's file for `import`: "curobo" (collision_spheres) or "xrdf",
+// whose ignored self-collision pairs join `build.extra_ignored_pairs`, or "urdf" (a
+// spherized URDF). What the readers found worth saying goes to `warnings`.
+fit::SphereSet readForeignSpheres(const std::string& format, const std::filesystem::path& file, BuildOptions& build,
+                                  std::vector<std::string>& warnings);
 
 // A robot config for a robot without one: the arms robot::proposeNamedArms finds and names.
 robot::RobotConfig proposeRobotConfig(const robot::RobotModel& robot);

@@ -1,4 +1,4 @@
-#include "model/curobo_export.h"
+#include "sphereguard/model/curobo_export.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,8 +7,8 @@
 #include <map>
 #include <set>
 
-#include "common/error.h"
-#include "config/link_spheres.h"
+#include "sphereguard/common/error.h"
+#include "sphereguard/config/link_spheres.h"
 
 namespace sg::model {
 namespace {
@@ -48,7 +48,7 @@ std::vector<std::string> bodyLinksWithGeometry(const robot::RobotModel& robot, c
   return links;
 }
 
-std::vector<config::LinkSphereList> spheresOnUrdfLinks(const robot::RobotModel& robot, const config::ControlModel& model) {
+std::vector<config::LinkSphereList> spheresOnUrdfLinks(const robot::RobotModel& robot, const config::ControlDocument& model) {
   std::vector<config::LinkSphereList> out;
   auto listFor = [&out](const std::string& link) -> config::LinkSphereList& {
     for (auto& list : out)
@@ -85,7 +85,7 @@ std::vector<config::LinkSphereList> spheresOnUrdfLinks(const robot::RobotModel& 
   return out;
 }
 
-config::CuroboRobotConfig curoboRobotConfig(const robot::RobotModel& robot, const config::ControlModel& model) {
+config::CuroboRobotConfig curoboRobotConfig(const robot::RobotModel& robot, const config::ControlDocument& model) {
   config::CuroboRobotConfig c;
   c.robot_name = model.robot_name;
   c.urdf_path = std::filesystem::absolute(robot.urdfPath()).lexically_normal().string();
@@ -164,7 +164,7 @@ config::CuroboRobotConfig curoboRobotConfig(const robot::RobotModel& robot, cons
   return c;
 }
 
-config::XrdfDescription xrdfDescription(const robot::RobotModel& robot, const config::ControlModel& model) {
+config::XrdfDescription xrdfDescription(const robot::RobotModel& robot, const config::ControlDocument& model) {
   const config::CuroboRobotConfig c = curoboRobotConfig(robot, model);
   config::XrdfDescription d;
   d.robot_name = c.robot_name;

@@ -1,15 +1,16 @@
-#include "model/robot_source.h"
+#include "sphereguard/model/robot_source.h"
 
 #include <map>
 #include <optional>
 
 #include <yaml-cpp/yaml.h>
 
-#include "common/atomic_file.h"
-#include "common/error.h"
-#include "common/sha256.h"
-#include "config/control_yaml.h"
-#include "fit/sphere_set_io.h"
+#include "sphereguard/common/atomic_file.h"
+#include "sphereguard/common/error.h"
+#include "sphereguard/common/sha256.h"
+#include "sphereguard/config/control_document.h"
+#include "sphereguard/config/source_hash.h"
+#include "sphereguard/fit/sphere_set_io.h"
 
 namespace sg::model {
 
@@ -82,7 +83,7 @@ RecordedRobot recordedRobot(const fs::path& spheres) {
   RecordedRobot recorded;
   const fs::path folder = spheres.parent_path();
   if (isControlYaml(spheres)) {
-    const config::ControlModel model = config::readControlYaml(spheres);
+    const config::ControlDocument model = config::readControlDocument(spheres);
     recorded.urdf = resolveRecorded(model.urdf, folder);
     recorded.config = resolveRecorded(model.robot_config, folder);
     for (const auto& [package, dir] : model.package_dirs)
@@ -131,11 +132,31 @@ void completeFromRecord(const fs::path& spheres, RobotSource& source, std::vecto
 std::string pathRecordedIn(const fs::path& path, const fs::path& out_folder) {
   if (path.empty()) return "";
   const fs::path absolute = fs::absolute(path).lexically_normal();
-  const fs::path relative = absolute.lexically_relative(fs::absolute(out_folder).lexically_normal());
+  // A file named without a folder ("--out cp.yaml") is in the working folder.
+  const fs::path folder = out_folder.empty() ? fs::current_path() : fs::absolute(out_folder);
+  const fs::path relative = absolute.lexically_relative(folder.lexically_normal());
   return (relative.empty() ? absolute : relative).generic_string();
 }
 
-void recordSources(config::ControlModel& model, const fs::path& urdf, const fs::path& config,
+fit::RobotRecord fitRobotRecord(const std::filesystem::path& urdf, const std::filesystem::path& config,
+                                const std::map<std::string, std::filesystem::path>& package_dirs,
+                                const std::vector<robot::ArmSpec>& arms, robot::GeometryKind geometry,
+                                const std::vector<std::string>& body_links, const std::filesystem::path& out_folder) {
+  fit::RobotRecord record;
+  record.urdf = pathRecordedIn(urdf, out_folder);
+  record.urdf_sha256 = sha256HexOfFile(urdf);
+  if (!config.empty()) {
+    record.config = pathRecordedIn(config, out_folder);
+    record.config_sha256 = sha256HexOfFile(config);
+  }
+  record.geometry = robot::geometryKindName(geometry);
+  for (const auto& [package, dir] : package_dirs) record.package_dirs.emplace_back(package, pathRecordedIn(dir, out_folder));
+  for (const auto& arm : arms) record.arms.push_back({arm.name, arm.base, arm.tip, arm.tool});
+  record.body_links = body_links;
+  return record;
+}
+
+void recordSources(config::ControlDocument& model, const fs::path& urdf, const fs::path& config,
                    const std::map<std::string, fs::path>& package_dirs, const fs::path& out_file) {
   const fs::path folder = out_file.parent_path();
   if (!urdf.empty()) model.urdf = pathRecordedIn(urdf, folder);
@@ -166,6 +187,24 @@ LoadedRobot loadRobotSource(const RobotSource& source) {
   }
   robot::RobotConfig proposed = proposeRobotConfig(model);
   return {std::move(model), std::move(proposed), false};
+}
+
+config::ControlDocument loadControlDocument(const std::filesystem::path& spheres, const RobotSource& robot,
+                                            const BuildOptions& build, bool strict_hash,
+                                            std::vector<std::string>& warnings) {
+  if (isControlYaml(spheres)) {
+    config::ControlDocument document = config::readControlDocument(spheres);
+    if (strict_hash)
+      config::requireSourceHash(document, robot.urdf);
+    else if (auto warning = config::checkSourceHash(document, robot.urdf))
+      warnings.push_back(*warning);
+    return document;
+  }
+  const fit::SphereSet set = readFitSpheres(spheres, warnings);
+  const LoadedRobot loaded = loadRobotSource(robot);
+  BuildOptions with_warnings = build;
+  with_warnings.warnings = &warnings;
+  return buildControlModel(loaded.model, robotConfigFor(loaded, set), set, with_warnings);
 }
 
 }  // namespace sg::model

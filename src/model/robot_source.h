@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "fit/sphere_set.h"
-#include "model/control_model_builder.h"
-#include "robot/robot_config.h"
-#include "robot/robot_model.h"
+#include "sphereguard/fit/sphere_set.h"
+#include "sphereguard/model/control_model_builder.h"
+#include "sphereguard/robot/robot_config.h"
+#include "sphereguard/robot/robot_model.h"
 
 namespace sg::model {
 
@@ -55,9 +55,17 @@ void completeFromRecord(const std::filesystem::path& spheres, RobotSource& sourc
 // another root).
 std::string pathRecordedIn(const std::filesystem::path& path, const std::filesystem::path& out_folder);
 
+// What fit's spheres.yaml in `out_folder` records of its robot, so that later commands find
+// it from that file alone: the URDF and config (empty: none) relative to the folder, with
+// their SHA-256, the geometry, the package folders, the arms fit used and its body links.
+fit::RobotRecord fitRobotRecord(const std::filesystem::path& urdf, const std::filesystem::path& config,
+                                const std::map<std::string, std::filesystem::path>& package_dirs,
+                                const std::vector<robot::ArmSpec>& arms, robot::GeometryKind geometry,
+                                const std::vector<std::string>& body_links, const std::filesystem::path& out_folder);
+
 // Before a control-point YAML is written to `out_file`: its urdf, robot_config and
 // package_dirs as that file records them (relative to its folder).
-void recordSources(config::ControlModel& model, const std::filesystem::path& urdf, const std::filesystem::path& config,
+void recordSources(config::ControlDocument& model, const std::filesystem::path& urdf, const std::filesystem::path& config,
                    const std::map<std::string, std::filesystem::path>& package_dirs, const std::filesystem::path& out_file);
 
 // The config to build a control model of `set` with: the one given, else the arms and
@@ -70,6 +78,14 @@ robot::RobotConfig configForUnconfiguredFit(const robot::RobotModel& robot, cons
 
 // A control-point YAML names its format; fit's sphere set names "sphereguard-spheres".
 bool isControlYaml(const std::filesystem::path& path);
+
+// The control-point document of a --spheres file: a control-point YAML as read, its source
+// hash checked against `robot.urdf` (else the URDF it records): a mismatch warns, or throws
+// sg::Error(HashMismatch) when `strict_hash`; or fit's spheres.yaml built into one on the
+// robot `robot` names (robotConfigFor).
+config::ControlDocument loadControlDocument(const std::filesystem::path& spheres, const RobotSource& robot,
+                                            const BuildOptions& build, bool strict_hash,
+                                            std::vector<std::string>& warnings);
 
 // fit's spheres.yaml with the metrics of the metrics.json beside it (when there is one and
 // it describes this spheres.yaml; a stale one is ignored with a warning).

@@ -46,6 +46,5 @@ target_link_libraries(sphereguard_report PUBLIC sphereguard::sim sphereguard::fi
   PRIVATE ${SG_OPENCV_LIBS})
 target_include_directories(sphereguard_report SYSTEM PRIVATE ${SG_OPENCV_INCLUDE_DIRS})
 target_include_directories(sphereguard_report PUBLIC
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/sphereguard>)
+  $<BUILD_INTERFACE:${SG_INCLUDE_ROOT}>)
 set_target_properties(sphereguard_report PROPERTIES EXPORT_NAME report OUTPUT_NAME sphereguard_report)

@@ -1,4 +1,4 @@
-#include "report/arm_spheres.h"
+#include "sphereguard/report/arm_spheres.h"
 
 #include <algorithm>
 

@@ -10,7 +10,7 @@
 #include <utility>
 #include <vector>
 
-#include "config/control_model.h"
+#include "sphereguard/config/control_model.h"
 
 namespace sg::report {
 

@@ -1,4 +1,4 @@
-#include "report/canvas.h"
+#include "sphereguard/report/canvas.h"
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -7,8 +7,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "common/atomic_file.h"
-#include "common/error.h"
+#include "sphereguard/common/atomic_file.h"
+#include "sphereguard/common/error.h"
 
 namespace sg::report {
 namespace {

@@ -1,4 +1,4 @@
-#include "report/display_mesh.h"
+#include "sphereguard/report/display_mesh.h"
 
 #include <algorithm>
 #include <array>

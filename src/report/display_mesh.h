@@ -4,7 +4,7 @@
 // resolution; thin features below it collapse, which a picture can afford and a fit cannot.
 #include <cstddef>
 
-#include "robot/mesh.h"
+#include "sphereguard/robot/mesh.h"
 
 namespace sg::report {
 

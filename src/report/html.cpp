@@ -1,12 +1,12 @@
-#include "report/html.h"
+#include "sphereguard/report/html.h"
 
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
 
-#include "common/atomic_file.h"
-#include "config/xml_text.h"
-#include "report/viewer.h"
+#include "sphereguard/common/atomic_file.h"
+#include "sphereguard/config/xml_text.h"
+#include "sphereguard/report/viewer.h"
 
 namespace sg::report {
 namespace {

@@ -1,11 +1,11 @@
-#include "report/link_figure.h"
+#include "sphereguard/report/link_figure.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "report/format.h"
-#include "report/renderer.h"
-#include "report/style.h"
+#include "sphereguard/report/format.h"
+#include "sphereguard/report/renderer.h"
+#include "sphereguard/report/style.h"
 
 namespace sg::report {
 namespace {

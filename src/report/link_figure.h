@@ -6,10 +6,10 @@
 #include <string>
 #include <vector>
 
-#include "fit/sphere_set.h"
-#include "report/canvas.h"
-#include "report/link_findings.h"
-#include "robot/mesh.h"
+#include "sphereguard/fit/sphere_set.h"
+#include "sphereguard/report/canvas.h"
+#include "sphereguard/report/link_findings.h"
+#include "sphereguard/robot/mesh.h"
 
 namespace sg::report {
 

@@ -1,4 +1,4 @@
-#include "report/link_findings.h"
+#include "sphereguard/report/link_findings.h"
 
 #include <algorithm>
 #include <cmath>

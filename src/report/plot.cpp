@@ -1,4 +1,4 @@
-#include "report/plot.h"
+#include "sphereguard/report/plot.h"
 
 #include <algorithm>
 #include <tuple>
@@ -7,7 +7,7 @@
 #include <limits>
 #include <set>
 
-#include "report/style.h"
+#include "sphereguard/report/style.h"
 
 namespace sg::report {
 namespace {

@@ -7,7 +7,7 @@
 #include <utility>
 #include <vector>
 
-#include "report/canvas.h"
+#include "sphereguard/report/canvas.h"
 
 namespace sg::report {
 

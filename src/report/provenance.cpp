@@ -1,6 +1,6 @@
-#include "report/provenance.h"
+#include "sphereguard/report/provenance.h"
 
-#include "report/html.h"
+#include "sphereguard/report/html.h"
 
 namespace sg::report {
 

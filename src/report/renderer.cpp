@@ -1,4 +1,4 @@
-#include "report/renderer.h"
+#include "sphereguard/report/renderer.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <limits>
 #include <numeric>
 
-#include "report/style.h"
+#include "sphereguard/report/style.h"
 
 namespace sg::report {
 namespace {

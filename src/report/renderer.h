@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "report/canvas.h"
-#include "robot/mesh.h"
+#include "sphereguard/report/canvas.h"
+#include "sphereguard/robot/mesh.h"
 
 namespace sg::report {
 

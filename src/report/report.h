@@ -18,12 +18,12 @@
 #include <string>
 #include <vector>
 
-#include "config/control_model.h"
-#include "fit/sphere_set.h"
-#include "report/provenance.h"
-#include "robot/robot_model.h"
-#include "sim/trace.h"
-#include "sim/validation.h"
+#include "sphereguard/config/control_model.h"
+#include "sphereguard/fit/sphere_set.h"
+#include "sphereguard/report/provenance.h"
+#include "sphereguard/robot/robot_model.h"
+#include "sphereguard/sim/trace.h"
+#include "sphereguard/sim/validation.h"
 
 namespace sg::report {
 

@@ -1,12 +1,12 @@
-#include "report/report_requests.h"
+#include "sphereguard/report/report_requests.h"
 
 #include <map>
 #include <utility>
 
-#include "common/error.h"
-#include "common/sha256.h"
-#include "common/parallel_for.h"
-#include "sim/simulation_config.h"
+#include "sphereguard/common/error.h"
+#include "sphereguard/common/sha256.h"
+#include "sphereguard/common/parallel_for.h"
+#include "sphereguard/sim/simulation_config.h"
 
 namespace sg::report {
 namespace {

@@ -9,15 +9,15 @@
 #include <string>
 #include <vector>
 
-#include "fit/sphere_set.h"
-#include "report/provenance.h"
-#include "report/report.h"
-#include "robot/robot_config.h"
-#include "robot/robot_model.h"
-#include "sim/scenario.h"
-#include "sim/sim_controller.h"
-#include "sim/sim_setup.h"
-#include "sim/simulator.h"
+#include "sphereguard/fit/sphere_set.h"
+#include "sphereguard/report/provenance.h"
+#include "sphereguard/report/report.h"
+#include "sphereguard/robot/robot_config.h"
+#include "sphereguard/robot/robot_model.h"
+#include "sphereguard/sim/scenario.h"
+#include "sphereguard/sim/sim_controller.h"
+#include "sphereguard/sim/sim_setup.h"
+#include "sphereguard/sim/simulator.h"
 
 namespace sg::report {
 

@@ -1,11 +1,11 @@
-#include "report/robot_figure.h"
+#include "sphereguard/report/robot_figure.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
 
-#include "report/style.h"
+#include "sphereguard/report/style.h"
 
 namespace sg::report {
 

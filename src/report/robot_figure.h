@@ -4,9 +4,9 @@
 #include <map>
 #include <string>
 
-#include "fit/sphere_set.h"
-#include "report/canvas.h"
-#include "report/robot_scene.h"
+#include "sphereguard/fit/sphere_set.h"
+#include "sphereguard/report/canvas.h"
+#include "sphereguard/report/robot_scene.h"
 
 namespace sg::report {
 

@@ -1,6 +1,6 @@
-#include "report/robot_scene.h"
+#include "sphereguard/report/robot_scene.h"
 
-#include "report/style.h"
+#include "sphereguard/report/style.h"
 
 namespace sg::report {
 

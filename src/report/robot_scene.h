@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "fit/sphere_set.h"
-#include "report/renderer.h"
-#include "robot/robot_model.h"
+#include "sphereguard/fit/sphere_set.h"
+#include "sphereguard/report/renderer.h"
+#include "sphereguard/robot/robot_model.h"
 
 namespace sg::report {
 

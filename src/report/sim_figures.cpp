@@ -1,13 +1,13 @@
-#include "report/sim_figures.h"
+#include "sphereguard/report/sim_figures.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <set>
 
-#include "report/arm_spheres.h"
-#include "report/format.h"
-#include "report/style.h"
+#include "sphereguard/report/arm_spheres.h"
+#include "sphereguard/report/format.h"
+#include "sphereguard/report/style.h"
 
 namespace sg::report {
 namespace {

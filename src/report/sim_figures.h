@@ -6,13 +6,13 @@
 #include <string>
 #include <vector>
 
-#include "config/control_model.h"
-#include "report/canvas.h"
-#include "report/plot.h"
-#include "report/renderer.h"
-#include "report/robot_scene.h"
-#include "sim/metrics.h"
-#include "sim/trace.h"
+#include "sphereguard/config/control_model.h"
+#include "sphereguard/report/canvas.h"
+#include "sphereguard/report/plot.h"
+#include "sphereguard/report/renderer.h"
+#include "sphereguard/report/robot_scene.h"
+#include "sphereguard/sim/metrics.h"
+#include "sphereguard/sim/trace.h"
 
 namespace sg::report {
 

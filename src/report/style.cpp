@@ -1,4 +1,4 @@
-#include "report/style.h"
+#include "sphereguard/report/style.h"
 
 #include <array>
 

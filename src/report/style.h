@@ -4,7 +4,7 @@
 // the guarded controller always green, a problem always red.
 #include <string>
 
-#include "report/canvas.h"
+#include "sphereguard/report/canvas.h"
 
 namespace sg::report::style {
 

@@ -1,15 +1,15 @@
-#include "report/tuning_report.h"
+#include "sphereguard/report/tuning_report.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "common/atomic_file.h"
-#include "common/error.h"
-#include "report/canvas.h"
-#include "report/format.h"
-#include "report/html.h"
-#include "report/plot.h"
-#include "report/style.h"
+#include "sphereguard/common/atomic_file.h"
+#include "sphereguard/common/error.h"
+#include "sphereguard/report/canvas.h"
+#include "sphereguard/report/format.h"
+#include "sphereguard/report/html.h"
+#include "sphereguard/report/plot.h"
+#include "sphereguard/report/style.h"
 
 namespace sg::report {
 namespace {

@@ -7,8 +7,8 @@
 #include <filesystem>
 #include <string>
 
-#include "report/report.h"
-#include "sim/tuner.h"
+#include "sphereguard/report/report.h"
+#include "sphereguard/sim/tuner.h"
 
 namespace sg::report {
 

@@ -1,17 +1,17 @@
-#include "report/viewer.h"
+#include "sphereguard/report/viewer.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 
-#include "common/atomic_file.h"
-#include "report/arm_spheres.h"
-#include "report/display_mesh.h"
-#include "report/sim_figures.h"
-#include "report/html.h"
-#include "report/style.h"
-#include "sim/metrics.h"
+#include "sphereguard/common/atomic_file.h"
+#include "sphereguard/report/arm_spheres.h"
+#include "sphereguard/report/display_mesh.h"
+#include "sphereguard/report/sim_figures.h"
+#include "sphereguard/report/html.h"
+#include "sphereguard/report/style.h"
+#include "sphereguard/sim/metrics.h"
 
 namespace sg::report {
 

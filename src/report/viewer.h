@@ -15,11 +15,11 @@
 #include <string>
 #include <vector>
 
-#include "config/control_model.h"
-#include "fit/sphere_set.h"
-#include "report/link_findings.h"
-#include "report/robot_scene.h"
-#include "sim/trace.h"
+#include "sphereguard/config/control_model.h"
+#include "sphereguard/fit/sphere_set.h"
+#include "sphereguard/report/link_findings.h"
+#include "sphereguard/report/robot_scene.h"
+#include "sphereguard/sim/trace.h"
 
 namespace sg::report {
 

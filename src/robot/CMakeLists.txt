@@ -20,5 +20,5 @@ add_library(sphereguard_robot
 add_library(sphereguard::robot ALIAS sphereguard_robot)
 target_link_libraries(sphereguard_robot PUBLIC sphereguard::kinematics sphereguard::config sphereguard::common
   PRIVATE urdfdom::urdfdom_model assimp::assimp yaml-cpp tinyxml2::tinyxml2 ${console_bridge_LIBRARIES})
-target_include_directories(sphereguard_robot PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>)
+target_include_directories(sphereguard_robot PUBLIC $<BUILD_INTERFACE:${SG_INCLUDE_ROOT}>)
 target_include_directories(sphereguard_robot PRIVATE ${urdfdom_INCLUDE_DIRS} ${console_bridge_INCLUDE_DIRS})

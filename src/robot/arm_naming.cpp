@@ -1,4 +1,4 @@
-#include "robot/arm_naming.h"
+#include "sphereguard/robot/arm_naming.h"
 
 #include <algorithm>
 #include <cctype>

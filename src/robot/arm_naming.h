@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "robot/robot_config.h"
-#include "robot/robot_model.h"
+#include "sphereguard/robot/robot_config.h"
+#include "sphereguard/robot/robot_model.h"
 
 namespace sg::robot {
 

@@ -1,4 +1,4 @@
-#include "robot/demo_robot.h"
+#include "sphereguard/robot/demo_robot.h"
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -10,8 +10,8 @@
 #include <map>
 #include <tuple>
 
-#include "common/atomic_file.h"
-#include "common/error.h"
+#include "sphereguard/common/atomic_file.h"
+#include "sphereguard/common/error.h"
 
 namespace sg::robot {
 namespace {

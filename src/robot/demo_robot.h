@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "robot/mesh.h"
+#include "sphereguard/robot/mesh.h"
 
 namespace sg::robot {
 

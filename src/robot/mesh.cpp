@@ -1,4 +1,4 @@
-#include "robot/mesh.h"
+#include "sphereguard/robot/mesh.h"
 
 #include <Eigen/Geometry>
 

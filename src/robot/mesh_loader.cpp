@@ -1,4 +1,4 @@
-#include "robot/mesh_loader.h"
+#include "sphereguard/robot/mesh_loader.h"
 
 #include <assimp/IOSystem.hpp>
 #include <assimp/Importer.hpp>
@@ -15,7 +15,7 @@
 #include <string_view>
 #include <system_error>
 
-#include "common/error.h"
+#include "sphereguard/common/error.h"
 
 namespace sg::robot {
 

@@ -11,7 +11,7 @@
 #include <string>
 #include <string_view>
 
-#include "robot/mesh.h"
+#include "sphereguard/robot/mesh.h"
 
 namespace sg::robot {
 

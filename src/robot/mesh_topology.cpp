@@ -1,4 +1,4 @@
-#include "robot/mesh_topology.h"
+#include "sphereguard/robot/mesh_topology.h"
 
 #include <array>
 #include <cmath>

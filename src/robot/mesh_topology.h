@@ -2,7 +2,7 @@
 // Whether a triangle mesh is a closed, consistently oriented surface, and its volume: what
 // `inspect` reports per link and what tells the fitter whether inside tests are meaningful.
 // No CGAL here on purpose: the robot layer must answer this for every mesh it loads.
-#include "robot/mesh.h"
+#include "sphereguard/robot/mesh.h"
 
 namespace sg::robot {
 

@@ -1,4 +1,4 @@
-#include "robot/package_resolver.h"
+#include "sphereguard/robot/package_resolver.h"
 
 #include <cstdlib>
 #include <optional>

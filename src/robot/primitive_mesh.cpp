@@ -1,4 +1,4 @@
-#include "robot/primitive_mesh.h"
+#include "sphereguard/robot/primitive_mesh.h"
 
 #include <algorithm>
 #include <cmath>

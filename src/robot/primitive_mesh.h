@@ -7,7 +7,7 @@
 // sphere. Whatever covers the tessellation (a sphere set fitted to it) therefore also covers
 // the real primitive — a conservative model never loses the few millimetres an inscribed
 // tessellation would cut off. The box is exact.
-#include "robot/mesh.h"
+#include "sphereguard/robot/mesh.h"
 
 namespace sg::robot {
 

@@ -1,4 +1,4 @@
-#include "robot/robot_config.h"
+#include "sphereguard/robot/robot_config.h"
 
 #include <algorithm>
 
@@ -8,9 +8,9 @@
 #include <functional>
 #include <set>
 
-#include "common/atomic_file.h"
-#include "common/error.h"
-#include "config/controller_parameters_yaml.h"
+#include "sphereguard/common/atomic_file.h"
+#include "sphereguard/common/error.h"
+#include "sphereguard/config/controller_parameters_yaml.h"
 
 namespace sg::robot {
 

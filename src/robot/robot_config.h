@@ -55,8 +55,8 @@
 #include <string>
 #include <vector>
 
-#include "config/control_model.h"
-#include "robot/robot_model.h"
+#include "sphereguard/config/control_model.h"
+#include "sphereguard/robot/robot_model.h"
 
 namespace sg::robot {
 

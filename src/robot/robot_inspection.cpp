@@ -1,11 +1,11 @@
-#include "robot/robot_inspection.h"
+#include "sphereguard/robot/robot_inspection.h"
 
 #include <cmath>
 #include <functional>
 #include <iomanip>
 #include <sstream>
 
-#include "robot/arm_naming.h"
+#include "sphereguard/robot/arm_naming.h"
 
 namespace sg::robot {
 

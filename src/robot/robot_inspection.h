@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "robot/mesh_topology.h"
-#include "robot/robot_config.h"
-#include "robot/robot_model.h"
+#include "sphereguard/robot/mesh_topology.h"
+#include "sphereguard/robot/robot_config.h"
+#include "sphereguard/robot/robot_model.h"
 
 namespace sg::robot {
 

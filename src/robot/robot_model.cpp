@@ -1,4 +1,4 @@
-#include "robot/robot_model.h"
+#include "sphereguard/robot/robot_model.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,11 +6,11 @@
 #include <limits>
 #include <set>
 
-#include "common/error.h"
-#include "robot/mesh_loader.h"
-#include "robot/package_resolver.h"
-#include "robot/primitive_mesh.h"
-#include "robot/urdf_reader.h"
+#include "sphereguard/common/error.h"
+#include "sphereguard/robot/mesh_loader.h"
+#include "sphereguard/robot/package_resolver.h"
+#include "sphereguard/robot/primitive_mesh.h"
+#include "sphereguard/robot/urdf_reader.h"
 
 namespace sg::robot {
 

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "kinematics/chain.h"
-#include "robot/mesh.h"
+#include "sphereguard/kinematics/chain.h"
+#include "sphereguard/robot/mesh.h"
 
 namespace sg::robot {
 

@@ -1,4 +1,4 @@
-#include "robot/tree_kinematics.h"
+#include "sphereguard/robot/tree_kinematics.h"
 
 namespace sg::robot {
 

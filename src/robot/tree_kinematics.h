@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "robot/robot_model.h"
+#include "sphereguard/robot/robot_model.h"
 
 namespace sg::robot {
 

@@ -1,4 +1,4 @@
-#include "robot/urdf_reader.h"
+#include "sphereguard/robot/urdf_reader.h"
 
 #include <console_bridge/console.h>
 #include <tinyxml2.h>
@@ -14,8 +14,8 @@
 #include <set>
 #include <sstream>
 
-#include "common/atomic_file.h"
-#include "common/error.h"
+#include "sphereguard/common/atomic_file.h"
+#include "sphereguard/common/error.h"
 
 namespace sg::robot {
 

@@ -15,11 +15,8 @@ add_library(sphereguard::runtime ALIAS sphereguard_runtime)
 target_link_libraries(sphereguard_runtime PUBLIC sphereguard::kinematics sphereguard::config sphereguard::common
   Eigen3::Eigen)
 target_include_directories(sphereguard_runtime PUBLIC
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
-  # Installed: <sphereguard/runtime/controller.h>; the headers reach each other through the
-  # second root.
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/sphereguard>)
+  $<BUILD_INTERFACE:${SG_INCLUDE_ROOT}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 set_target_properties(sphereguard_runtime PROPERTIES EXPORT_NAME runtime OUTPUT_NAME sphereguard_runtime)
 # The per-tick code: fully optimized whatever the build type's level (the controller runs in
 # a user's real-time loop), and sqrt without errno (never read; the check costs a branch).

@@ -1,15 +1,15 @@
-#include "runtime/controller.h"
+#include "sphereguard/runtime/controller.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <utility>
 
-#include "runtime/formulas.h"
-#include "runtime/guard.h"
-#include "runtime/joint_limits.h"
-#include "runtime/pair_scan.h"
-#include "runtime/yielding.h"
+#include "sphereguard/runtime/formulas.h"
+#include "sphereguard/runtime/guard.h"
+#include "sphereguard/runtime/joint_limits.h"
+#include "sphereguard/runtime/pair_scan.h"
+#include "sphereguard/runtime/yielding.h"
 
 namespace sg::runtime {
 namespace {

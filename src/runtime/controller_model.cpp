@@ -1,4 +1,4 @@
-#include "runtime/controller_model.h"
+#include "sphereguard/runtime/controller_model.h"
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
@@ -8,8 +8,8 @@
 #include <string>
 #include <utility>
 
-#include "common/error.h"
-#include "runtime/segment_distance.h"
+#include "sphereguard/common/error.h"
+#include "sphereguard/runtime/segment_distance.h"
 
 namespace sg::runtime {
 namespace {

@@ -1,7 +1,7 @@
 // Kept apart from controller_model.cpp so that programs building their model in code do
 // not pull the YAML reader into their link.
-#include "config/control_yaml.h"
-#include "runtime/controller_model.h"
+#include "sphereguard/config/control_yaml.h"
+#include "sphereguard/runtime/controller_model.h"
 
 namespace sg::runtime {
 

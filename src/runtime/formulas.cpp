@@ -1,4 +1,4 @@
-#include "runtime/formulas.h"
+#include "sphereguard/runtime/formulas.h"
 
 #include <algorithm>
 #include <cmath>

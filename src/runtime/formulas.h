@@ -1,62 +1,64 @@
 #pragma once
-// The formulas of DESIGN.md 2.3-2.6, one function each, so that tests can check every one
-// against hand-computed values and the controller uses exactly the same code.
+/// @file
+/// The formulas of DESIGN.md 2.3-2.6, one function each, so that tests can check every one
+/// against hand-computed values and the controller uses exactly the same code.
 #include <Eigen/Core>
 #include <cmath>
 
-#include "runtime/runtime_types.h"
+#include "sphereguard/runtime/runtime_types.h"
 
 namespace sg::runtime {
 
-// β_ij = (‖p_i − p_j‖ − r_i − r_j) / (m_i + m_j)   (DESIGN 2.3)
+/// β_ij = (‖p_i − p_j‖ − r_i − r_j) / (m_i + m_j)   (DESIGN 2.3)
 double sensitivityIndex(const Eigen::Vector3d& p_i, const Eigen::Vector3d& p_j, double r_i, double r_j, double m_i,
                         double m_j);
 
-// v = V_max / (1 + exp((2β − 1)α)) for β < 1, 0 otherwise   (DESIGN 2.4). The same sigmoid
-// below β = 0 (no jump to V_max there: at β = 0 it gives V_max/(1 + e^{−α})).
+/// v = V_max / (1 + exp((2β − 1)α)) for β < 1, 0 otherwise   (DESIGN 2.4). The same sigmoid
+/// below β = 0 (no jump to V_max there: at β = 0 it gives V_max/(1 + e^{−α})).
 double repulsiveSpeed(double beta_min, double v_max, double alpha);
 
-// Unit vector from p_j to p_i; `fallback` (unit) when the centers coincide, so the
-// direction is always defined.
+/// Unit vector from p_j to p_i; `fallback` (unit) when the centers coincide, so the
+/// direction is always defined.
 Eigen::Vector3d repulsionDirection(const Eigen::Vector3d& p_i, const Eigen::Vector3d& p_j,
                                    const Eigen::Vector3d& fallback);
 
-// γ: angle between the linear part of the repulsion-induced end-effector velocity and the
-// planned linear velocity; 0 when either is zero (no repulsion: nothing to compare).
+/// γ: angle between the linear part of the repulsion-induced end-effector velocity and the
+/// planned linear velocity; 0 when either is zero (no repulsion: nothing to compare).
 double projectionAngle(const Eigen::Vector3d& repulsion_linear, const Eigen::Vector3d& planned_linear);
 
-// s = 1 + ‖ẋ_rep,lin‖ cos γ / ‖v_o‖ = 1 + ẋ_rep,lin·v_o / ‖v_o‖²   (DESIGN 2.6); needs v_o ≠ 0.
-// Unbounded as ‖v_o‖ → 0: the controller uses boundedProjectionScale.
+/// s = 1 + ‖ẋ_rep,lin‖ cos γ / ‖v_o‖ = 1 + ẋ_rep,lin·v_o / ‖v_o‖²   (DESIGN 2.6); needs v_o ≠ 0.
+/// Unbounded as ‖v_o‖ → 0: the controller uses boundedProjectionScale.
 double projectionScale(const Eigen::Vector3d& repulsion_linear, const Eigen::Vector3d& planned_linear);
 
-// projectionScale clamped to [−limit, limit] (1 when v_o = 0, where it is not used).
+/// projectionScale clamped to [−limit, limit] (1 when v_o = 0, where it is not used).
 double boundedProjectionScale(const Eigen::Vector3d& repulsion_linear, const Eigen::Vector3d& planned_linear,
                               double limit);
 
-// Weight of the path-keeping projection against the at-rest fallback: smoothstep of
-// ‖v_o‖/blend_speed, 0 at rest, 1 from blend_speed up, C¹ in between.
+/// Weight of the path-keeping projection against the at-rest fallback: smoothstep of
+/// ‖v_o‖/blend_speed, 0 at rest, 1 from blend_speed up, C¹ in between.
 double projectionBlend(double planned_speed, double blend_speed);
 
-// The twist the projection asks the end effector for, before the blend: s·v_o for the
-// linear part, clamp(s, −1, 1)·ω_o for the angular part (never faster than planned).
+/// The twist the projection asks the end effector for, before the blend: s·v_o for the
+/// linear part, clamp(s, −1, 1)·ω_o for the angular part (never faster than planned).
 Twist projectedTwist(const Twist& plan, double s);
 
-// J⁺y = Jᵀ(JJᵀ + λ²I)⁻¹y, the damped least-squares pseudo-inverse, for a Rows × n Jacobian
-// (Rows = 3 or 6), in two steps so that one factorization serves several right-hand sides.
-// The Rows × Rows Cholesky factor is fixed-size, written out with plain loops (Eigen's LLT
-// took a fifth of a tick on its 6 × 6 solves), and lives in the caller's workspace: no heap
-// allocation.
+/// J⁺y = Jᵀ(JJᵀ + λ²I)⁻¹y, the damped least-squares pseudo-inverse, for a Rows × n Jacobian
+/// (Rows = 3 or 6), in two steps so that one factorization serves several right-hand sides.
+/// The Rows × Rows Cholesky factor is fixed-size, written out with plain loops (Eigen's LLT
+/// took a fifth of a tick on its 6 × 6 solves), and lives in the caller's workspace: no heap
+/// allocation.
 template <int Rows>
 using RowsJacobian = Eigen::Matrix<double, Rows, Eigen::Dynamic, Eigen::ColMajor, Rows, kMaxDof>;
 
-// L·Lᵀ = G for a symmetric G (lower triangle read). A pivot that is not positive (λ = 0 and
-// a singular J) gives that direction a zero inverse instead of a NaN, so the solve stays
-// finite and leaves that direction out.
+/// L·Lᵀ = G for a symmetric G (lower triangle read). A pivot that is not positive (λ = 0 and
+/// a singular J) gives that direction a zero inverse instead of a NaN, so the solve stays
+/// finite and leaves that direction out.
 template <int Rows>
 struct GramFactor {
-  double lower[Rows][Rows] = {};
-  double inverse_diagonal[Rows] = {};
+  double lower[Rows][Rows] = {};        ///< L, lower triangle (row, column)
+  double inverse_diagonal[Rows] = {};   ///< 1 / L(j, j), 0 for a pivot that is not positive
 
+  /// Factors G (its lower triangle is read).
   void compute(const Eigen::Matrix<double, Rows, Rows>& gram) {
     for (int j = 0; j < Rows; ++j) {
       double pivot = gram(j, j);
@@ -72,7 +74,7 @@ struct GramFactor {
     }
   }
 
-  // G⁻¹y: L z = y forward, then Lᵀ w = z backward.
+  /// G⁻¹y: L z = y forward, then Lᵀ w = z backward.
   Eigen::Matrix<double, Rows, 1> solve(const Eigen::Matrix<double, Rows, 1>& y) const {
     Eigen::Matrix<double, Rows, 1> w;
     for (int i = 0; i < Rows; ++i) {
@@ -89,6 +91,7 @@ struct GramFactor {
   }
 };
 
+/// Factors JJᵀ + λ²I into `factor`: the first step of J⁺y.
 template <int Rows>
 void factorDampedGram(const RowsJacobian<Rows>& jacobian, double lambda, GramFactor<Rows>& factor) {
   Eigen::Matrix<double, Rows, Rows> gram = jacobian.lazyProduct(jacobian.transpose());
@@ -96,6 +99,7 @@ void factorDampedGram(const RowsJacobian<Rows>& jacobian, double lambda, GramFac
   factor.compute(gram);
 }
 
+/// x = Jᵀ(JJᵀ + λ²I)⁻¹y with the factor of factorDampedGram: the second step, one per y.
 template <int Rows>
 void applyDampedPseudoInverse(const RowsJacobian<Rows>& jacobian, const GramFactor<Rows>& factor,
                               const Eigen::Matrix<double, Rows, 1>& y, JointVector& x) {
@@ -104,6 +108,7 @@ void applyDampedPseudoInverse(const RowsJacobian<Rows>& jacobian, const GramFact
   x.noalias() = jacobian.transpose().lazyProduct(w);
 }
 
+/// x = J⁺y = Jᵀ(JJᵀ + λ²I)⁻¹y in one call (`factor` is the caller's scratch).
 template <int Rows>
 void dampedLeastSquares(const RowsJacobian<Rows>& jacobian, const Eigen::Matrix<double, Rows, 1>& y, double lambda,
                         GramFactor<Rows>& factor, JointVector& x) {

@@ -1,4 +1,4 @@
-#include "runtime/guard.h"
+#include "sphereguard/runtime/guard.h"
 
 #include <algorithm>
 #include <cmath>

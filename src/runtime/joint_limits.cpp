@@ -1,4 +1,4 @@
-#include "runtime/joint_limits.h"
+#include "sphereguard/runtime/joint_limits.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,6 @@
 #pragma once
 // Joint velocity, acceleration and position limits of a command (DESIGN 2.6, last step).
-#include "runtime/runtime_types.h"
+#include "sphereguard/runtime/runtime_types.h"
 
 namespace sg::runtime {
 

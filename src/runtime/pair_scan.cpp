@@ -1,10 +1,10 @@
-#include "runtime/pair_scan.h"
+#include "sphereguard/runtime/pair_scan.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "runtime/formulas.h"
-#include "runtime/segment_distance.h"
+#include "sphereguard/runtime/formulas.h"
+#include "sphereguard/runtime/segment_distance.h"
 
 namespace sg::runtime {
 namespace {

@@ -14,8 +14,8 @@
 #include <array>
 #include <limits>
 
-#include "runtime/controller_model.h"
-#include "runtime/workspace.h"
+#include "sphereguard/runtime/controller_model.h"
+#include "sphereguard/runtime/workspace.h"
 
 namespace sg::runtime {
 

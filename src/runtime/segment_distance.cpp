@@ -1,4 +1,4 @@
-#include "runtime/segment_distance.h"
+#include "sphereguard/runtime/segment_distance.h"
 
 #include <algorithm>
 

@@ -1,4 +1,4 @@
-#include "runtime/workspace.h"
+#include "sphereguard/runtime/workspace.h"
 
 namespace sg::runtime {
 

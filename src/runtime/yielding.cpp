@@ -1,9 +1,9 @@
-#include "runtime/yielding.h"
+#include "sphereguard/runtime/yielding.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "runtime/joint_limits.h"
+#include "sphereguard/runtime/joint_limits.h"
 #include <cstdio>
 #include <cstdlib>
 

@@ -17,10 +17,10 @@
 //     while the other is still blocked, the roles swap.
 // Deterministic (a function of the inputs so far) and allocation-free. The guard still
 // checks every command, the retreat included.
-#include "runtime/controller_io.h"
-#include "runtime/controller_model.h"
-#include "runtime/pair_scan.h"
-#include "runtime/workspace.h"
+#include "sphereguard/runtime/controller_io.h"
+#include "sphereguard/runtime/controller_model.h"
+#include "sphereguard/runtime/pair_scan.h"
+#include "sphereguard/runtime/workspace.h"
 
 namespace sg::runtime {
 

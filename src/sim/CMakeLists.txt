@@ -27,12 +27,13 @@ add_library(sphereguard_sim
   tuning_config.cpp
   tuner.cpp
   home_check.cpp
-  sequential_check.cpp)
+  sequential_check.cpp
+  robot_config_draft.cpp
+  tuning_plan.cpp)
 add_library(sphereguard::sim ALIAS sphereguard_sim)
 target_link_libraries(sphereguard_sim PUBLIC sphereguard::runtime sphereguard::model sphereguard::robot sphereguard::config
   sphereguard::kinematics sphereguard::common sphereguard::parallel Threads::Threads
   PRIVATE fcl yaml-cpp nlohmann_json::nlohmann_json ${SG_NLOPT_TARGET})
 target_include_directories(sphereguard_sim PUBLIC
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/sphereguard>)
+  $<BUILD_INTERFACE:${SG_INCLUDE_ROOT}>)
 set_target_properties(sphereguard_sim PROPERTIES EXPORT_NAME sim OUTPUT_NAME sphereguard_sim)

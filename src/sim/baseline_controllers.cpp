@@ -1,6 +1,6 @@
-#include "sim/baseline_controllers.h"
+#include "sphereguard/sim/baseline_controllers.h"
 
-#include "runtime/formulas.h"
+#include "sphereguard/runtime/formulas.h"
 
 #include <algorithm>
 #include <limits>

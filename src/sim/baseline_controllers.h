@@ -5,7 +5,7 @@
 #include <string>
 #include <utility>
 
-#include "sim/sim_controller.h"
+#include "sphereguard/sim/sim_controller.h"
 
 namespace sg::sim {
 

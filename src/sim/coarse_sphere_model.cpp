@@ -1,9 +1,9 @@
-#include "sim/coarse_sphere_model.h"
+#include "sphereguard/sim/coarse_sphere_model.h"
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 
-#include "common/error.h"
+#include "sphereguard/common/error.h"
 
 namespace sg::sim {
 
@@ -42,10 +42,10 @@ std::vector<config::ControlSphere> enclosingSliceSpheres(const robot::Mesh& mesh
   return out;
 }
 
-config::ControlModel coarseSphereModel(const robot::RobotModel& robot, const std::vector<robot::ArmSpec>& arms,
-                                       robot::GeometryKind kind, int spheres_per_link, double rho) {
+config::ControlDocument coarseSphereModel(const robot::RobotModel& robot, const std::vector<robot::ArmSpec>& arms,
+                                          robot::GeometryKind kind, int spheres_per_link, double rho) {
   if (spheres_per_link < 1) throw Error(ErrorKind::Usage, "coarse sphere model: spheres per link must be >= 1");
-  config::ControlModel model;
+  config::ControlDocument model;
   model.robot_name = robot.name();
   model.urdf = robot.urdfPath().string();
   model.geometry = robot::geometryKindName(kind);

@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "config/control_model.h"
-#include "robot/robot_config.h"
-#include "robot/robot_model.h"
+#include "sphereguard/config/control_document.h"
+#include "sphereguard/robot/robot_config.h"
+#include "sphereguard/robot/robot_model.h"
 
 namespace sg::sim {
 
@@ -19,7 +19,7 @@ std::vector<config::ControlSphere> enclosingSliceSpheres(const robot::Mesh& mesh
 
 // Arms from `arms` (the first two are the simulated pair); margins rho/2, the controller
 // parameters' defaults with rho. Links without geometry get no spheres.
-config::ControlModel coarseSphereModel(const robot::RobotModel& robot, const std::vector<robot::ArmSpec>& arms,
-                                       robot::GeometryKind kind, int spheres_per_link, double rho = 0.05);
+config::ControlDocument coarseSphereModel(const robot::RobotModel& robot, const std::vector<robot::ArmSpec>& arms,
+                                          robot::GeometryKind kind, int spheres_per_link, double rho = 0.05);
 
 }  // namespace sg::sim

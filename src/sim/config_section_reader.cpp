@@ -1,8 +1,8 @@
-#include "sim/config_section_reader.h"
+#include "sphereguard/sim/config_section_reader.h"
 
 #include <cmath>
 
-#include "common/error.h"
+#include "sphereguard/common/error.h"
 
 namespace sg::sim {
 

@@ -1,4 +1,4 @@
-#include "sim/conservativeness_audit.h"
+#include "sphereguard/sim/conservativeness_audit.h"
 
 #include <algorithm>
 #include <array>
@@ -9,9 +9,9 @@
 #include <sstream>
 #include <vector>
 
-#include "common/parallel_for.h"
-#include "sim/joint_sampling.h"
-#include "sim/sphere_gap.h"
+#include "sphereguard/common/parallel_for.h"
+#include "sphereguard/sim/joint_sampling.h"
+#include "sphereguard/sim/sphere_gap.h"
 #include <Eigen/Cholesky>
 
 namespace sg::sim {

@@ -7,8 +7,8 @@
 #include <limits>
 #include <string>
 
-#include "config/control_model.h"
-#include "sim/mesh_ground_truth.h"
+#include "sphereguard/config/control_model.h"
+#include "sphereguard/sim/mesh_ground_truth.h"
 
 namespace sg::sim {
 

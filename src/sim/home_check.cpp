@@ -1,8 +1,8 @@
-#include "sim/home_check.h"
+#include "sphereguard/sim/home_check.h"
 
 #include <cstdio>
 
-#include "runtime/controller.h"
+#include "sphereguard/runtime/controller.h"
 
 namespace sg::sim {
 namespace {

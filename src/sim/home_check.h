@@ -6,8 +6,8 @@
 #include <optional>
 #include <string>
 
-#include "config/control_model.h"
-#include "sim/scenario.h"
+#include "sphereguard/config/control_model.h"
+#include "sphereguard/sim/scenario.h"
 
 namespace sg::sim {
 

@@ -1,4 +1,4 @@
-#include "sim/home_search.h"
+#include "sphereguard/sim/home_search.h"
 
 #include <Eigen/SVD>
 #include <algorithm>
@@ -6,8 +6,8 @@
 #include <cstdio>
 #include <random>
 
-#include "runtime/controller.h"
-#include "sim/joint_sampling.h"
+#include "sphereguard/runtime/controller.h"
+#include "sphereguard/sim/joint_sampling.h"
 
 namespace sg::sim {
 namespace {

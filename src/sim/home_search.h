@@ -14,7 +14,7 @@
 #include <optional>
 #include <string>
 
-#include "config/control_model.h"
+#include "sphereguard/config/control_model.h"
 
 namespace sg::sim {
 

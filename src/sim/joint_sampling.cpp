@@ -1,4 +1,4 @@
-#include "sim/joint_sampling.h"
+#include "sphereguard/sim/joint_sampling.h"
 
 #include <algorithm>
 #include <cmath>

@@ -5,7 +5,7 @@
 #include <Eigen/Core>
 #include <random>
 
-#include "kinematics/chain.h"
+#include "sphereguard/kinematics/chain.h"
 
 namespace sg::sim {
 

@@ -1,4 +1,4 @@
-#include "sim/mesh_ground_truth.h"
+#include "sphereguard/sim/mesh_ground_truth.h"
 
 #include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/math/bv/OBBRSS.h>
@@ -10,8 +10,8 @@
 #include <set>
 #include <string>
 
-#include "common/error.h"
-#include "sim/coarse_sphere_model.h"
+#include "sphereguard/common/error.h"
+#include "sphereguard/sim/coarse_sphere_model.h"
 
 namespace sg::sim {
 namespace {
@@ -141,7 +141,7 @@ std::vector<ArmBody> oneArmBodies(const robot::RobotModel& robot, const config::
 MeshGroundTruth::MeshGroundTruth(const robot::RobotModel& robot, const config::ControlModel& model,
                                  robot::GeometryKind kind) {
   if (model.arms.size() != 2)
-    throw Error(ErrorKind::Arm, model.urdf, "arms", "the simulation takes two arms (or one and the placeholder), the model has " +
+    throw Error(ErrorKind::Arm, model.robot_name, "arms", "the simulation takes two arms (or one and the placeholder), the model has " +
                                                         std::to_string(model.arms.size()));
   if (config::isPaddedOneArm(model)) {
     std::set<std::pair<std::string, std::string>> touching;  // ignored by construction, both orders

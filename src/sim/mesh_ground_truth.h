@@ -15,10 +15,10 @@
 #include <string>
 #include <vector>
 
-#include "config/control_model.h"
-#include "kinematics/chain.h"
-#include "robot/mesh.h"
-#include "robot/robot_model.h"
+#include "sphereguard/config/control_model.h"
+#include "sphereguard/kinematics/chain.h"
+#include "sphereguard/robot/mesh.h"
+#include "sphereguard/robot/robot_model.h"
 
 namespace sg::sim {
 

@@ -1,10 +1,10 @@
-#include "sim/metrics.h"
+#include "sphereguard/sim/metrics.h"
 
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 
-#include "config/control_model.h"
+#include "sphereguard/config/control_model.h"
 
 namespace sg::sim {
 

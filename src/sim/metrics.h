@@ -6,7 +6,7 @@
 #include <limits>
 #include <string>
 
-#include "sim/trace.h"
+#include "sphereguard/sim/trace.h"
 
 namespace sg::sim {
 

@@ -1,4 +1,4 @@
-#include "sim/planner.h"
+#include "sphereguard/sim/planner.h"
 
 #include <Eigen/Cholesky>
 #include <cassert>

@@ -7,7 +7,7 @@
 #include <optional>
 #include <vector>
 
-#include "kinematics/chain.h"
+#include "sphereguard/kinematics/chain.h"
 
 namespace sg::sim {
 

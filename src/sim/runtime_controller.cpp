@@ -1,6 +1,6 @@
-#include "sim/runtime_controller.h"
+#include "sphereguard/sim/runtime_controller.h"
 
-#include "runtime/controller.h"
+#include "sphereguard/runtime/controller.h"
 
 namespace sg::sim {
 

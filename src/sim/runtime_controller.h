@@ -3,7 +3,7 @@
 // controller interface, used exactly as a user's control loop would use it.
 #include <memory>
 
-#include "sim/sim_controller.h"
+#include "sphereguard/sim/sim_controller.h"
 
 namespace sg::runtime {
 class Controller;

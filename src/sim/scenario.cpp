@@ -1,4 +1,4 @@
-#include "sim/scenario.h"
+#include "sphereguard/sim/scenario.h"
 
 #include <Eigen/Cholesky>
 #include <algorithm>
@@ -8,17 +8,17 @@
 #include <optional>
 #include <random>
 
-#include "common/error.h"
-#include "runtime/segment_distance.h"
-#include "sim/home_search.h"
-#include "sim/sphere_gap.h"
+#include "sphereguard/common/error.h"
+#include "sphereguard/runtime/segment_distance.h"
+#include "sphereguard/sim/home_search.h"
+#include "sphereguard/sim/sphere_gap.h"
 
 namespace sg::sim {
 
 ScenarioSet::ScenarioSet(const config::ControlModel& model, SimulationConfig config)
     : model_(&model), config_(std::move(config)) {
   if (model.arms.size() != 2)
-    throw Error(ErrorKind::Arm, model.urdf, "arms", "the simulation takes two arms (or one and the placeholder)");
+    throw Error(ErrorKind::Arm, model.robot_name, "arms", "the simulation takes two arms (or one and the placeholder)");
   one_arm_ = config::isPaddedOneArm(model);
   std::array<std::optional<Eigen::VectorXd>, 2> configured;
   if (one_arm_) configured[1] = Eigen::VectorXd();  // the placeholder: no joints, nothing to search
@@ -325,6 +325,12 @@ std::vector<Scenario> ScenarioSet::standardSet() const {
   std::vector<Scenario> out{sameTarget()};
   for (int v = 1; v <= crossingVariants(); ++v) out.push_back(crossing(v));
   return out;
+}
+
+std::vector<Scenario> ScenarioSet::standardAndRandom(uint64_t seed, int count) const {
+  std::vector<Scenario> scenarios = standardSet();
+  for (auto& s : randomBatch(seed, count)) scenarios.push_back(std::move(s));
+  return scenarios;
 }
 
 std::vector<Scenario> ScenarioSet::randomBatch(uint64_t seed, int count) const {

@@ -16,11 +16,11 @@
 #include <string>
 #include <vector>
 
-#include "config/control_model.h"
-#include "sim/joint_sampling.h"  // clampToLimits, for the users of scenarios
-#include "sim/planner.h"
-#include "sim/simulation_config.h"
-#include "sim/sphere_gap.h"
+#include "sphereguard/config/control_model.h"
+#include "sphereguard/sim/joint_sampling.h"  // clampToLimits, for the users of scenarios
+#include "sphereguard/sim/planner.h"
+#include "sphereguard/sim/simulation_config.h"
+#include "sphereguard/sim/sphere_gap.h"
 
 namespace sg::sim {
 
@@ -59,6 +59,7 @@ class ScenarioSet {
 
   std::vector<Scenario> standardSet() const;  // same_target, crossing:1..N (one arm: sweep, toward_body)
   std::vector<Scenario> randomBatch(uint64_t seed, int count) const;
+  std::vector<Scenario> standardAndRandom(uint64_t seed, int count) const;  // standardSet, then randomBatch
   // Whether arm `arm`, alone, reaches `target` from home with the nominal planner within the
   // configured duration (joint limits enforced).
   bool reachable(int arm, const Eigen::Vector3d& target) const;

@@ -1,8 +1,8 @@
-#include "sim/sequential_check.h"
+#include "sphereguard/sim/sequential_check.h"
 
 #include <optional>
 
-#include "sim/sim_controller.h"
+#include "sphereguard/sim/sim_controller.h"
 
 namespace sg::sim {
 namespace {

@@ -11,8 +11,8 @@
 // sequential order" is what is claimed, nothing more.)
 #include <string>
 
-#include "sim/scenario.h"
-#include "sim/simulator.h"
+#include "sphereguard/sim/scenario.h"
+#include "sphereguard/sim/simulator.h"
 
 namespace sg::sim {
 

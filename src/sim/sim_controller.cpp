@@ -1,8 +1,8 @@
-#include "sim/sim_controller.h"
+#include "sphereguard/sim/sim_controller.h"
 
-#include "common/error.h"
-#include "sim/baseline_controllers.h"
-#include "sim/runtime_controller.h"
+#include "sphereguard/common/error.h"
+#include "sphereguard/sim/baseline_controllers.h"
+#include "sphereguard/sim/runtime_controller.h"
 
 namespace sg::sim {
 

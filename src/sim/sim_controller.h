@@ -8,10 +8,10 @@
 #include <memory>
 #include <string>
 
-#include "config/control_model.h"
-#include "kinematics/chain.h"
-#include "runtime/controller_io.h"
-#include "sim/planner.h"
+#include "sphereguard/config/control_model.h"
+#include "sphereguard/kinematics/chain.h"
+#include "sphereguard/runtime/controller_io.h"
+#include "sphereguard/sim/planner.h"
 
 namespace sg::sim {
 

@@ -1,10 +1,10 @@
-#include "sim/sim_setup.h"
+#include "sphereguard/sim/sim_setup.h"
 
-#include "common/error.h"
-#include "config/control_yaml.h"
-#include "model/control_model_builder.h"
-#include "model/robot_source.h"
-#include "sim/coarse_sphere_model.h"
+#include "sphereguard/common/error.h"
+#include "sphereguard/config/control_document.h"
+#include "sphereguard/model/control_model_builder.h"
+#include "sphereguard/model/robot_source.h"
+#include "sphereguard/sim/coarse_sphere_model.h"
 
 namespace sg::sim {
 namespace {
@@ -25,8 +25,8 @@ void completeFromRecord(SimSetupOptions& options, std::vector<std::string>& warn
   options.package_dirs = model::parsePackageDirs(source.package_dirs);
 }
 
-config::ControlModel buildFromFitSpheres(const SimSetup& setup, const std::filesystem::path& spheres,
-                                         std::vector<std::string>& warnings) {
+config::ControlDocument buildFromFitSpheres(const SimSetup& setup, const std::filesystem::path& spheres,
+                                            std::vector<std::string>& warnings) {
   const fit::SphereSet set = model::readFitSpheres(spheres, warnings);
   model::BuildOptions build;
   build.warnings = &warnings;
@@ -59,7 +59,7 @@ SimSetup loadSimSetup(SimSetupOptions options) {
     if (!model::isControlYaml(options.spheres))
       setup.model = buildFromFitSpheres(setup, options.spheres, setup.warnings);
     else
-      setup.model = config::readControlYaml(options.spheres);
+      setup.model = config::readControlDocument(options.spheres);
   }
   // A one-arm robot is simulated against its own body and links: its second arm is the
   // placeholder, which the runtime treats as absent and the scenarios leave at rest.

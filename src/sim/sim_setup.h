@@ -8,11 +8,11 @@
 #include <string>
 #include <vector>
 
-#include "config/control_model.h"
-#include "robot/robot_config.h"
-#include "robot/robot_model.h"
-#include "sim/mesh_ground_truth.h"
-#include "sim/simulation_config.h"
+#include "sphereguard/config/control_document.h"
+#include "sphereguard/robot/robot_config.h"
+#include "sphereguard/robot/robot_model.h"
+#include "sphereguard/sim/mesh_ground_truth.h"
+#include "sphereguard/sim/simulation_config.h"
 
 namespace sg::sim {
 
@@ -28,7 +28,7 @@ struct SimSetupOptions {
 struct SimSetup {
   std::map<std::string, std::filesystem::path> package_dirs;  // the ones the robot was loaded with
   robot::RobotModel robot;
-  config::ControlModel model;
+  config::ControlDocument model;
   std::optional<robot::RobotConfig> robot_config;
   SimulationConfig simulation;
   robot::GeometryKind geometry = robot::GeometryKind::Collision;

@@ -1,12 +1,12 @@
-#include "sim/simulation_config.h"
+#include "sphereguard/sim/simulation_config.h"
 
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
 #include <set>
 
-#include "common/error.h"
-#include "sim/config_section_reader.h"
+#include "sphereguard/common/error.h"
+#include "sphereguard/sim/config_section_reader.h"
 
 namespace sg::sim {
 SimulationConfig parseSimulationConfig(const std::string& yaml_text, const std::string& file_label) {

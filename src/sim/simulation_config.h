@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/planner.h"
+#include "sphereguard/sim/planner.h"
 
 namespace sg::sim {
 

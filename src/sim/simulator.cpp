@@ -1,4 +1,4 @@
-#include "sim/simulator.h"
+#include "sphereguard/sim/simulator.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <numeric>
 #include <vector>
 
-#include "common/error.h"
+#include "sphereguard/common/error.h"
 
 namespace sg::sim {
 
@@ -55,9 +55,9 @@ void fillDistancesForMetrics(const MeshGroundTruth& truth, const std::vector<Def
 
 Simulator::Simulator(const config::ControlModel& model, const MeshGroundTruth* truth)
     : model_(&model), truth_(truth), spheres_(model), dt_(1.0 / model.controller.rate_hz) {
-  if (model.arms.size() < 2) throw Error(ErrorKind::Arm, model.urdf, "arms", "the simulation needs two arms");
+  if (model.arms.size() < 2) throw Error(ErrorKind::Arm, model.robot_name, "arms", "the simulation needs two arms");
   if (!(model.controller.rate_hz > 0))
-    throw Error(ErrorKind::ControlYaml, model.urdf, "controller.rate_hz", "must be > 0");
+    throw Error(ErrorKind::ControlYaml, model.robot_name, "controller.rate_hz", "must be > 0");
 }
 
 RunResult Simulator::run(const Scenario& scenario, SimController& controller, const SimulationOptions& options) const {
@@ -151,6 +151,14 @@ RunResult Simulator::run(const Scenario& scenario, SimController& controller, co
   if (!deferred.empty()) fillDistancesForMetrics(*truth_, deferred, trace);
   result.metrics = computeMetrics(trace, options.metrics);
   return result;
+}
+
+SimulationOptions simulationOptionsFor(const SimulationConfig& config, double duration) {
+  SimulationOptions options;
+  options.duration = duration > 0 ? duration : config.duration;
+  options.planner = config.planner;
+  options.metrics.tolerance = config.planner.tolerance;
+  return options;
 }
 
 }  // namespace sg::sim

@@ -5,13 +5,13 @@
 // meshes' distance is recorded as ground truth.
 #include <array>
 
-#include "config/control_model.h"
-#include "sim/mesh_ground_truth.h"
-#include "sim/metrics.h"
-#include "sim/scenario.h"
-#include "sim/sim_controller.h"
-#include "sim/sphere_gap.h"
-#include "sim/trace.h"
+#include "sphereguard/config/control_model.h"
+#include "sphereguard/sim/mesh_ground_truth.h"
+#include "sphereguard/sim/metrics.h"
+#include "sphereguard/sim/scenario.h"
+#include "sphereguard/sim/sim_controller.h"
+#include "sphereguard/sim/sphere_gap.h"
+#include "sphereguard/sim/trace.h"
 
 namespace sg::sim {
 
@@ -29,6 +29,10 @@ struct SimulationOptions {
   // validate, tune).
   bool trace_every_distance = true;
 };
+
+// A run's options as a robot config's simulation section sets them: its planner, its target
+// tolerance, its duration unless `duration` > 0 overrides it.
+SimulationOptions simulationOptionsFor(const SimulationConfig& config, double duration = 0);
 
 struct RunResult {
   Trace trace;

@@ -1,4 +1,4 @@
-#include "sim/sphere_gap.h"
+#include "sphereguard/sim/sphere_gap.h"
 
 #include <algorithm>
 #include <cstdlib>

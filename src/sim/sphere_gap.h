@@ -9,8 +9,8 @@
 #include <string>
 #include <utility>
 
-#include "config/control_model.h"
-#include "kinematics/chain.h"
+#include "sphereguard/config/control_model.h"
+#include "sphereguard/kinematics/chain.h"
 
 namespace sg::sim {
 

@@ -1,9 +1,9 @@
-#include "sim/trace.h"
+#include "sphereguard/sim/trace.h"
 
 #include <cmath>
 #include <sstream>
 
-#include "config/control_model.h"
+#include "sphereguard/config/control_model.h"
 
 namespace sg::sim {
 namespace {

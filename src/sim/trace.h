@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "runtime/controller_io.h"
+#include "sphereguard/runtime/controller_io.h"
 
 namespace sg::sim {
 

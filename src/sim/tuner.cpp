@@ -1,4 +1,4 @@
-#include "sim/tuner.h"
+#include "sphereguard/sim/tuner.h"
 
 #include <nlopt.h>
 
@@ -11,8 +11,8 @@
 #include <numeric>
 #include <random>
 
-#include "common/error.h"
-#include "sim/validation.h"
+#include "sphereguard/common/error.h"
+#include "sphereguard/sim/validation.h"
 
 namespace sg::sim {
 namespace {
@@ -214,6 +214,13 @@ config::ControlModel applyParameters(const config::ControlModel& base, const std
     }
   for (auto& b : model.body) b.margin *= rho_ratio;
   return model;
+}
+
+config::ControlDocument applyParameters(const config::ControlDocument& base, const std::vector<MarginGroup>& groups,
+                                        const TuningParameters& parameters) {
+  config::ControlDocument tuned = base;
+  static_cast<config::ControlModel&>(tuned) = applyParameters(static_cast<const config::ControlModel&>(base), groups, parameters);
+  return tuned;
 }
 
 BatchScore scoreBatch(const std::vector<RunMetrics>& runs, double clearance, double duration, double max_speed) {

@@ -17,10 +17,10 @@
 #include <string>
 #include <vector>
 
-#include "config/control_model.h"
-#include "sim/scenario.h"
-#include "sim/simulator.h"
-#include "sim/tuning_config.h"
+#include "sphereguard/config/control_document.h"
+#include "sphereguard/sim/scenario.h"
+#include "sphereguard/sim/simulator.h"
+#include "sphereguard/sim/tuning_config.h"
 
 namespace sg::sim {
 
@@ -48,6 +48,10 @@ TuningParameters currentParameters(const config::ControlModel& model, size_t gro
 // m = m⁰ · (ρ/ρ⁰) · s_group, each body sphere's m = m⁰ · ρ/ρ⁰ (m⁰, ρ⁰: base's values).
 config::ControlModel applyParameters(const config::ControlModel& base, const std::vector<MarginGroup>& groups,
                                      const TuningParameters& parameters);
+// The same for a whole document: its metadata (sources, metrics) is kept, so that the tuned
+// model can be written as the file it came from.
+config::ControlDocument applyParameters(const config::ControlDocument& base, const std::vector<MarginGroup>& groups,
+                                        const TuningParameters& parameters);
 
 // A batch's results as the tuner sees them.
 struct BatchScore {

@@ -1,12 +1,12 @@
-#include "sim/tuning_config.h"
+#include "sphereguard/sim/tuning_config.h"
 
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
 #include <set>
 
-#include "common/error.h"
-#include "sim/config_section_reader.h"
+#include "sphereguard/common/error.h"
+#include "sphereguard/sim/config_section_reader.h"
 
 namespace sg::sim {
 namespace {
@@ -71,6 +71,32 @@ TuningConfig parseTuningConfig(const std::string& yaml_text, const std::string& 
     if (!algorithm) r.fail("algorithm", "must be cobyla, sbplx or neldermead");
     config.algorithm = *algorithm;
   }
+  return config;
+}
+
+TuningConfig withOverrides(TuningConfig config, const TuningOverrides& overrides) {
+  if (overrides.batch) config.batch = *overrides.batch;
+  if (overrides.holdout_batch) config.holdout_batch = *overrides.holdout_batch;
+  if (overrides.evaluations) config.evaluations = *overrides.evaluations;
+  if (overrides.screening) config.screening = *overrides.screening;
+  if (overrides.clearance) config.clearance = *overrides.clearance;
+  if (overrides.training_clearance) config.training_clearance = *overrides.training_clearance;
+  if (!overrides.algorithm.empty()) {
+    const auto algorithm = tuningAlgorithmFromName(overrides.algorithm);
+    if (!algorithm) throw Error(ErrorKind::Usage, "--algorithm", overrides.algorithm, "expected cobyla, sbplx or neldermead");
+    config.algorithm = *algorithm;
+  }
+  if (config.batch < 1) throw Error(ErrorKind::Usage, "--batch", std::to_string(config.batch), "must be >= 1");
+  if (config.holdout_batch < 0)
+    throw Error(ErrorKind::Usage, "--holdout-batch", std::to_string(config.holdout_batch), "must be >= 0");
+  if (config.evaluations < 1)
+    throw Error(ErrorKind::Usage, "--evaluations", std::to_string(config.evaluations), "must be >= 1");
+  if (config.screening && *config.screening < 0)
+    throw Error(ErrorKind::Usage, "--screening", std::to_string(*config.screening), "must be >= 0");
+  if (config.clearance < 0) throw Error(ErrorKind::Usage, "--clearance", std::to_string(config.clearance), "must be >= 0");
+  if (config.searchClearance() < config.clearance)
+    throw Error(ErrorKind::Usage, "--training-clearance", std::to_string(config.searchClearance()),
+                "must be >= --clearance");
   return config;
 }
 

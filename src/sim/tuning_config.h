@@ -59,4 +59,16 @@ struct TuningConfig {
 // empty or inverted intervals throw sg::Error(RobotConfig) "FILE: tuning.KEY: what".
 TuningConfig parseTuningConfig(const std::string& yaml_text, const std::string& file_label);
 
+// What `tune`'s flags override of the section (unset / "": the section's value).
+struct TuningOverrides {
+  std::optional<int> batch, holdout_batch, evaluations, screening;
+  std::optional<double> clearance, training_clearance;
+  std::string algorithm;
+};
+
+// `config` with `overrides` applied, then checked as a whole. Throws sg::Error(Usage) naming
+// the flag whose value is out of range (--batch < 1, --clearance < 0, a training clearance
+// below the clearance, an unknown --algorithm, ...).
+TuningConfig withOverrides(TuningConfig config, const TuningOverrides& overrides);
+
 }  // namespace sg::sim

@@ -1,4 +1,4 @@
-#include "sim/validation.h"
+#include "sphereguard/sim/validation.h"
 
 #include <nlohmann/json.hpp>
 
@@ -13,7 +13,7 @@
 #include <sstream>
 #include <thread>
 
-#include "common/parallel_for.h"
+#include "sphereguard/common/parallel_for.h"
 
 namespace sg::sim {
 namespace {

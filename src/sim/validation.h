@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "sim/metrics.h"
-#include "sim/sequential_check.h"
-#include "sim/simulator.h"
+#include "sphereguard/sim/metrics.h"
+#include "sphereguard/sim/sequential_check.h"
+#include "sphereguard/sim/simulator.h"
 
 namespace sg::sim {
 

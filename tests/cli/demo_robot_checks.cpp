@@ -4,7 +4,7 @@
 
 #include <functional>
 
-#include "common/atomic_file.h"
+#include "sphereguard/common/atomic_file.h"
 
 namespace sg::test {
 namespace {

@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <string>
 
-#include "common/atomic_file.h"
+#include "sphereguard/common/atomic_file.h"
 #include "curobo_loader_emulation.h"
 #include "xrdf_converter_emulation.h"
 #include "reliability/cli_runner.h"

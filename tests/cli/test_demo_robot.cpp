@@ -13,10 +13,10 @@
 #include <random>
 #include <set>
 
-#include "common/atomic_file.h"
+#include "sphereguard/common/atomic_file.h"
 #include "demo_robot_checks.h"
 #include "mesh_checks.h"
-#include "robot/demo_robot.h"
+#include "sphereguard/robot/demo_robot.h"
 #include "support/test_support.h"
 
 namespace sg::test {

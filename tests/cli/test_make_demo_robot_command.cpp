@@ -6,7 +6,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "common/atomic_file.h"
+#include "sphereguard/common/atomic_file.h"
 #include "support/test_support.h"
 
 namespace sg::test {

@@ -1,11 +1,11 @@
-#include "common/atomic_file.h"
+#include "sphereguard/common/atomic_file.h"
 
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
 #include <filesystem>
 
-#include "common/error.h"
+#include "sphereguard/common/error.h"
 #include "support/test_support.h"
 
 namespace {

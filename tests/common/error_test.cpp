@@ -1,30 +1,32 @@
-#include "common/error.h"
+#include "sphereguard/common/error.h"
 
 #include <gtest/gtest.h>
 
 #include <set>
+#include <string>
 
 namespace {
 
 TEST(Error, OneLineMessageNamesFileAndElement) {
   const sg::Error e(sg::ErrorKind::Urdf, "robot.urdf", "joint 'j1'", "parent link 'x' does not exist");
   EXPECT_STREQ(e.what(), "robot.urdf: joint 'j1': parent link 'x' does not exist");
-  EXPECT_EQ(e.exitCode(), 3);
+  EXPECT_EQ(e.kind(), sg::ErrorKind::Urdf);
+  const sg::Error bare(sg::ErrorKind::Io, "out.yaml", "", "cannot write");
+  EXPECT_STREQ(bare.what(), "out.yaml: cannot write");
 }
 
-TEST(Error, EveryKindHasADistinctExitCodeListedInTheTable) {
-  const std::string table = sg::exitCodeTable();
-  std::set<int> codes;
-  for (auto kind : {sg::ErrorKind::Usage, sg::ErrorKind::Urdf, sg::ErrorKind::Mesh, sg::ErrorKind::Geometry,
-                    sg::ErrorKind::Arm, sg::ErrorKind::RobotConfig, sg::ErrorKind::ControlYaml,
-                    sg::ErrorKind::HashMismatch, sg::ErrorKind::Io, sg::ErrorKind::Fit, sg::ErrorKind::Validation,
-                    sg::ErrorKind::Internal}) {
-    const int code = static_cast<int>(kind);
-    EXPECT_TRUE(codes.insert(code).second) << code;
-    EXPECT_NE(code, 0);
-    EXPECT_NE(code, 1);
-    EXPECT_NE(table.find(std::string(sg::errorKindName(kind))), std::string::npos);
+// Exit codes are the CLI's (tests/reliability checks them per kind through the command); the
+// library's kinds only need distinct names, which messages and --help print.
+TEST(Error, EveryKindHasADistinctName) {
+  std::set<std::string> names;
+  for (const sg::ErrorKind kind : sg::allErrorKinds()) {
+    const std::string name(sg::errorKindName(kind));
+    EXPECT_FALSE(name.empty());
+    EXPECT_TRUE(names.insert(name).second) << name;
   }
+  EXPECT_EQ(names.size(), 12u);
+  EXPECT_EQ(sg::allErrorKinds().front(), sg::ErrorKind::Usage);
+  EXPECT_EQ(sg::allErrorKinds().back(), sg::ErrorKind::Internal);
 }
 
 }  // namespace

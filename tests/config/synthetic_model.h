@@ -4,8 +4,8 @@
 #include <cmath>
 #include <random>
 
-#include "config/control_model.h"
-#include "config/rpy.h"
+#include "sphereguard/config/control_document.h"
+#include "sphereguard/config/rpy.h"
 
 namespace sg::test {
 
@@ -17,13 +17,13 @@ inline Eigen::Isometry3d poseOf(const Eigen::Vector3d& xyz, const Eigen::Vector3
 }
 
 // `seed` varies every number; seed 0 uses hand-picked awkward values.
-inline config::ControlModel syntheticModel(unsigned seed = 0) {
+inline config::ControlDocument syntheticModel(unsigned seed = 0) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u(-3.5, 3.5);
   auto value = [&](double fixed) { return seed == 0 ? fixed : u(rng); };
   auto positive = [&](double fixed) { return seed == 0 ? fixed : std::abs(u(rng)) + 1e-3; };
 
-  config::ControlModel model;
+  config::ControlDocument model;
   model.robot_name = "synthetic robot";  // a space: must be quoted
   model.urdf = "/tmp/some where/robot.urdf";
   model.source_hash = "sha256:" + std::string(64, 'a');

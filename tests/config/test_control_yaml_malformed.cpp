@@ -4,8 +4,8 @@
 
 #include <string>
 
-#include "common/error.h"
-#include "config/control_yaml.h"
+#include "sphereguard/common/error.h"
+#include "sphereguard/config/control_yaml.h"
 #include "support/test_support.h"
 
 namespace {

@@ -3,17 +3,18 @@
 
 #include <sstream>
 
-#include "common/atomic_file.h"
-#include "common/error.h"
-#include "config/control_yaml.h"
-#include "config/number_text.h"
-#include "config/rpy.h"
+#include "sphereguard/common/atomic_file.h"
+#include "sphereguard/common/error.h"
+#include "sphereguard/config/control_yaml.h"
+#include "sphereguard/config/number_text.h"
+#include "sphereguard/config/rpy.h"
+#include "sphereguard/config/yaml_text.h"
 #include "support/test_support.h"
 #include "synthetic_model.h"
 
 namespace {
 
-using sg::config::ControlModel;
+using sg::config::ControlDocument;
 
 TEST(NumberText, ShortestRoundTripAndYaml11Friendly) {
   EXPECT_EQ(sg::config::formatDouble(0.1), "0.1");
@@ -54,12 +55,10 @@ TEST(Rpy, ConversionsAreInverseIncludingGimbalLock) {
   EXPECT_LT((rxz * Eigen::Vector3d::UnitY() - Eigen::Vector3d::UnitZ()).norm(), 1e-15);
 }
 
-void expectSameModel(const ControlModel& a, const ControlModel& b) {
+// The model the runtime reads: arms, body, pairs, controller.
+void expectSameRuntimeModel(const sg::config::ControlModel& a, const sg::config::ControlModel& b) {
   ASSERT_EQ(a.arms.size(), b.arms.size());
   EXPECT_EQ(a.robot_name, b.robot_name);
-  EXPECT_EQ(a.urdf, b.urdf);
-  EXPECT_EQ(a.source_hash, b.source_hash);
-  EXPECT_EQ(a.source_files, b.source_files);
   for (size_t i = 0; i < a.arms.size(); ++i) {
     const auto& x = a.arms[i];
     const auto& y = b.arms[i];
@@ -111,15 +110,23 @@ void expectSameModel(const ControlModel& a, const ControlModel& b) {
   EXPECT_EQ(ca.yield_arm, cb.yield_arm);
   EXPECT_EQ(ca.yield_after, cb.yield_after);
   EXPECT_EQ(ca.yield_speed, cb.yield_speed);
+}
+
+void expectSameModel(const ControlDocument& a, const ControlDocument& b) {
+  expectSameRuntimeModel(a, b);
+  EXPECT_EQ(a.urdf, b.urdf);
+  EXPECT_EQ(a.source_hash, b.source_hash);
+  EXPECT_EQ(a.source_files, b.source_files);
+  EXPECT_EQ(a.geometry, b.geometry);
   ASSERT_EQ(a.metrics.size(), b.metrics.size());
   EXPECT_EQ(a.metrics[0].gap_p95, b.metrics[0].gap_p95);
   EXPECT_EQ(a.metrics[0].fit_seconds, b.metrics[0].fit_seconds);
 }
 
 TEST(ControlYamlRoundTrip, AwkwardDoublesGiveIdenticalBytes) {
-  const ControlModel model = sg::test::syntheticModel(0);
+  const ControlDocument model = sg::test::syntheticModel(0);
   const std::string first = sg::config::toControlYamlText(model);
-  const ControlModel read_back = sg::config::parseControlYaml(first, "first.yaml");
+  const ControlDocument read_back = sg::config::parseControlDocument(first, "first.yaml");
   expectSameModel(model, read_back);
   const std::string second = sg::config::toControlYamlText(read_back);
   EXPECT_EQ(first, second);
@@ -130,13 +137,13 @@ TEST(ControlYamlRoundTrip, AwkwardDoublesGiveIdenticalBytes) {
 
 TEST(ControlYamlRoundTrip, RandomModelsGiveIdenticalBytes) {
   for (unsigned seed = 1; seed <= 50; ++seed) {
-    const ControlModel model = sg::test::syntheticModel(seed);
+    const ControlDocument model = sg::test::syntheticModel(seed);
     const std::string first = sg::config::toControlYamlText(model);
-    const ControlModel read_back = sg::config::parseControlYaml(first, "seed.yaml");
+    const ControlDocument read_back = sg::config::parseControlDocument(first, "seed.yaml");
     expectSameModel(model, read_back);
     const std::string second = sg::config::toControlYamlText(read_back);
     ASSERT_EQ(first, second) << "seed " << seed;
-    const std::string third = sg::config::toControlYamlText(sg::config::parseControlYaml(second, "again.yaml"));
+    const std::string third = sg::config::toControlYamlText(sg::config::parseControlDocument(second, "again.yaml"));
     ASSERT_EQ(second, third) << "seed " << seed;
   }
 }
@@ -144,24 +151,49 @@ TEST(ControlYamlRoundTrip, RandomModelsGiveIdenticalBytes) {
 TEST(ControlYamlRoundTrip, WriteThenReadTheFile) {
   sg::test::TempDir dir;
   const auto path = dir.path() / "out" / "spheres.yaml";
-  const ControlModel model = sg::test::syntheticModel(0);
+  const ControlDocument model = sg::test::syntheticModel(0);
   sg::config::writeControlYaml(path, model);
-  const ControlModel read_back = sg::config::readControlYaml(path);
+  const ControlDocument read_back = sg::config::readControlDocument(path);
   expectSameModel(model, read_back);
   sg::config::writeControlYaml(dir.path() / "again.yaml", read_back);
   EXPECT_EQ(sg::readFile(path), sg::readFile(dir.path() / "again.yaml"));
 }
 
+// The runtime's reader (control_yaml.h) returns the document's model without its metadata,
+// and checks the metadata as strictly as the tools' reader: a file the tools would reject is
+// never one a robot controller runs on.
+TEST(ControlYamlRoundTrip, TheRuntimeReaderGivesTheDocumentsModel) {
+  sg::test::TempDir dir;
+  const auto path = dir.path() / "spheres.yaml";
+  const ControlDocument document = sg::test::syntheticModel(3);
+  sg::config::writeControlYaml(path, document);
+  const sg::config::ControlModel model = sg::config::readControlYaml(path);
+  expectSameRuntimeModel(model, sg::config::readControlDocument(path));
+  expectSameRuntimeModel(model, document);
+
+  std::string text = sg::readFile(path);
+  const std::string hash_line = "source_hash: " + sg::config::yamlString(document.source_hash);
+  ASSERT_NE(text.find(hash_line), std::string::npos) << text.substr(0, 400);
+  text.replace(text.find(hash_line), hash_line.size(), "source_hash: \"md5:0\"");
+  try {
+    (void)sg::config::parseControlYaml(text, "bad_hash.yaml");
+    ADD_FAILURE() << "the runtime's reader accepted a malformed source_hash";
+  } catch (const sg::Error& e) {
+    EXPECT_EQ(e.kind(), sg::ErrorKind::ControlYaml);
+    EXPECT_NE(std::string(e.what()).find("source_hash"), std::string::npos) << e.what();
+  }
+}
+
 TEST(ControlYamlRoundTrip, AccelerationLimitsRoundTripAndDefaultWhenAbsent) {
   sg::test::TempDir dir;
-  ControlModel model = sg::test::syntheticModel(0);
+  ControlDocument model = sg::test::syntheticModel(0);
   std::vector<sg::kin::ChainJoint> joints = model.arms[0].chain.joints();
   joints[1].max_acceleration = 7.25;
   const sg::kin::Chain& chain = model.arms[0].chain;
   model.arms[0].chain = sg::kin::Chain(chain.baseLink(), chain.mount(), joints, chain.tipLink(), chain.tipOffset());
   const auto path = dir.path() / "limits.yaml";
   sg::config::writeControlYaml(path, model);
-  const ControlModel read_back = sg::config::readControlYaml(path);
+  const ControlDocument read_back = sg::config::readControlDocument(path);
   EXPECT_EQ(read_back.arms[0].chain.joints()[1].max_acceleration, 7.25);
   // A joint without one is written with the default, max_velocity / 0.25 s.
   const double velocity = model.arms[0].chain.joints()[0].max_velocity;
@@ -173,7 +205,7 @@ TEST(ControlYamlRoundTrip, AccelerationLimitsRoundTripAndDefaultWhenAbsent) {
   for (std::string line; std::getline(lines, line);)
     if (line.find("max_acceleration:") == std::string::npos) older += line + "\n";
   sg::writeFileAtomically(dir.path() / "older.yaml", older);
-  const ControlModel old_model = sg::config::readControlYaml(dir.path() / "older.yaml");
+  const ControlDocument old_model = sg::config::readControlDocument(dir.path() / "older.yaml");
   EXPECT_DOUBLE_EQ(old_model.arms[0].chain.joints()[1].max_acceleration,
                    old_model.arms[0].chain.joints()[1].max_velocity / 0.25);
   // A bad value names its element.
@@ -186,7 +218,7 @@ TEST(ControlYamlRoundTrip, AccelerationLimitsRoundTripAndDefaultWhenAbsent) {
   bad.erase(last_comma, close - last_comma);  // keep dof entries
   sg::writeFileAtomically(dir.path() / "bad.yaml", bad);
   try {
-    (void)sg::config::readControlYaml(dir.path() / "bad.yaml");
+    (void)sg::config::readControlDocument(dir.path() / "bad.yaml");
     FAIL() << "a negative acceleration limit was accepted";
   } catch (const sg::Error& e) {
     EXPECT_NE(std::string(e.what()).find("max_acceleration[0]"), std::string::npos) << e.what();
@@ -195,7 +227,7 @@ TEST(ControlYamlRoundTrip, AccelerationLimitsRoundTripAndDefaultWhenAbsent) {
 
 TEST(ControlYamlRoundTrip, WriterRefusesAnInvalidModel) {
   sg::test::TempDir dir;
-  ControlModel model = sg::test::syntheticModel(0);
+  ControlDocument model = sg::test::syntheticModel(0);
   model.arms[1].spheres[2].radius = -1;
   try {
     sg::config::writeControlYaml(dir.path() / "bad.yaml", model);

@@ -5,9 +5,9 @@
 
 #include <string>
 
-#include "common/atomic_file.h"
-#include "common/error.h"
-#include "config/control_yaml.h"
+#include "sphereguard/common/atomic_file.h"
+#include "sphereguard/common/error.h"
+#include "sphereguard/config/control_yaml.h"
 #include "support/test_support.h"
 #include "synthetic_model.h"
 
@@ -25,7 +25,7 @@ std::string withController(const std::string& controller) {
 }
 
 ControllerParameters readController(const std::string& controller) {
-  return parseControlYaml(withController(controller), "ctl.yaml").controller;
+  return parseControlDocument(withController(controller), "ctl.yaml").controller;
 }
 
 // The error must be ControlYaml and start "ctl.yaml: line LINE: controller.KEY: ".
@@ -127,7 +127,7 @@ TEST(ControllerParametersYaml, BodyPairsUnsetFollowTheModeSetHoldInBoth) {
 }
 
 // The controller map as written, from "controller:" to the next top-level key.
-std::string writtenController(const ControlModel& model) {
+std::string writtenController(const ControlDocument& model) {
   const std::string text = toControlYamlText(model);
   const auto begin = text.find("\ncontroller:\n");
   const auto end = text.find("\nmetrics:", begin);
@@ -135,30 +135,30 @@ std::string writtenController(const ControlModel& model) {
 }
 
 TEST(ControllerParametersYaml, WriterUsesTheNewNamesAndWritesBodyPairsOnlyWhenSet) {
-  ControlModel model = test::syntheticModel(0);
+  ControlDocument model = test::syntheticModel(0);
   model.controller.body_pairs.reset();
   std::string written = writtenController(model);
   EXPECT_NE(written.find("  nullspace: true\n"), std::string::npos) << written;  // syntheticModel sets it
   EXPECT_EQ(written.find("null_space_repulsion"), std::string::npos) << written;
   EXPECT_EQ(written.find("body_pairs"), std::string::npos) << written;
-  EXPECT_FALSE(parseControlYaml(toControlYamlText(model), "unset.yaml").controller.body_pairs.has_value());
+  EXPECT_FALSE(parseControlDocument(toControlYamlText(model), "unset.yaml").controller.body_pairs.has_value());
   for (bool value : {true, false}) {
     model.controller.body_pairs = value;
     written = writtenController(model);
     EXPECT_NE(written.find(std::string("  body_pairs: ") + (value ? "true" : "false") + "\n"), std::string::npos) << written;
-    EXPECT_EQ(parseControlYaml(toControlYamlText(model), "set.yaml").controller.body_pairs, std::optional<bool>(value));
+    EXPECT_EQ(parseControlDocument(toControlYamlText(model), "set.yaml").controller.body_pairs, std::optional<bool>(value));
   }
   for (const char* key : {"  yielding: ", "  yield_rule: ", "  yield_arm: ", "  yield_after: ", "  yield_speed: "})
     EXPECT_NE(written.find(key), std::string::npos) << key << " not in\n" << written;
 }
 
 TEST(ControllerParametersYaml, EveryNewFieldRoundTrips) {
-  const ControlModel base = test::syntheticModel(0);
+  const ControlDocument base = test::syntheticModel(0);
   int combination = 0;
   for (bool nullspace : {false, true})
     for (std::optional<bool> body_pairs : {std::optional<bool>(), std::optional<bool>(true), std::optional<bool>(false)})
       for (YieldRule rule : {YieldRule::Priority, YieldRule::NearerTarget, YieldRule::FreesSooner}) {
-        ControlModel model = base;
+        ControlDocument model = base;
         ControllerParameters& c = model.controller;
         c.nullspace = nullspace;
         c.body_pairs = body_pairs;
@@ -168,7 +168,7 @@ TEST(ControllerParametersYaml, EveryNewFieldRoundTrips) {
         c.yield_after = 0.1 + 0.2 * combination;  // awkward doubles
         c.yield_speed = 1.0 / (3.0 + combination);
         const std::string first = toControlYamlText(model);
-        const ControllerParameters back = parseControlYaml(first, "rt.yaml").controller;
+        const ControllerParameters back = parseControlDocument(first, "rt.yaml").controller;
         EXPECT_EQ(back.nullspace, c.nullspace);
         EXPECT_EQ(back.body_pairs, c.body_pairs);
         EXPECT_EQ(back.yielding, c.yielding);
@@ -176,23 +176,23 @@ TEST(ControllerParametersYaml, EveryNewFieldRoundTrips) {
         EXPECT_EQ(back.yield_arm, c.yield_arm);
         EXPECT_EQ(back.yield_after, c.yield_after);
         EXPECT_EQ(back.yield_speed, c.yield_speed);
-        EXPECT_EQ(toControlYamlText(parseControlYaml(first, "rt.yaml")), first) << "combination " << combination;
+        EXPECT_EQ(toControlYamlText(parseControlDocument(first, "rt.yaml")), first) << "combination " << combination;
         ++combination;
       }
 }
 
 TEST(ControllerParametersYaml, DefaultYieldArmThatNamesNoArmIsLeftOut) {
   // valid_minimal.yaml has one arm, "left": the default "right" would not read back.
-  const ControlModel model = parseControlYaml(withController("  mode: guarded\n"), "one_arm.yaml");
+  const ControlDocument model = parseControlDocument(withController("  mode: guarded\n"), "one_arm.yaml");
   const std::string first = toControlYamlText(model);
   EXPECT_EQ(first.find("yield_arm"), std::string::npos) << first;
-  const ControlModel back = parseControlYaml(first, "one_arm_again.yaml");
+  const ControlDocument back = parseControlDocument(first, "one_arm_again.yaml");
   EXPECT_EQ(back.controller.yield_arm, "right");
   EXPECT_EQ(toControlYamlText(back), first);
 
   // Any other value is written, and one naming no arm is refused before anything is written.
   test::TempDir dir;
-  ControlModel bad = model;
+  ControlDocument bad = model;
   bad.controller.yield_arm = "middle";
   try {
     writeControlYaml(dir.path() / "bad.yaml", bad);
@@ -202,13 +202,13 @@ TEST(ControllerParametersYaml, DefaultYieldArmThatNamesNoArmIsLeftOut) {
     EXPECT_NE(std::string(e.what()).find("controller.yield_arm: 'middle' is not an arm"), std::string::npos) << e.what();
   }
   EXPECT_FALSE(std::filesystem::exists(dir.path() / "bad.yaml"));
-  ControlModel named = model;
+  ControlDocument named = model;
   named.controller.yield_arm = "left";
   EXPECT_NE(toControlYamlText(named).find("  yield_arm: left\n"), std::string::npos);
 }
 
 TEST(ControllerParametersYaml, AFileWithTheOlderNameIsRewrittenWithTheNewOne) {
-  const ControlModel model = parseControlYaml(withController("  null_space_repulsion: true\n"), "old.yaml");
+  const ControlDocument model = parseControlDocument(withController("  null_space_repulsion: true\n"), "old.yaml");
   const std::string written = toControlYamlText(model);
   EXPECT_NE(written.find("  nullspace: true\n"), std::string::npos) << written;
   EXPECT_EQ(written.find("null_space_repulsion"), std::string::npos) << written;

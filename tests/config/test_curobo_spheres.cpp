@@ -4,10 +4,10 @@
 
 #include <regex>
 
-#include "common/atomic_file.h"
-#include "common/error.h"
-#include "config/curobo_spheres.h"
-#include "config/link_spheres.h"
+#include "sphereguard/common/atomic_file.h"
+#include "sphereguard/common/error.h"
+#include "sphereguard/config/curobo_spheres.h"
+#include "sphereguard/config/link_spheres.h"
 #include "support/test_support.h"
 #include "synthetic_model.h"
 

@@ -4,9 +4,9 @@
 
 #include <string>
 
-#include "common/sha256.h"
+#include "sphereguard/common/sha256.h"
 #include "support/test_support.h"
-#include "common/atomic_file.h"
+#include "sphereguard/common/atomic_file.h"
 
 namespace {
 

@@ -1,10 +1,10 @@
 // The source hash: stable, sensitive to the URDF and to every mesh, and checkable later.
 #include <gtest/gtest.h>
 
-#include "common/atomic_file.h"
-#include "common/error.h"
-#include "common/sha256.h"
-#include "config/source_hash.h"
+#include "sphereguard/common/atomic_file.h"
+#include "sphereguard/common/error.h"
+#include "sphereguard/common/sha256.h"
+#include "sphereguard/config/source_hash.h"
 #include "support/test_support.h"
 
 namespace {
@@ -39,7 +39,7 @@ TEST(SourceHash, IsTheHashOfTheSha256sumManifest) {
 TEST(SourceHash, ChangedMeshGivesAWarningAndStrictModeThrows) {
   SmallRobot robot;
   const auto files = sg::config::hashSourceFiles(robot.urdf, {robot.mesh_a, robot.mesh_b});
-  sg::config::ControlModel model;
+  sg::config::ControlDocument model;
   model.urdf = robot.urdf.string();
   model.source_hash = files.hash;
   model.source_files = files.relative_paths;
@@ -62,7 +62,7 @@ TEST(SourceHash, ChangedMeshGivesAWarningAndStrictModeThrows) {
 TEST(SourceHash, OverrideUrdfMovedWithItsMeshesStillMatches) {
   SmallRobot robot;
   const auto files = sg::config::hashSourceFiles(robot.urdf, {robot.mesh_a, robot.mesh_b});
-  sg::config::ControlModel model;
+  sg::config::ControlDocument model;
   model.urdf = "/nonexistent/robot.urdf";
   model.source_hash = files.hash;
   model.source_files = files.relative_paths;
@@ -78,7 +78,7 @@ TEST(SourceHash, OverrideUrdfMovedWithItsMeshesStillMatches) {
 TEST(SourceHash, MissingMeshAndMissingHashAreWarnings) {
   SmallRobot robot;
   const auto files = sg::config::hashSourceFiles(robot.urdf, {robot.mesh_a});
-  sg::config::ControlModel model;
+  sg::config::ControlDocument model;
   model.urdf = robot.urdf.string();
   model.source_hash = files.hash;
   model.source_files = files.relative_paths;

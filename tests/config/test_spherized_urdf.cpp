@@ -4,9 +4,9 @@
 #include <gtest/gtest.h>
 #include <urdf_parser/urdf_parser.h>
 
-#include "common/atomic_file.h"
-#include "common/error.h"
-#include "config/spherized_urdf.h"
+#include "sphereguard/common/atomic_file.h"
+#include "sphereguard/common/error.h"
+#include "sphereguard/config/spherized_urdf.h"
 #include "support/test_support.h"
 
 namespace {

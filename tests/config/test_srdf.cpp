@@ -1,8 +1,8 @@
 // The SRDF writer: MoveIt's reasons for ours, one line per unordered pair, escaped names.
 #include <gtest/gtest.h>
 
-#include "common/error.h"
-#include "config/srdf.h"
+#include "sphereguard/common/error.h"
+#include "sphereguard/config/srdf.h"
 
 namespace sg::config {
 namespace {

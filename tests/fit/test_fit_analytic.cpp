@@ -9,12 +9,12 @@
 #include <numbers>
 #include <random>
 
-#include "common/error.h"
-#include "fit/certification.h"
-#include "fit/coverage_samples.h"
-#include "fit/cylinder_model.h"
-#include "fit/link_fitter.h"
-#include "fit/metrics.h"
+#include "sphereguard/common/error.h"
+#include "sphereguard/fit/certification.h"
+#include "sphereguard/fit/coverage_samples.h"
+#include "sphereguard/fit/cylinder_model.h"
+#include "sphereguard/fit/link_fitter.h"
+#include "sphereguard/fit/metrics.h"
 #include "test_meshes.h"
 
 namespace sg::fit {

@@ -11,11 +11,11 @@
 #include <ostream>
 #include <set>
 
-#include "common/atomic_file.h"
-#include "common/error.h"
-#include "fit/robot_fitter.h"
-#include "fit/sphere_set_io.h"
-#include "robot/robot_model.h"
+#include "sphereguard/common/atomic_file.h"
+#include "sphereguard/common/error.h"
+#include "sphereguard/fit/robot_fitter.h"
+#include "sphereguard/fit/sphere_set_io.h"
+#include "sphereguard/robot/robot_model.h"
 #include "support/test_support.h"
 
 namespace sg::fit {

@@ -5,9 +5,9 @@
 
 #include <string>
 
-#include "common/atomic_file.h"
-#include "common/error.h"
-#include "fit/sphere_set_io.h"
+#include "sphereguard/common/atomic_file.h"
+#include "sphereguard/common/error.h"
+#include "sphereguard/fit/sphere_set_io.h"
 #include "support/test_support.h"
 
 namespace sg::fit {

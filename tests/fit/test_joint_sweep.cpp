@@ -7,7 +7,7 @@
 
 #include <Eigen/Geometry>
 
-#include "fit/joint_sweep.h"
+#include "sphereguard/fit/joint_sweep.h"
 
 namespace sg::fit {
 namespace {

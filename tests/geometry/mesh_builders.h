@@ -4,7 +4,7 @@
 #include <map>
 #include <utility>
 
-#include "geometry/triangle_mesh.h"
+#include "sphereguard/geometry/triangle_mesh.h"
 
 namespace sg::geometry::test {
 

@@ -4,10 +4,10 @@
 
 #include <cmath>
 
-#include "common/error.h"
-#include "geometry/hole_filling.h"
-#include "geometry/mesh_repair.h"
-#include "geometry/mesh_shape.h"
+#include "sphereguard/common/error.h"
+#include "sphereguard/geometry/hole_filling.h"
+#include "sphereguard/geometry/mesh_repair.h"
+#include "sphereguard/geometry/mesh_shape.h"
 #include "mesh_builders.h"
 
 namespace sg::geometry {

@@ -5,8 +5,8 @@
 #include <memory>
 #include <algorithm>
 
-#include "geometry/mesh_repair.h"
-#include "geometry/mesh_shape.h"
+#include "sphereguard/geometry/mesh_repair.h"
+#include "sphereguard/geometry/mesh_shape.h"
 #include "mesh_builders.h"
 
 namespace sg::geometry {

@@ -5,8 +5,8 @@
 #include <random>
 #include <thread>
 
-#include "common/error.h"
-#include "geometry/mesh_shape.h"
+#include "sphereguard/common/error.h"
+#include "sphereguard/geometry/mesh_shape.h"
 #include "mesh_builders.h"
 
 namespace sg::geometry {

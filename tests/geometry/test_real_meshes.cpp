@@ -9,7 +9,7 @@
 #include <random>
 #include <sstream>
 
-#include "geometry/mesh_shape.h"
+#include "sphereguard/geometry/mesh_shape.h"
 #include "support/test_support.h"
 
 namespace sg::geometry {

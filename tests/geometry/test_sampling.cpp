@@ -3,7 +3,7 @@
 
 #include <array>
 
-#include "geometry/mesh_shape.h"
+#include "sphereguard/geometry/mesh_shape.h"
 #include "mesh_builders.h"
 
 namespace sg::geometry {

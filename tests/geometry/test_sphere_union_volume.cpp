@@ -1,7 +1,7 @@
 // sphereUnionVolume against analytic sphere volumes, lenses and cube corners.
 #include <gtest/gtest.h>
 
-#include "geometry/mesh_shape.h"
+#include "sphereguard/geometry/mesh_shape.h"
 #include "mesh_builders.h"
 
 namespace sg::geometry {

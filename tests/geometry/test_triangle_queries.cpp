@@ -3,7 +3,7 @@
 
 #include <random>
 
-#include "geometry/triangle_queries.h"
+#include "sphereguard/geometry/triangle_queries.h"
 #include "mesh_builders.h"
 
 namespace sg::geometry {

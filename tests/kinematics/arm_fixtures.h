@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "robot/robot_config.h"
-#include "robot/robot_model.h"
+#include "sphereguard/robot/robot_config.h"
+#include "sphereguard/robot/robot_model.h"
 #include "support/test_support.h"
 
 namespace sg::test {

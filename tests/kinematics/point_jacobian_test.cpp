@@ -5,7 +5,7 @@
 #include <iostream>
 
 #include "arm_fixtures.h"
-#include "kinematics/chain.h"
+#include "sphereguard/kinematics/chain.h"
 
 namespace sg {
 namespace {

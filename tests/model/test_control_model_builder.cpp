@@ -5,12 +5,13 @@
 
 #include <set>
 
-#include "common/atomic_file.h"
-#include "config/control_yaml.h"
-#include "config/curobo_spheres.h"
-#include "config/link_spheres.h"
-#include "config/source_hash.h"
-#include "model/control_model_builder.h"
+#include "sphereguard/common/atomic_file.h"
+#include "sphereguard/config/control_document.h"
+#include "sphereguard/config/control_yaml.h"
+#include "sphereguard/config/curobo_spheres.h"
+#include "sphereguard/config/link_spheres.h"
+#include "sphereguard/config/source_hash.h"
+#include "sphereguard/model/control_model_builder.h"
 #include "support/test_support.h"
 
 namespace {
@@ -18,7 +19,7 @@ namespace {
 struct Built {
   sg::robot::RobotModel robot;
   sg::config::CuroboSpheres imported;
-  sg::config::ControlModel model;
+  sg::config::ControlDocument model;
   std::vector<std::string> warnings;
 };
 
@@ -77,7 +78,7 @@ TEST(ControlModelBuilder, FrankaCuroboImportPlacesEverySphereAndExportsItBack) {
 
   // Our YAML round-trips exactly, and the strict reader accepts what the builder made.
   const std::string first = sg::config::toControlYamlText(model);
-  EXPECT_EQ(sg::config::toControlYamlText(sg::config::parseControlYaml(first, "panda.yaml")), first);
+  EXPECT_EQ(sg::config::toControlYamlText(sg::config::parseControlDocument(first, "panda.yaml")), first);
 
   // Ignored pairs: the kinematic neighbours are there, cuRobo's own list was merged.
   EXPECT_TRUE(hasPair(model, "panda_link0", "panda_link1", "adjacent"));
@@ -144,7 +145,7 @@ TEST(ControlModelBuilder, DualUr10eGetsTwoArmsAndDropsCurobosMisspelledLink) {
   for (const auto& p : built.model.ignored_pairs) same_arm_never = same_arm_never || p.reason == "never";
   EXPECT_TRUE(same_arm_never);
   const std::string text = sg::config::toControlYamlText(built.model);
-  EXPECT_EQ(sg::config::toControlYamlText(sg::config::parseControlYaml(text, "ur.yaml")), text);
+  EXPECT_EQ(sg::config::toControlYamlText(sg::config::parseControlDocument(text, "ur.yaml")), text);
 }
 
 TEST(ControlModelBuilder, SameSeedSamePairs) {

@@ -5,8 +5,8 @@
 
 #include <random>
 
-#include "robot/robot_model.h"
-#include "robot/tree_kinematics.h"
+#include "sphereguard/robot/robot_model.h"
+#include "sphereguard/robot/tree_kinematics.h"
 #include "support/test_support.h"
 
 namespace {

@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "common/atomic_file.h"
-#include "common/error.h"
+#include "sphereguard/common/atomic_file.h"
+#include "sphereguard/common/error.h"
 #include "reliability/cli_runner.h"
 #include "support/test_support.h"
 
@@ -313,6 +313,17 @@ std::vector<Row> badInputs() {
   return rows;
 }
 
+// The exit codes as the README documents them: the CLI's contract, written out here rather
+// than taken from cli/exit_codes.cpp, so that a changed code fails this test.
+int documentedExitCode(ErrorKind kind) {
+  static const std::map<ErrorKind, int> codes{
+      {ErrorKind::Usage, 2},        {ErrorKind::Urdf, 3},       {ErrorKind::Mesh, 4},
+      {ErrorKind::Geometry, 5},     {ErrorKind::Arm, 6},        {ErrorKind::RobotConfig, 7},
+      {ErrorKind::ControlYaml, 8},  {ErrorKind::HashMismatch, 9}, {ErrorKind::Io, 10},
+      {ErrorKind::Fit, 11},         {ErrorKind::Validation, 12}, {ErrorKind::Internal, 70}};
+  return codes.at(kind);
+}
+
 class BadInput : public ::testing::TestWithParam<Row> {};
 
 TEST_P(BadInput, OneLineNamedErrorItsExitCodeAndNoOutput) {
@@ -328,7 +339,7 @@ TEST_P(BadInput, OneLineNamedErrorItsExitCodeAndNoOutput) {
   const CliResult result = runCli(args, dir.path() / "run");
   const std::string& err = result.stderr_text;
 
-  EXPECT_EQ(result.exit_code, static_cast<int>(row.kind))
+  EXPECT_EQ(result.exit_code, documentedExitCode(row.kind))
       << "expected exit code of '" << errorKindName(row.kind) << "'\nstderr: " << err << "\nstdout: " << result.stdout_text;
   const std::string prefix = "sphereguard: error: ";
   EXPECT_EQ(err.rfind(prefix, 0), 0u) << err;
@@ -343,6 +354,17 @@ TEST_P(BadInput, OneLineNamedErrorItsExitCodeAndNoOutput) {
 
 INSTANTIATE_TEST_SUITE_P(Table, BadInput, ::testing::ValuesIn(badInputs()),
                          [](const ::testing::TestParamInfo<Row>& info) { return info.param.name; });
+
+TEST(ExitCodes, HelpListsTheDocumentedCodeOfEveryKind) {
+  TempDir dir;
+  const CliResult result = runCli({"--help"}, dir.path());
+  EXPECT_EQ(result.exit_code, 0);
+  for (const ErrorKind kind : allErrorKinds()) {
+    const std::string code = std::to_string(documentedExitCode(kind));
+    const std::string line = "  " + code + std::string(code.size() < 2 ? 2 : 1, ' ') + std::string(errorKindName(kind)) + "\n";
+    EXPECT_NE(result.stdout_text.find(line), std::string::npos) << "no line '" << line << "' in:\n" << result.stdout_text;
+  }
+}
 
 TEST(BadInputTable, HasARowForEveryClassAndAtLeast25Rows) {
   const auto rows = badInputs();

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "common/atomic_file.h"
+#include "sphereguard/common/atomic_file.h"
 #include "reliability/cli_runner.h"
 #include "support/test_support.h"
 

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "common/atomic_file.h"
+#include "sphereguard/common/atomic_file.h"
 #include "reliability/cli_runner.h"
 #include "support/test_support.h"
 
@@ -61,6 +61,35 @@ TEST(UnconfiguredRobot, FitThenEveryCommandFromTheSpheresFileAlone) {
   expectRuns({"report", "--spheres", spheres, "--out", (dir.path() / "R").string(), "--threads", "1"},
              dir.path() / "report", "report");
   EXPECT_TRUE(fs::exists(dir.path() / "R" / "report" / "index.html"));
+}
+
+// Outputs named without a folder go to the working folder, as in any command-line tool; the
+// paths they record are relative to it (these once failed: "cannot make absolute path").
+TEST(UnconfiguredRobot, OutputsInTheWorkingFolder) {
+  TempDir dir;
+  const fs::path work = dir.path() / "work";
+  fs::create_directories(work);
+  const CliResult init = runCli({"init", demoUrdf().string(), "--out", "robot.yaml"}, dir.path() / "init", work);
+  ASSERT_EQ(init.exit_code, 0) << init.stderr_text;
+  EXPECT_NE(readFile(work / "robot.yaml").find("urdf: " + fs::relative(demoUrdf(), work).generic_string() + "\n"),
+            std::string::npos);
+  const CliResult fit = runCli({"fit", "--urdf", demoUrdf().string(), "--config", "robot.yaml", "--out", "D", "--no-report",
+                                "--spheres-per-arm", "4"},
+                               dir.path() / "fit", work);
+  ASSERT_EQ(fit.exit_code, 0) << fit.stderr_text;
+  const CliResult exported =
+      runCli({"export", "--spheres", "D/spheres.yaml", "--out", "control_points.yaml"}, dir.path() / "export", work);
+  ASSERT_EQ(exported.exit_code, 0) << exported.stderr_text;
+  const std::string control = readFile(work / "control_points.yaml");
+  EXPECT_NE(control.find("urdf: " + fs::relative(demoUrdf(), work).generic_string() + "\n"), std::string::npos)
+      << control.substr(0, 400);
+  EXPECT_NE(control.find("robot_config: robot.yaml\n"), std::string::npos) << control.substr(0, 400);
+  const CliResult tuned = runCli({"tune", "--spheres", "control_points.yaml", "--out", "tuned.yaml", "--batch", "1",
+                                  "--holdout-batch", "0", "--evaluations", "1", "--duration", "3", "--no-report",
+                                  "--threads", "1"},
+                                 dir.path() / "tune", work);
+  EXPECT_EQ(tuned.exit_code, 0) << tuned.stderr_text;
+  EXPECT_TRUE(fs::exists(work / "tuned.yaml"));
 }
 
 TEST(UnconfiguredRobot, AMovedUrdfIsNamedAndAFlagStillOverrides) {

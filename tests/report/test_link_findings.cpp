@@ -3,8 +3,8 @@
 
 #include <cmath>
 
-#include "geometry/mesh_shape.h"
-#include "report/link_findings.h"
+#include "sphereguard/geometry/mesh_shape.h"
+#include "sphereguard/report/link_findings.h"
 
 namespace sg::report {
 namespace {

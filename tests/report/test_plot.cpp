@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "report/plot.h"
+#include "sphereguard/report/plot.h"
 
 namespace sg::report {
 namespace {

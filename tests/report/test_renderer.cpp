@@ -5,7 +5,7 @@
 #include <cmath>
 #include <map>
 
-#include "report/renderer.h"
+#include "sphereguard/report/renderer.h"
 
 namespace sg::report {
 namespace {

@@ -6,9 +6,9 @@
 #include <regex>
 #include <set>
 
-#include "common/atomic_file.h"
-#include "report/canvas.h"
-#include "report/report.h"
+#include "sphereguard/common/atomic_file.h"
+#include "sphereguard/report/canvas.h"
+#include "sphereguard/report/report.h"
 #include "support/test_support.h"
 
 namespace sg::report {

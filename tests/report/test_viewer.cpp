@@ -7,12 +7,12 @@
 #include <cstdlib>
 #include <nlohmann/json.hpp>
 
-#include "common/atomic_file.h"
-#include "report/display_mesh.h"
-#include "report/html.h"
-#include "report/link_figure.h"
-#include "report/viewer.h"
-#include "robot/primitive_mesh.h"
+#include "sphereguard/common/atomic_file.h"
+#include "sphereguard/report/display_mesh.h"
+#include "sphereguard/report/html.h"
+#include "sphereguard/report/link_figure.h"
+#include "sphereguard/report/viewer.h"
+#include "sphereguard/robot/primitive_mesh.h"
 #include "support/test_support.h"
 
 namespace sg::report {

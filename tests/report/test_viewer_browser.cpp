@@ -9,9 +9,9 @@
 #include <nlohmann/json.hpp>
 #include <regex>
 
-#include "common/atomic_file.h"
+#include "sphereguard/common/atomic_file.h"
 #include "reliability/cli_runner.h"
-#include "report/canvas.h"
+#include "sphereguard/report/canvas.h"
 #include "support/test_support.h"
 
 namespace sg::report {

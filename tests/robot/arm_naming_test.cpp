@@ -5,8 +5,8 @@
 
 #include <string>
 
-#include "robot/arm_naming.h"
-#include "robot/robot_model.h"
+#include "sphereguard/robot/arm_naming.h"
+#include "sphereguard/robot/robot_model.h"
 #include "support/test_support.h"
 #include "test_urdfs.h"
 

@@ -2,9 +2,9 @@
 // OBJ and STL, and the errors for files that cannot be used.
 #include <gtest/gtest.h>
 
-#include "common/error.h"
-#include "robot/mesh_loader.h"
-#include "robot/mesh_topology.h"
+#include "sphereguard/common/error.h"
+#include "sphereguard/robot/mesh_loader.h"
+#include "sphereguard/robot/mesh_topology.h"
 #include "support/test_support.h"
 #include "test_urdfs.h"
 

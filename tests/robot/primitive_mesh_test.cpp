@@ -5,8 +5,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "robot/mesh_topology.h"
-#include "robot/primitive_mesh.h"
+#include "sphereguard/robot/mesh_topology.h"
+#include "sphereguard/robot/primitive_mesh.h"
 
 namespace sg::robot {
 namespace {

@@ -9,8 +9,8 @@
 #include <iostream>
 #include <sys/wait.h>
 
-#include "robot/robot_inspection.h"
-#include "robot/robot_model.h"
+#include "sphereguard/robot/robot_inspection.h"
+#include "sphereguard/robot/robot_model.h"
 #include "support/test_support.h"
 #include "test_urdfs.h"
 

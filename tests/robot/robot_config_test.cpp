@@ -4,9 +4,9 @@
 
 #include <optional>
 
-#include "common/error.h"
-#include "config/control_model.h"
-#include "robot/robot_config.h"
+#include "sphereguard/common/error.h"
+#include "sphereguard/config/control_model.h"
+#include "sphereguard/robot/robot_config.h"
 #include "support/test_support.h"
 #include "test_urdfs.h"
 

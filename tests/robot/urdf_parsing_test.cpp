@@ -6,9 +6,9 @@
 #include <cstdlib>
 #include <numbers>
 
-#include "common/error.h"
-#include "robot/mesh_topology.h"
-#include "robot/robot_model.h"
+#include "sphereguard/common/error.h"
+#include "sphereguard/robot/mesh_topology.h"
+#include "sphereguard/robot/robot_model.h"
 #include "support/test_support.h"
 #include "test_urdfs.h"
 

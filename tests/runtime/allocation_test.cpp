@@ -12,7 +12,7 @@
 #include <algorithm>
 #include <random>
 
-#include "runtime/controller.h"
+#include "sphereguard/runtime/controller.h"
 #include "runtime/test_models.h"
 
 // GCC cannot see that these new/delete replacements pair malloc with free consistently.

@@ -7,9 +7,9 @@
 #include <set>
 #include <tuple>
 
-#include "common/error.h"
-#include "runtime/controller.h"
-#include "runtime/formulas.h"
+#include "sphereguard/common/error.h"
+#include "sphereguard/runtime/controller.h"
+#include "sphereguard/runtime/formulas.h"
 #include "runtime/test_models.h"
 
 namespace sg::runtime {

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <limits>
 
-#include "runtime/formulas.h"
-#include "runtime/joint_limits.h"
+#include "sphereguard/runtime/formulas.h"
+#include "sphereguard/runtime/joint_limits.h"
 
 namespace sg::runtime {
 namespace {

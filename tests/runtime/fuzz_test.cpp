@@ -8,7 +8,7 @@
 #include <limits>
 #include <random>
 
-#include "runtime/controller.h"
+#include "sphereguard/runtime/controller.h"
 #include "runtime/test_models.h"
 
 namespace sg::runtime {

@@ -12,7 +12,7 @@
 #include <cstdlib>
 #include <random>
 
-#include "runtime/controller.h"
+#include "sphereguard/runtime/controller.h"
 #include "runtime/test_models.h"
 
 namespace sg::runtime {

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <random>
 
-#include "runtime/controller.h"
-#include "runtime/guard.h"
+#include "sphereguard/runtime/controller.h"
+#include "sphereguard/runtime/guard.h"
 #include "runtime/test_models.h"
 
 namespace sg::runtime {

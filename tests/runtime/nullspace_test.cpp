@@ -5,7 +5,7 @@
 
 #include <random>
 
-#include "runtime/controller.h"
+#include "sphereguard/runtime/controller.h"
 #include "runtime/test_models.h"
 
 namespace sg::runtime {

@@ -5,7 +5,7 @@
 // positive on the same run.
 #include <gtest/gtest.h>
 
-#include "runtime/controller.h"
+#include "sphereguard/runtime/controller.h"
 #include "runtime/test_models.h"
 
 namespace sg::runtime {

@@ -8,9 +8,9 @@
 #include <random>
 #include <vector>
 
-#include "runtime/controller.h"
-#include "runtime/pair_scan.h"
-#include "runtime/segment_distance.h"
+#include "sphereguard/runtime/controller.h"
+#include "sphereguard/runtime/pair_scan.h"
+#include "sphereguard/runtime/segment_distance.h"
 #include "runtime/test_models.h"
 
 namespace sg::runtime {

@@ -9,8 +9,8 @@
 #include <cstdio>
 #include <random>
 
-#include "runtime/controller.h"
-#include "runtime/formulas.h"
+#include "sphereguard/runtime/controller.h"
+#include "sphereguard/runtime/formulas.h"
 #include "runtime/test_models.h"
 
 namespace sg::runtime {

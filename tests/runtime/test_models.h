@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "config/control_model.h"
-#include "kinematics/chain.h"
-#include "runtime/controller.h"
+#include "sphereguard/config/control_model.h"
+#include "sphereguard/kinematics/chain.h"
+#include "sphereguard/runtime/controller.h"
 
 namespace sg::test {
 

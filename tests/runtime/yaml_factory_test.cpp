@@ -4,9 +4,10 @@
 
 #include <random>
 
-#include "common/error.h"
-#include "config/control_yaml.h"
-#include "runtime/controller.h"
+#include "sphereguard/common/error.h"
+#include "sphereguard/config/control_document.h"
+#include "sphereguard/config/control_yaml.h"
+#include "sphereguard/runtime/controller.h"
 #include "runtime/test_models.h"
 #include "support/test_support.h"
 
@@ -15,7 +16,7 @@ namespace {
 
 TEST(RuntimeYaml, ModelFromYamlMatchesModelInCode) {
   test::TempDir dir;
-  config::ControlModel source = test::makeTwoArmModel(10);
+  config::ControlDocument source{test::makeTwoArmModel(10)};  // a file of the model alone
   source.controller.beta_guard = 0.35;
   source.controller.rate_hz = 100;
   test::setAccelerationLimits(source, 6.5);

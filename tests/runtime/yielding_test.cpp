@@ -6,7 +6,7 @@
 #include <cmath>
 #include <vector>
 
-#include "runtime/controller.h"
+#include "sphereguard/runtime/controller.h"
 #include "runtime/test_models.h"
 
 namespace sg::runtime {

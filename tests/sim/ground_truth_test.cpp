@@ -4,7 +4,7 @@
 #include <cmath>
 #include <random>
 
-#include "sim/mesh_ground_truth.h"
+#include "sphereguard/sim/mesh_ground_truth.h"
 #include "sim_fixtures.h"
 
 namespace sg::sim {

@@ -8,12 +8,12 @@
 #include <sstream>
 #include <string>
 
-#include "common/error.h"
-#include "sim/scenario.h"
-#include "sim/sequential_check.h"
-#include "sim/sim_controller.h"
-#include "sim/simulator.h"
-#include "sim/trace.h"
+#include "sphereguard/common/error.h"
+#include "sphereguard/sim/scenario.h"
+#include "sphereguard/sim/sequential_check.h"
+#include "sphereguard/sim/sim_controller.h"
+#include "sphereguard/sim/simulator.h"
+#include "sphereguard/sim/trace.h"
 #include "sim_fixtures.h"
 
 namespace sg::sim {

@@ -5,12 +5,12 @@
 
 #include <memory>
 
-#include "robot/robot_config.h"
-#include "sim/coarse_sphere_model.h"
-#include "sim/conservativeness_audit.h"
-#include "sim/scenario.h"
-#include "sim/simulator.h"
-#include "sim/validation.h"
+#include "sphereguard/robot/robot_config.h"
+#include "sphereguard/sim/coarse_sphere_model.h"
+#include "sphereguard/sim/conservativeness_audit.h"
+#include "sphereguard/sim/scenario.h"
+#include "sphereguard/sim/simulator.h"
+#include "sphereguard/sim/validation.h"
 #include "support/test_support.h"
 
 namespace sg::sim {

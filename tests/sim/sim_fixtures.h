@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "config/control_model.h"
-#include "kinematics/chain.h"
-#include "robot/mesh.h"
+#include "sphereguard/config/control_model.h"
+#include "sphereguard/kinematics/chain.h"
+#include "sphereguard/robot/mesh.h"
 
 namespace sg::test {
 

@@ -4,19 +4,19 @@
 #include <cmath>
 #include <memory>
 
-#include "common/error.h"
-#include "runtime/segment_distance.h"
-#include "sim/baseline_controllers.h"
-#include "sim/home_check.h"
-#include "sim/home_search.h"
-#include "sim/mesh_ground_truth.h"
-#include "sim/sequential_check.h"
-#include "sim/metrics.h"
-#include "sim/validation.h"
-#include "sim/scenario.h"
-#include "sim/simulation_config.h"
-#include "sim/simulator.h"
-#include "sim/sphere_gap.h"
+#include "sphereguard/common/error.h"
+#include "sphereguard/runtime/segment_distance.h"
+#include "sphereguard/sim/baseline_controllers.h"
+#include "sphereguard/sim/home_check.h"
+#include "sphereguard/sim/home_search.h"
+#include "sphereguard/sim/mesh_ground_truth.h"
+#include "sphereguard/sim/sequential_check.h"
+#include "sphereguard/sim/metrics.h"
+#include "sphereguard/sim/validation.h"
+#include "sphereguard/sim/scenario.h"
+#include "sphereguard/sim/simulation_config.h"
+#include "sphereguard/sim/simulator.h"
+#include "sphereguard/sim/sphere_gap.h"
 #include "sim_fixtures.h"
 
 namespace sg::sim {

@@ -5,14 +5,15 @@
 
 #include <cmath>
 
-#include "common/error.h"
-#include "config/control_yaml.h"
-#include "runtime/controller_model.h"
-#include "sim/scenario.h"
+#include "sphereguard/common/error.h"
+#include "sphereguard/config/control_document.h"
+#include "sphereguard/config/control_yaml.h"
+#include "sphereguard/runtime/controller_model.h"
+#include "sphereguard/sim/scenario.h"
 #include "sim/sim_fixtures.h"
-#include "sim/sim_setup.h"
-#include "sim/tuner.h"
-#include "sim/tuning_config.h"
+#include "sphereguard/sim/sim_setup.h"
+#include "sphereguard/sim/tuner.h"
+#include "sphereguard/sim/tuning_config.h"
 #include "support/test_support.h"
 
 namespace sg::sim {
@@ -239,14 +240,14 @@ TEST(Tuner, OnBaxterTheTunedSettingKeepsTheClearanceOnAHeldOutBatch) {
 }
 
 TEST(Tuner, TunedYamlLoadsInTheRuntimeUnchanged) {
-  const config::ControlModel base = test::makeTestModel(0.6);
+  const config::ControlDocument base{test::makeTestModel(0.6)};
   const auto groups = marginGroups(base);
   TuningParameters p = currentParameters(base, groups.size());
   p.rho = 0.031;
   p.alpha = 7.25;
   p.v_max = 0.33;
   p.margin_scale[0] = 0.7;
-  const config::ControlModel tuned = applyParameters(base, groups, p);
+  const config::ControlDocument tuned = applyParameters(base, groups, p);
   test::TempDir dir;
   const auto path = dir.path() / "tuned.yaml";
   config::writeControlYaml(path, tuned);
