@@ -1,6 +1,6 @@
 # Builds the control model (DESIGN.md section 3): spheres onto the arms' chain frames, the
 # ignored pairs by sampling, where a robot and its config come from (flags or what a spheres
-# file records), and the cuRobo robot config and XRDF from a built model.
+# file records), and the cuRobo robot config, XRDF and MoveIt disabled pairs of a built model.
 add_library(sphereguard_model
   control_model_builder.cpp
   robot_source.cpp
