@@ -12,6 +12,7 @@
 #include <string>
 #include <string_view>
 
+/// sphereguard: sphere models of robots and dual-arm self-collision avoidance on them.
 namespace sg {
 
 /// What was wrong.

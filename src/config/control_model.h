@@ -13,6 +13,7 @@
 #include "sphereguard/config/sphere.h"
 #include "sphereguard/kinematics/chain.h"
 
+/// The control-point model and its YAML.
 namespace sg::config {
 
 inline constexpr const char* kFormatName = "sphereguard-control-points";  ///< the YAML's `format`

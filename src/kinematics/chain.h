@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+/// Serial kinematic chains: forward kinematics and Jacobians.
 namespace sg::kin {
 
 /// A moving joint's kind (fixed joints are folded into the next joint's origin).

@@ -5,6 +5,7 @@
 /// is what makes Controller::update allocation-free.
 #include <Eigen/Core>
 
+/// The runtime controller: one update() per control tick.
 namespace sg::runtime {
 
 inline constexpr int kMaxDof = 12;          ///< joints per arm
