@@ -19,6 +19,11 @@ add_executable(sphereguard
   tune_command.cpp)
 target_link_libraries(sphereguard PRIVATE CLI11::CLI11 sphereguard::common sphereguard::robot sphereguard::fit
   sphereguard::config sphereguard::model sphereguard::sim sphereguard::report)
+# The command's own code parses flags and prints; every heavy loop is in the libraries. At
+# -O1 -g1 its files compile in half the time (CLI11 is header-only and instantiated in each).
+if(CMAKE_BUILD_TYPE MATCHES "Rel")
+  target_compile_options(sphereguard PRIVATE -O1 -g1)
+endif()
 # The executable sits at build/sphereguard, where the README and scripts expect it.
 set_target_properties(sphereguard PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
