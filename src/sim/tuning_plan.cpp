@@ -19,12 +19,10 @@ TuningPlan planTuning(const SimSetup& setup, const ScenarioSet& scenarios, Tunin
   plan.tuning.seed = seed;
   plan.tuning.simulation = simulationOptionsFor(setup.simulation, duration);
 
-  plan.seed = seed;
   plan.holdout_seed = holdout_seed.value_or(seed + 1000003);
   if (plan.holdout_seed == seed)
     throw Error(ErrorKind::Usage, "--holdout-seed", std::to_string(plan.holdout_seed), "must differ from --seed");
   plan.training = scenarios.standardAndRandom(seed, config.batch);
-  plan.standard_count = plan.training.size() - static_cast<size_t>(config.batch);
   plan.holdout = scenarios.randomBatch(plan.holdout_seed, config.holdout_batch);
   return plan;
 }
@@ -32,8 +30,9 @@ TuningPlan planTuning(const SimSetup& setup, const ScenarioSet& scenarios, Tunin
 std::string describeTuningPlan(const TuningPlan& plan, const config::ControlModel& model) {
   const TuningConfig& config = plan.tuning.config;
   std::ostringstream out;
-  out << "tune: " << plan.training.size() << " training scenarios (" << plan.standard_count << " standard + "
-      << config.batch << " random, seed " << plan.seed << "), " << plan.holdout.size() << " held-out (seed "
+  const size_t standard = plan.training.size() - static_cast<size_t>(config.batch);
+  out << "tune: " << plan.training.size() << " training scenarios (" << standard << " standard + "
+      << config.batch << " random, seed " << plan.tuning.seed << "), " << plan.holdout.size() << " held-out (seed "
       << plan.holdout_seed << "); controller " << config::controllerModeName(model.controller.mode) << ", "
       << config.evaluations << " evaluations (the config's setting, " << config.screeningCount()
       << " screening points, then a local " << tuningAlgorithmName(config.algorithm)

@@ -18,8 +18,7 @@ struct TuningPlan {
   TuningOptions tuning;
   std::vector<Scenario> training;  // the standard scenarios, then `config.batch` random ones
   std::vector<Scenario> holdout;   // `config.holdout_batch` random ones of another seed
-  size_t standard_count = 0;
-  uint64_t seed = 1, holdout_seed = 0;
+  uint64_t holdout_seed = 0;       // (the training batch's seed is tuning.seed)
   // The model's guard keeps sphere gaps of at least the required clearance, which keeps the
   // true clearance on any batch (the spheres enclose the meshes): the search then demands just
   // the clearance on its batch, unless the config or flags say otherwise.
