@@ -3,9 +3,11 @@
 // counts; the Panda's frontier (spheres per link 4, 8, 16, 32) and its budget spread by need;
 // NLopt's center searches compared on the Panda.
 //
-// Counters: excess_ratio, coverage, certified_gap_bound_mm, spheres (totals), excess:LINK and
-// n:LINK per link, cpu_seconds (all threads of the process during the fit) and load_average
-// (the machine is shared: wall time alone says little about the fit).
+// Counters: excess_ratio, coverage, certified_gap_bound_mm, spheres (totals), protrusion_mm
+// (the largest over the robot) and protrusion_off_base_mm (over every link but the root
+// body), excess:LINK, n:LINK and protrusion_mm:LINK per link, cpu_seconds (all threads of
+// the process during the fit) and load_average (the machine is shared: wall time alone says
+// little about the fit).
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 
@@ -50,6 +52,19 @@ double loadAverage() {
   return one_minute;
 }
 
+// Fit v1 as it was before the protrusion objective and the speed work (issue 19): the excess
+// volume alone, 40 000 grid and lattice points, 3 starts refined, every start through every
+// coarse round, each finger fitted on its own. The code's own speed-ups (the per-block
+// sphere table) apply to it as well, so this understates the gain.
+void useFitV1(sg::fit::RobotFitOptions& options) {
+  options.link.objective = sg::fit::FitObjective::Volume;
+  options.link.volume_points = 40000;
+  options.link.refine_samples = 40000;
+  options.link.refined_starts = 3;
+  options.link.halving = false;
+  options.share_copies = false;
+}
+
 // Every moving body with geometry, the arms as `inspect` proposes them.
 sg::fit::RobotFitOptions optionsFor(const sg::robot::RobotModel& model, GeometryKind kind) {
   sg::fit::RobotFitOptions options;
@@ -63,6 +78,8 @@ sg::fit::RobotFitOptions optionsFor(const sg::robot::RobotModel& model, Geometry
   if (const char* e = std::getenv("SG_BENCH_SURFACE")) options.link.surface_samples = std::atoi(e);
   if (const char* e = std::getenv("SG_BENCH_LATTICE")) options.link.refine_samples = std::atoi(e);
   if (const char* e = std::getenv("SG_BENCH_VOLUME")) options.link.volume_points = std::atoi(e);
+  if (const char* e = std::getenv("SG_BENCH_OBJECTIVE")) options.link.objective = sg::fit::parseFitObjective(e);
+  if (std::getenv("SG_BENCH_V1") != nullptr) useFitV1(options);
   std::set<std::string> in_arms;
   int index = 0;
   for (const auto& arm : model.proposeArms()) {
@@ -108,10 +125,15 @@ void fitRobotBenchmark(benchmark::State& state, const std::string& urdf, Geometr
   state.counters["coverage"] = set.total.surface_coverage;
   state.counters["certified_gap_bound_mm"] = set.total.certified_gap_bound * 1000;
   state.counters["spheres"] = set.total.n;
+  state.counters["protrusion_mm"] = set.total.protrusion_max * 1000;
+  double off_base = 0;
   for (const auto& link : set.links) {
     state.counters["excess:" + link.link] = link.metrics.excess_ratio;
     state.counters["n:" + link.link] = link.metrics.n;
+    state.counters["protrusion_mm:" + link.link] = link.metrics.protrusion_max * 1000;
+    if (link.link != model.rootLink()) off_base = std::max(off_base, link.metrics.protrusion_max);
   }
+  state.counters["protrusion_off_base_mm"] = off_base * 1000;
   state.SetLabel(method == FitMethod::Cylinder ? "cylinder" : "optimized");
 }
 
@@ -125,6 +147,42 @@ void BM_PandaPerLink(benchmark::State& state) {
 BENCHMARK(BM_PandaPerLink)
     ->ArgsProduct({{4, 8, 16, 32}, {0, 1}})
     ->ArgNames({"per_link", "cylinder"})
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1);
+
+// The whole Panda at 8 per link, fit v1 (range(0) = 1) beside today's default (0), in one run.
+void BM_PandaFitVersions(benchmark::State& state) {
+  const bool v1 = state.range(0) == 1;
+  fitRobotBenchmark(state, "panda/franka_panda.urdf", GeometryKind::Collision, SphereBudget::PerLink, 8,
+                    FitMethod::Optimized, [&](sg::fit::RobotFitOptions& options) {
+                      if (v1) useFitV1(options);
+                    });
+  state.SetLabel(v1 ? "fit v1" : "fit v2 (default)");
+}
+BENCHMARK(BM_PandaFitVersions)->Arg(1)->Arg(0)->ArgName("v1")->Unit(benchmark::kSecond)->Iterations(1);
+
+// The frontier of total excess against the largest protrusion on the Panda: range(0) spheres
+// per link (8, 16), range(1) the objective: 0 volume, 1 balanced, 2-5 protrusion with the cap
+// at 0.2, 0.25, 0.3, 0.35 of each link's cylinder radius.
+void BM_PandaProtrusionFrontier(benchmark::State& state) {
+  const int variant = static_cast<int>(state.range(1));
+  const double shares[] = {0.2, 0.25, 0.3, 0.35};
+  std::string label;
+  fitRobotBenchmark(state, "panda/franka_panda.urdf", GeometryKind::Collision, SphereBudget::PerLink,
+                    static_cast<int>(state.range(0)), FitMethod::Optimized, [&](sg::fit::RobotFitOptions& options) {
+                      if (variant == 0) options.link.objective = sg::fit::FitObjective::Volume;
+                      if (variant == 1) options.link.objective = sg::fit::FitObjective::Balanced;
+                      if (variant >= 2) {
+                        options.link.objective = sg::fit::FitObjective::Protrusion;
+                        options.link.protrusion_share = shares[variant - 2];
+                      }
+                    });
+  label = variant == 0 ? "volume" : variant == 1 ? "balanced" : "protrusion, cap " + std::to_string(shares[variant - 2]).substr(0, 4) + " r_c";
+  state.SetLabel(label);
+}
+BENCHMARK(BM_PandaProtrusionFrontier)
+    ->ArgsProduct({{8, 16}, {0, 1, 2, 3, 4, 5}})
+    ->ArgNames({"per_link", "objective"})
     ->Unit(benchmark::kSecond)
     ->Iterations(1);
 

@@ -49,7 +49,8 @@ void runFit(const FitCommandOptions& cmd) {
   printWarnings(plan.warnings);
   for (const auto& line : plan.said) std::cout << line << "\n";
   std::cout << "fitting " << robot::geometryKindName(options.geometry) << " geometry, method "
-            << fit::fitMethodName(options.method) << ", seed " << options.seed << ", " << options.threads
+            << fit::fitMethodName(options.method) << fit::describeObjective(options)
+            << ", seed " << options.seed << ", " << options.threads
             << " thread(s)\n";
   fit::SphereSet set = fit::fitRobot(model, options, [](const fit::LinkSpheres& link) {
     std::cout << fit::linkProgressLine(link) << std::flush;
@@ -103,6 +104,14 @@ void registerFitCommand(CLI::App& app) {
   cmd->add_option("--out", options->out, "Output folder")->required();
   cmd->add_option("--method", options->fit.method, "optimized (default) or cylinder (the paper's model)")
       ->check(CLI::IsMember({"optimized", "cylinder"}));
+  cmd->add_option("--objective", options->fit.objective,
+                  "What the optimized fit minimizes: volume (the excess volume), protrusion (the excess volume,\n"
+                  "no sphere more than --max-protrusion proud of the surface) or balanced (default: the excess\n"
+                  "volume and the largest protrusion, weighted)")
+      ->check(CLI::IsMember({"volume", "protrusion", "balanced"}));
+  cmd->add_option("--max-protrusion", options->fit.max_protrusion,
+                  "The protrusion cap [m] of every link (protrusion: default 0.3 x each link's cylinder radius;\n"
+                  "balanced: default none)");
   cmd->add_option("--spheres-per-arm", options->fit.spheres_per_arm, "Spheres per arm, spread over its links by need (default 10); the body links share as many");
   cmd->add_option("--spheres-per-link", options->fit.spheres_per_link, "The same number of spheres on every link");
   cmd->add_option("--spheres-total", options->fit.spheres_total, "Spheres for the whole robot, spread by need");

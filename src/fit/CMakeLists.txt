@@ -6,6 +6,7 @@ add_library(sphereguard_fit
   cylinder_model.cpp
   link_fitter.cpp
   certification.cpp
+  congruence.cpp
   metrics.cpp
   mirror.cpp
   robot_fitter.cpp

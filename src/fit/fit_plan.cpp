@@ -1,6 +1,7 @@
 #include "sphereguard/fit/fit_plan.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <set>
 
 #include "sphereguard/common/error.h"
@@ -91,6 +92,12 @@ RobotFitOptions fitOptions(const FitRequest& cmd, const robot::RobotModel& model
   options.method = !cmd.method.empty() ? robot::parseFitMethod(cmd.method)
                    : config                ? config->fit.method
                                            : robot::FitMethod::Optimized;
+  options.link.objective = !cmd.objective.empty() ? robot::parseFitObjective(cmd.objective)
+                           : config                   ? config->fit.objective
+                                                      : robot::FitObjective::Balanced;
+  const std::optional<double> cap = cmd.max_protrusion ? cmd.max_protrusion : config ? config->fit.max_protrusion : std::nullopt;
+  if (cap && !(*cap > 0)) throw Error(ErrorKind::Usage, "fit", "--max-protrusion", "must be positive (metres)");
+  options.link.max_protrusion = cap.value_or(0.0);
 
   const int given = (cmd.spheres_per_arm ? 1 : 0) + (cmd.spheres_per_link ? 1 : 0) + (cmd.spheres_total ? 1 : 0) +
                     (cmd.tolerance ? 1 : 0);
@@ -185,6 +192,19 @@ FitPlan planRobotFit(const FitRequest& request, const robot::RobotModel& model,
   plan.options = fitOptions(request, model, config, plan.said, plan.arms);
   requireFittableGeometry(request, model, config, plan.options, plan.warnings);
   return plan;
+}
+
+std::string describeObjective(const RobotFitOptions& options) {
+  if (options.method != FitMethod::Optimized) return "";
+  const LinkFitOptions& link = options.link;
+  std::string out = std::string(", objective ") + fitObjectiveName(link.objective);
+  char cap[96] = "";
+  if (link.objective == FitObjective::Volume) return out;
+  if (link.max_protrusion > 0)
+    std::snprintf(cap, sizeof cap, ", protrusion cap %.1f mm", 1e3 * link.max_protrusion);
+  else if (link.objective == FitObjective::Protrusion)
+    std::snprintf(cap, sizeof cap, ", protrusion cap %.2g x each link's cylinder radius", link.protrusion_share);
+  return out + cap;
 }
 
 }  // namespace sg::fit

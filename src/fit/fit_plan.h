@@ -18,6 +18,8 @@ namespace sg::fit {
 struct FitRequest {
   std::string geometry;                  // collision | visual
   std::string method;                    // a FitMethod name
+  std::string objective;                 // a FitObjective name
+  std::optional<double> max_protrusion;  // [m]
   std::optional<int> spheres_per_arm, spheres_per_link, spheres_total;  // at most one budget
   std::optional<double> tolerance;
   std::optional<uint64_t> seed;
@@ -39,5 +41,9 @@ struct FitPlan {
 // without geometry), and the URDF's link lookup errors for an unknown --links entry.
 FitPlan planRobotFit(const FitRequest& request, const robot::RobotModel& model,
                      const std::optional<robot::RobotConfig>& config);
+
+// ", objective balanced, protrusion cap 0.3 x cylinder radius" (or "... cap 20.0 mm"); empty
+// for the cylinder method, which has no objective.
+std::string describeObjective(const RobotFitOptions& options);
 
 }  // namespace sg::fit

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <numbers>
 #include <random>
@@ -14,10 +15,24 @@
 #include "sphereguard/fit/coverage_samples.h"
 #include "sphereguard/fit/cylinder_model.h"
 
-// The method: k-means++ starts and the cylinder model, screened by coarse LD_MMA rounds; the
-// best 3 refined jointly (centers and radii) with the last rounds on a lattice of the
-// surface; then 2 swaps of the smallest sphere. The runs that chose it: docs/fit_experiments.md.
+// The method: k-means++ starts and the cylinder model, screened by coarse LD_MMA rounds (the
+// better half going on after each); the best 2 refined jointly (centers and radii) with the
+// last rounds on a lattice of the surface; then 2 swaps of the smallest sphere. The runs
+// that chose it: docs/fit_experiments.md.
 namespace sg::fit {
+
+namespace {
+// Balanced's price of the largest protrusion bound, per square metre of the link's surface:
+// lowering the level by 1 mm is worth as much excess volume as a shell of 0.1 mm over the
+// link. The frontier that chose it: docs/fit_experiments.md.
+constexpr double kLevelPricePerArea = 0.1;
+// A set past the cap (the optimizer could not meet it, or the cover grew it) ranks as if a
+// shell of ten times the overshoot covered the link: behind every set that meets it.
+constexpr double kOverCapPricePerArea = 10;
+// The soft maximum of the spheres' protrusion bounds exceeds the largest by at most
+// ln(n)/this: 1 mm for 8 spheres.
+constexpr double kSoftMaxSharpness = 2000;  // [1/m]
+}  // namespace
 
 const char* centerOptimizerName(CenterOptimizer optimizer) {
   switch (optimizer) {
@@ -71,11 +86,19 @@ struct ExteriorBlock {
   double x = 0, y = 0, z = 0, radius = 0;
 };
 
+// A sphere that reaches into a block, with what the per-point test needs precomputed.
+struct ReachingSphere {
+  double x, y, z;
+  double outer, outer2;  // r + half the ramp, squared
+  double inner2;         // (r − half)², or −1 when r < half (no point is deeper than the ramp)
+  int index;
+};
+
 // The spheres that reach into a block (with the ramp's half width), written to `reach`;
 // true instead when one sphere holds the whole block deeper than the half width, so that
 // every point of it counts fully (and carries no gradient).
 bool spheresReaching(const ExteriorBlock& block, const double* c, const double* r, int k, double half,
-                     std::vector<int>& reach) {
+                     std::vector<ReachingSphere>& reach) {
   reach.clear();
   for (int i = 0; i < k; ++i) {
     const double outer = r[i] + half + block.radius;
@@ -85,7 +108,9 @@ bool spheresReaching(const ExteriorBlock& block, const double* c, const double* 
     if (d2 >= outer * outer) continue;
     const double inner = r[i] - half - block.radius;
     if (inner > 0 && d2 <= inner * inner) return true;
-    reach.push_back(i);
+    const double point_outer = r[i] + half, point_inner = r[i] - half;
+    reach.push_back({c[3 * i], c[3 * i + 1], c[3 * i + 2], point_outer, point_outer * point_outer,
+                     point_inner >= 0 ? point_inner * point_inner : -1.0, i});
   }
   return false;
 }
@@ -160,6 +185,8 @@ struct LinkFitter::Impl {
   ExteriorGrid coarse_grid;   // the same at a quarter of the points, for the coarse joint rounds
   Eigen::AlignedBox3d box;    // where centers may go
   double scale = 1;           // link size (box diagonal)
+  double protrusion_cap = 0;  // [m] 0: no cap on the spheres' protrusion
+  double level_price = 0;     // [m³/m] Balanced's price of the largest protrusion (JointObjective::protrusionTerms)
 };
 
 namespace {
@@ -262,7 +289,7 @@ double beyondBoxVolume(const Eigen::AlignedBox3d& box, const double* c, const do
 // that reaches a point deepest (its ramp carries the gradient). `grad` (4k values, may be
 // null) is added to; `reach` is scratch.
 double excessVolume(const LinkFitter::Impl& impl, const ExteriorGrid& grid, const double* c, const double* r, int k,
-                    double* grad, std::vector<int>& reach) {
+                    double* grad, std::vector<ReachingSphere>& reach) {
   const double h = grid.ramp, inv_h = 1.0 / h, half = 0.5 * h, w = grid.cell_volume;
   const PointArrays& e = grid.points;
   double excess = 0;
@@ -275,22 +302,21 @@ double excessVolume(const LinkFitter::Impl& impl, const ExteriorGrid& grid, cons
     for (size_t j = block.begin; j < block.end; ++j) {
       double m = 0, md = 0;
       int arg = -1;
-      for (const int i : reach) {
-        const double dx = e.x[j] - c[3 * i], dy = e.y[j] - c[3 * i + 1], dz = e.z[j] - c[3 * i + 2];
+      for (const ReachingSphere& sphere : reach) {
+        const double dx = e.x[j] - sphere.x, dy = e.y[j] - sphere.y, dz = e.z[j] - sphere.z;
         const double d2 = dx * dx + dy * dy + dz * dz;
-        const double outer = r[i] + half, inner = r[i] - half;
-        if (outer <= 0 || d2 >= outer * outer) continue;
-        if (inner >= 0 && d2 <= inner * inner) {  // deeper than the ramp: fully inside
+        if (d2 >= sphere.outer2) continue;
+        if (d2 <= sphere.inner2) {  // deeper than the ramp: fully inside
           m = 1;
           arg = -1;
           break;
         }
         const double d = std::sqrt(d2);
-        const double mi = (outer - d) * inv_h;
+        const double mi = (sphere.outer - d) * inv_h;
         if (mi > m) {
           m = mi;
           md = d;
-          arg = i;
+          arg = sphere.index;
         }
       }
       excess += m;
@@ -309,7 +335,7 @@ double excessVolume(const LinkFitter::Impl& impl, const ExteriorGrid& grid, cons
 }
 
 double exteriorVolume(const LinkFitter::Impl& impl, const double* centers, const double* radii, int k) {
-  std::vector<int> reach;
+  std::vector<ReachingSphere> reach;
   return excessVolume(impl, impl.grid, centers, radii, k, nullptr, reach);
 }
 
@@ -373,14 +399,55 @@ struct JointObjective {
   const PointArrays* samples = nullptr;  // the points that must be covered this round
   double sample_area = 0;                // area each of them stands for
   std::vector<int> last_cover;           // per point, the sphere that covered it last (a hint)
-  std::vector<int> reach;                // scratch: the spheres reaching into a block
+  std::vector<ReachingSphere> reach;     // scratch: the spheres reaching into a block
+  std::vector<double> levels;              // scratch: the protrusion bound of each sphere
+  std::vector<Eigen::Vector3d> directions; // scratch: ∇sd at each center
   int evaluations = 0;
-  JointObjective(const LinkFitter::Impl& i, int spheres) : impl(i), k(spheres) {}
+  JointObjective(const LinkFitter::Impl& i, int spheres)
+      : impl(i), k(spheres), levels(static_cast<size_t>(spheres)), directions(static_cast<size_t>(spheres)) {}
 
   void use(const PointArrays& points, double area) {
     samples = &points;
     sample_area = area;
     last_cover.assign(points.size(), 0);
+  }
+
+  // How far each sphere stands proud of the surface, bounded: sphere i reaches at most
+  // l_i = r_i + sd(c_i) past it (sd the signed distance of its center, negative inside;
+  // exact where the solid is convex around the sphere, an upper bound elsewhere). The cap
+  // enters as a penalty like the cover's, μ/2 · A · Σ max(0, l_i − cap)², A the link's area;
+  // Balanced adds its price of the largest l_i (a soft maximum within about a millimetre):
+  // a weighted minimax of the excess volume and the protrusion.
+  double protrusionTerms(const double* c, const double* r, double* grad) {
+    double level_max = -std::numeric_limits<double>::infinity();
+    for (int i = 0; i < k; ++i) {
+      Eigen::Vector3d direction;
+      levels[static_cast<size_t>(i)] = r[i] + impl.shape->signedDistance({c[3 * i], c[3 * i + 1], c[3 * i + 2]}, direction);
+      directions[static_cast<size_t>(i)] = direction;
+      level_max = std::max(level_max, levels[static_cast<size_t>(i)]);
+    }
+    double value = 0;
+    const double weight = mu * impl.shape->area();
+    // ∂l_i/∂c_i = ∇sd(c_i), ∂l_i/∂r_i = 1; `slope` is ∂(term)/∂l_i.
+    auto addSlope = [&](int i, double slope) {
+      if (grad == nullptr) return;
+      for (int d = 0; d < 3; ++d) grad[3 * i + d] += slope * directions[static_cast<size_t>(i)][d];
+      grad[3 * k + i] += slope;
+    };
+    for (int i = 0; i < k; ++i) {
+      const double over = levels[static_cast<size_t>(i)] - impl.protrusion_cap;
+      if (over <= 0) continue;
+      value += 0.5 * weight * over * over;
+      addSlope(i, weight * over);
+    }
+    if (impl.level_price > 0) {
+      double sum = 0;
+      for (int i = 0; i < k; ++i) sum += std::exp(kSoftMaxSharpness * (levels[static_cast<size_t>(i)] - level_max));
+      value += impl.level_price * (level_max + std::log(sum) / kSoftMaxSharpness);
+      for (int i = 0; i < k; ++i)
+        addSlope(i, impl.level_price * std::exp(kSoftMaxSharpness * (levels[static_cast<size_t>(i)] - level_max)) / sum);
+    }
+    return value;
   }
 
   double operator()(const double* x, double* grad) {
@@ -389,6 +456,7 @@ struct JointObjective {
     const double* r = x + 3 * k;
     if (grad != nullptr) std::fill(grad, grad + 4 * k, 0.0);
     double value = excessVolume(impl, *grid, c, r, k, grad, reach);
+    if (impl.protrusion_cap > 0) value += protrusionTerms(c, r, grad);
     const PointArrays& s = *samples;
     const double weight = mu * sample_area;
     for (size_t j = 0; j < s.size(); ++j) {
@@ -467,13 +535,34 @@ PointArrays nearBoundary(const PointArrays& points, const std::vector<double>& x
   return near;
 }
 
-// Grows radii so every point is covered (each point grows the sphere that needs the least
-// growth).
-void coverPoints(const std::vector<Eigen::Vector3d>& points, std::vector<Sphere>& spheres) {
+// Grows radii so every point is covered: each uncovered point grows the sphere that needs
+// the least growth, among those that stay within the protrusion cap (r + sd(c) ≤ cap) if
+// any can, else among all.
+void coverPoints(const LinkFitter::Impl& impl, const std::vector<Eigen::Vector3d>& points, std::vector<Sphere>& spheres) {
+  const bool capped = impl.protrusion_cap > 0;
+  std::vector<double> depth_room;  // per sphere, cap − sd(c): the radius it may grow to
+  if (capped)
+    for (const auto& s : spheres) depth_room.push_back(impl.protrusion_cap - impl.shape->signedDistance(s.center));
   for (const auto& p : points) {
     int nearest = -1;
     const double gap = unionGap(p, spheres, nearest);
-    if (gap > 0) spheres[static_cast<size_t>(nearest)].radius += gap;
+    if (!(gap > 0)) continue;
+    int chosen = nearest;
+    if (capped && spheres[static_cast<size_t>(nearest)].radius + gap > depth_room[static_cast<size_t>(nearest)]) {
+      double least = std::numeric_limits<double>::infinity();
+      for (size_t i = 0; i < spheres.size(); ++i) {
+        const double needed = (p - spheres[i].center).norm();
+        if (needed <= depth_room[i] && needed - spheres[i].radius < least) {
+          least = needed - spheres[i].radius;
+          chosen = static_cast<int>(i);
+        }
+      }
+    }
+    Sphere& grown = spheres[static_cast<size_t>(chosen)];
+    if (chosen == nearest)
+      grown.radius += gap;
+    else
+      grown.radius = std::max(grown.radius, (p - grown.center).norm());
   }
 }
 
@@ -519,10 +608,13 @@ class JointRefinement {
     budget_ = std::max(20, static_cast<int>(effort * (impl.options.joint_evaluations + 10 * static_cast<int>(dim))));
   }
 
-  void coarse() {
+  static constexpr int kCoarseRounds = 3;
+  // Coarse round `round` (0, 1, 2), on the coverage samples and the coarse grid.
+  void coarse(int round) {
+    static constexpr double kMu[kCoarseRounds] = {2e2, 2e3, 2e4};
     objective_.grid = &impl_.coarse_grid;
-    objective_.use(impl_.samples, impl_.sample_area);
-    for (double mu : {2e2, 2e3, 2e4}) run(mu);
+    if (objective_.samples != &impl_.samples) objective_.use(impl_.samples, impl_.sample_area);
+    run(kMu[round]);
   }
 
   void fine() {
@@ -541,8 +633,8 @@ class JointRefinement {
   std::vector<Sphere> covered(bool lattice) const {
     std::vector<Sphere> spheres = unflatSpheres(x_);
     dropEmpty(spheres);
-    coverPoints(impl_.sample_points, spheres);
-    if (lattice) coverPoints(impl_.lattice_points, spheres);
+    coverPoints(impl_, impl_.sample_points, spheres);
+    if (lattice) coverPoints(impl_, impl_.lattice_points, spheres);
     return spheres;
   }
   int evaluations() const { return objective_.evaluations; }
@@ -754,6 +846,13 @@ LinkFitter::LinkFitter(const geometry::MeshShape& shape, const LinkFitOptions& o
                                  bounds.max() + Eigen::Vector3d::Constant(padding));
   impl.grid = buildExteriorGrid(shape, impl.box, options.volume_points);
   impl.coarse_grid = buildExteriorGrid(shape, impl.box, options.volume_points / 4);
+  if (options.method == FitMethod::Optimized && options.objective != FitObjective::Volume) {
+    // Balanced without a cap: the cylinder radius, which no sensible fit reaches.
+    impl.protrusion_cap = options.max_protrusion > 0                      ? options.max_protrusion
+                          : options.objective == FitObjective::Protrusion ? options.protrusion_share * impl.cylinder.radius
+                                                                          : impl.cylinder.radius;
+    if (options.objective == FitObjective::Balanced) impl.level_price = kLevelPricePerArea * shape.area();
+  }
 }
 
 LinkFitter::~LinkFitter() = default;
@@ -770,6 +869,17 @@ double LinkFitter::estimatedExcess(const std::vector<Sphere>& spheres) const {
   return exteriorVolume(*impl_, x.data(), r.data(), static_cast<int>(spheres.size()));
 }
 
+double LinkFitter::estimatedScore(const std::vector<Sphere>& spheres) const {
+  const Impl& impl = *impl_;
+  const double excess = estimatedExcess(spheres);
+  if (!(impl.protrusion_cap > 0)) return excess;
+  // The largest protrusion bound r_i + sd(c_i) (ProtrusionBound) is the level.
+  double level = 0;
+  for (const auto& s : spheres) level = std::max(level, s.radius + impl.shape->signedDistance(s.center));
+  return excess + impl.level_price * level + kOverCapPricePerArea * impl.shape->area() * std::max(0.0, level - impl.protrusion_cap);
+}
+double LinkFitter::protrusionCap() const { return impl_->protrusion_cap; }
+
 LinkFit LinkFitter::fit(int n, const std::vector<Sphere>* warm_start, double effort) const {
   const Impl& impl = *impl_;
   n = std::max(1, n);
@@ -777,6 +887,7 @@ LinkFit LinkFitter::fit(int n, const std::vector<Sphere>* warm_start, double eff
   if (impl.options.method == FitMethod::Cylinder) {
     result.spheres = cylinderModel(impl.cylinder, n);
     result.excess_volume = estimatedExcess(result.spheres);
+    result.score = result.excess_volume;
     result.method = "cylinder";
     return result;
   }
@@ -805,29 +916,49 @@ LinkFit LinkFitter::fit(int n, const std::vector<Sphere>* warm_start, double eff
     candidates.push_back(centerSearch(impl, starts, n, effort, result.evaluations));
     result.method += std::string(centerOptimizerName(impl.options.optimizer)) + " + ";
   }
-  result.method += std::string(jointOptimizerName(impl.options.joint)) + ", " + std::to_string(candidates.size()) + " starts)";
+  result.method += std::string(jointOptimizerName(impl.options.joint)) + ", " + std::to_string(candidates.size()) + " starts";
+  if (impl.protrusion_cap > 0) result.method += std::string(", ") + fitObjectiveName(impl.options.objective);
+  if (impl.options.objective == FitObjective::Protrusion || impl.options.max_protrusion > 0) {
+    char cap[64];
+    std::snprintf(cap, sizeof cap, ", cap %.1f mm", 1e3 * impl.protrusion_cap);
+    result.method += cap;
+  }
+  result.method += ")";
 
-  result.excess_volume = std::numeric_limits<double>::infinity();
+  result.score = std::numeric_limits<double>::infinity();
   auto consider = [&](std::vector<Sphere> spheres) {
     if (spheres.empty()) return;
-    const double excess = estimatedExcess(spheres);
-    if (excess < result.excess_volume) {
-      result.excess_volume = excess;
+    const double score = estimatedScore(spheres);
+    if (score < result.score) {
+      result.score = score;
       result.spheres = std::move(spheres);
     }
   };
   // Screen every start with the coarse rounds, refine the best on the lattice.
   auto refineBest = [&](const std::vector<std::vector<Sphere>>& from, size_t keep) {
     std::vector<std::unique_ptr<JointRefinement>> runs;
+    for (const auto& start : from) runs.push_back(std::make_unique<JointRefinement>(impl, start, effort));
+    // Successive halving: after each coarse round only the better half of the runs goes on
+    // (never fewer than `keep`); a run far behind after one round seldom wins.
+    std::vector<size_t> alive(runs.size());
+    for (size_t i = 0; i < alive.size(); ++i) alive[i] = i;
     std::vector<std::pair<double, size_t>> ranking;
-    for (size_t i = 0; i < from.size(); ++i) {
-      runs.push_back(std::make_unique<JointRefinement>(impl, from[i], effort));
-      runs.back()->coarse();
-      ranking.emplace_back(estimatedExcess(runs.back()->covered(false)), i);
+    for (int round = 0; round < JointRefinement::kCoarseRounds; ++round) {
+      ranking.clear();
+      for (const size_t i : alive) {
+        runs[i]->coarse(round);
+        ranking.emplace_back(estimatedScore(runs[i]->covered(false)), i);
+      }
+      std::sort(ranking.begin(), ranking.end());  // ties to the earlier start: deterministic
+      const bool last = round + 1 == JointRefinement::kCoarseRounds;
+      const size_t survivors = last                      ? std::min(keep, ranking.size())
+                               : impl.options.halving ? std::max(keep, (ranking.size() + 1) / 2)
+                                                       : ranking.size();
+      alive.clear();
+      for (size_t r = 0; r < std::min(survivors, ranking.size()); ++r) alive.push_back(ranking[r].second);
     }
-    std::sort(ranking.begin(), ranking.end());  // ties to the earlier start: deterministic
-    for (size_t r = 0; r < std::min(keep, ranking.size()); ++r) {
-      JointRefinement& run = *runs[ranking[r].second];
+    for (const size_t i : alive) {
+      JointRefinement& run = *runs[i];
       run.fine();
       consider(run.covered(true));
     }
@@ -836,7 +967,7 @@ LinkFit LinkFitter::fit(int n, const std::vector<Sphere>* warm_start, double eff
   if (impl.options.joint == JointOptimizer::None) {
     for (auto spheres : candidates) {
       dropEmpty(spheres);
-      coverPoints(impl.lattice_points, spheres);
+      coverPoints(impl, impl.lattice_points, spheres);
       consider(std::move(spheres));
     }
   } else {
@@ -868,16 +999,17 @@ LinkFit LinkFitter::fit(int n, const std::vector<Sphere>* warm_start, double eff
   // below the surface, and the certification will grow it. Grow it here for a second,
   // independent sample set, and keep the paper's cylinder model instead when the grown
   // set is no better: an optimized fit is never worse than the baseline.
-  coverPoints(coverageSamples(*impl.shape, 2 * impl.options.surface_samples, impl.options.seed ^ 0x51ED270B27FF3E1Dull),
+  coverPoints(impl, coverageSamples(*impl.shape, 2 * impl.options.surface_samples, impl.options.seed ^ 0x51ED270B27FF3E1Dull),
               result.spheres);
-  result.excess_volume = estimatedExcess(result.spheres);
+  result.score = estimatedScore(result.spheres);
   std::vector<Sphere> baseline = cylinderModel(impl.cylinder, n);
-  const double baseline_excess = estimatedExcess(baseline);
-  if (baseline_excess <= result.excess_volume) {
+  const double baseline_score = estimatedScore(baseline);
+  if (baseline_score <= result.score) {
     result.spheres = std::move(baseline);
-    result.excess_volume = baseline_excess;
+    result.score = baseline_score;
     result.method = "optimized (cylinder model kept: no better fit found)";
   }
+  result.excess_volume = estimatedExcess(result.spheres);
   return result;
 }
 

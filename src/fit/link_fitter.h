@@ -2,8 +2,9 @@
 // Fits n spheres to one link (DESIGN.md §2.2): from several starts, a gradient-based joint
 // refinement of centers and radii under a penalty on uncovered surface points, ending on a
 // dense lattice of the surface; the exact cover is then restored by growing radii, so
-// every sample is covered, and the objective is the union's volume outside the solid.
-// NLopt stays in the .cpp.
+// every sample is covered. The objective is the union's volume outside the solid, with a
+// price on how far the spheres stand proud of the surface (FitObjective). NLopt stays in
+// the .cpp.
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -18,6 +19,14 @@ namespace sg::fit {
 using robot::FitMethod;
 using robot::fitMethodName;
 using robot::parseFitMethod;
+using robot::FitObjective;
+using robot::fitObjectiveName;
+using robot::parseFitObjective;
+
+// The protrusion cap a link gets when none is given: this share of its cylinder radius (the
+// largest distance of its geometry from its principal axis), so a thick base may stand
+// farther proud than a slender forearm, and a small robot is held to its own scale.
+inline constexpr double kDefaultProtrusionShare = 0.3;
 
 // Derivative-free search of the centers (radii set by the coverage requirement) that can
 // add one more start to the joint refinement; None (the default) skips it. See
@@ -31,6 +40,11 @@ const char* jointOptimizerName(JointOptimizer optimizer);
 
 struct LinkFitOptions {
   FitMethod method = FitMethod::Optimized;
+  FitObjective objective = FitObjective::Balanced;
+  // [m] The protrusion cap of every link; 0: under Protrusion, protrusion_share × the link's
+  // cylinder radius, under Balanced none.
+  double max_protrusion = 0;
+  double protrusion_share = kDefaultProtrusionShare;
   CenterOptimizer optimizer = CenterOptimizer::None;
   JointOptimizer joint = JointOptimizer::Mma;
   uint64_t seed = 1;
@@ -39,10 +53,13 @@ struct LinkFitOptions {
   // last joint rounds must cover; only those near the union's boundary enter the objective.
   // The closer it is to the continuous surface, the less the certification has to grow
   // the radii afterwards. 0: the coverage samples.
-  size_t refine_samples = 40000;
-  size_t volume_points = 40000;     // grid points of the padded box that estimate excess volume
+  size_t refine_samples = 30000;
+  size_t volume_points = 24000;     // grid points of the padded box that estimate excess volume
   int starts = 8;                   // k-means++ starts (besides the cylinder model and a warm start)
-  int refined_starts = 3;           // starts, best first after the coarse rounds, refined on the lattice
+  // After each coarse round only the better half of the starts goes on (never fewer than
+  // refined_starts); false: every start runs every coarse round (fit v1).
+  bool halving = true;
+  int refined_starts = 2;           // starts, best first after the coarse rounds, refined on the lattice
   int swaps = 2;                    // then: move a small sphere elsewhere and refine, this many times
   int evaluations_per_variable = 60;  // center search budget per start: this × 4n objective calls
   int joint_evaluations = 60;       // joint budget per round: this + 10 × 4n objective calls
@@ -51,6 +68,10 @@ struct LinkFitOptions {
 struct LinkFit {
   std::vector<Sphere> spheres;
   double excess_volume = 0;  // the optimizer's own estimate (its grid), m³
+  // What the objective minimized: excess_volume plus the price of the volume past the
+  // protrusion cap (equal to excess_volume under FitObjective::Volume), m³. Counts compare
+  // by it.
+  double score = 0;
   int evaluations = 0;
   std::string method;        // "optimized (NLopt LD_MMA, 6 starts)", "cylinder"
 };
@@ -71,6 +92,10 @@ class LinkFitter {
 
   // The optimizer's excess-volume estimate of any sphere set, m³.
   double estimatedExcess(const std::vector<Sphere>& spheres) const;
+  // The objective's value of any sphere set (LinkFit::score), m³.
+  double estimatedScore(const std::vector<Sphere>& spheres) const;
+  // The protrusion cap this link is fitted under [m]; 0 under FitObjective::Volume.
+  double protrusionCap() const;
   const std::vector<Eigen::Vector3d>& samples() const;
   const geometry::MeshShape& shape() const;
 

@@ -15,6 +15,7 @@
 #include <thread>
 
 #include "sphereguard/common/error.h"
+#include "sphereguard/fit/congruence.h"
 #include "sphereguard/fit/coverage_samples.h"
 #include "sphereguard/fit/joint_sweep.h"
 #include "sphereguard/fit/mirror.h"
@@ -38,7 +39,8 @@ struct LinkJob {
   std::string link;
   int arm = -1;                  // index into RobotFitOptions::arms; -1: a body link
   std::optional<geometry::MeshShape> shape;
-  std::unique_ptr<LinkFitter> fitter;
+  LinkFitOptions fitter_options;        // set with the fitter's first use
+  std::unique_ptr<LinkFitter> fitter_;  // built on first use (a copy may never need one)
   std::map<int, LinkFit> fits;   // final fits by sphere count
   std::map<int, LinkFit> trials; // cheap fits by count, a chain 1, 2, ..., to allocate by need
   int count = 0;                 // allocated
@@ -46,6 +48,19 @@ struct LinkJob {
   double seconds = 0;            // time spent on this link's fits
   std::string skip_reason;       // non-empty: no geometry (nothing to cover)
   int mirror_of = -1;            // index of the job whose spheres are mirrored here
+  // Index of an earlier job whose body is this one's mesh moved (the other finger), and the
+  // motion from its frame to this one's: with the same count, its fit is this one's.
+  int copy_of = -1;
+  Eigen::Isometry3d from_copied = Eigen::Isometry3d::Identity();
+
+  LinkFitter& fitter() {
+    if (!fitter_) {
+      const auto t0 = Clock::now();
+      fitter_ = std::make_unique<LinkFitter>(*shape, fitter_options);
+      seconds += secondsSince(t0);
+    }
+    return *fitter_;
+  }
   MirrorPair mirror_pair;
   MirrorPlane mirror_plane;
 
@@ -56,7 +71,7 @@ struct LinkJob {
     auto fewer = fits.find(n - 1);
     const std::vector<Sphere>* warm = fewer != fits.end() ? &fewer->second.spheres : nullptr;
     const auto start = Clock::now();
-    LinkFit fit = fitter->fit(n, warm);
+    LinkFit fit = fitter().fit(n, warm);
     seconds += secondsSince(start);
     return fits.emplace(n, std::move(fit)).first->second;
   }
@@ -65,24 +80,24 @@ struct LinkJob {
   const LinkFit& bestFitUpTo(int n) {
     const LinkFit* best = &fitFor(n);
     for (const auto& [k, fit] : fits)
-      if (k < n && fit.excess_volume < best->excess_volume) best = &fit;
+      if (k < n && fit.score < best->score) best = &fit;
     return *best;
   }
-  double fittedExcess(int n) { return bestFitUpTo(n).excess_volume; }
+  double fittedExcess(int n) { return bestFitUpTo(n).score; }
   const LinkFit& trialFor(int n) {
     auto it = trials.find(n);
     if (it != trials.end()) return it->second;
     const std::vector<Sphere>* warm = n > 1 ? &trialFor(n - 1).spheres : nullptr;
     const auto start = Clock::now();
-    LinkFit fit = fitter->fit(n, warm, kTrialEffort);
+    LinkFit fit = fitter().fit(n, warm, kTrialEffort);
     seconds += secondsSince(start);
     return trials.emplace(n, std::move(fit)).first->second;
   }
   // Cheap fits are noisy: a count is credited with the best fit of any count up to it
   // (n spheres can always do what n-1 did).
   double excess(int n) {
-    double best = trialFor(n).excess_volume;
-    for (int k = 1; k < n; ++k) best = std::min(best, trialFor(k).excess_volume);
+    double best = trialFor(n).score;
+    for (int k = 1; k < n; ++k) best = std::min(best, trialFor(k).score);
     return best;
   }
   // What one more sphere is worth, looking two ahead so a count that gains only with the
@@ -300,28 +315,46 @@ void planMirroring(const robot::RobotModel& model, const RobotFitOptions& option
   }
 }
 
-// The jobs that are fitted (not mirrored), each with its fitter and the count an override
-// fixes.
+// Bodies that are an earlier body's mesh moved (the two fingers of a gripper, the links of
+// twin arms not mirrored): see LinkJob::copy_of. Each vertex within a micrometre (and a
+// millionth of the body's size).
+void findCopies(std::vector<LinkJob>& jobs) {
+  for (size_t j = 0; j < jobs.size(); ++j) {
+    if (!jobs[j].shape || jobs[j].mirror_of >= 0) continue;
+    const double tolerance = 1e-6 * (1 + jobs[j].shape->bounds().sizes().norm());
+    for (size_t i = 0; i < j; ++i) {
+      if (!jobs[i].shape || jobs[i].mirror_of >= 0 || jobs[i].copy_of >= 0) continue;
+      const auto motion = congruentTransform(jobs[i].shape->surface(), jobs[j].shape->surface(), tolerance);
+      if (!motion) continue;
+      jobs[j].copy_of = static_cast<int>(i);
+      jobs[j].from_copied = *motion;
+      break;
+    }
+  }
+}
+
+// The jobs that are fitted (not mirrored), each with its fitter options and the count an
+// override fixes.
 std::vector<LinkJob*> prepareFitters(const RobotFitOptions& options, std::vector<LinkJob>& jobs) {
   std::vector<LinkJob*> fitted;
   for (auto& job : jobs)
     if (job.shape && job.mirror_of < 0) fitted.push_back(&job);
-  parallelFor(fitted.size(), options.threads, [&](size_t i) {
-    LinkJob& job = *fitted[i];
-    LinkFitOptions link_options = options.link;
-    link_options.method = options.method;
-    link_options.seed = linkSeed(options.seed, job.link);
-    const auto t0 = Clock::now();
-    job.fitter = std::make_unique<LinkFitter>(*job.shape, link_options);
-    job.seconds += secondsSince(t0);
-  });
   for (auto* job : fitted) {
+    job->fitter_options = options.link;
+    job->fitter_options.method = options.method;
+    job->fitter_options.seed = linkSeed(options.seed, job->link);
     auto it = options.link_spheres.find(job->link);
     if (it != options.link_spheres.end()) {
       job->count = std::max(1, it->second);
       job->fixed_count = true;
     }
   }
+  // Built here, in parallel, for every job but the copies when the counts are known: those
+  // take their source's fit.
+  std::vector<LinkJob*> built;
+  for (auto* job : fitted)
+    if (job->copy_of < 0 || options.budget != SphereBudget::PerLink) built.push_back(job);
+  parallelFor(built.size(), options.threads, [&](size_t i) { built[i]->fitter(); });
   return fitted;
 }
 
@@ -443,6 +476,7 @@ SphereSet fitRobot(const robot::RobotModel& model, const RobotFitOptions& option
     if (!job.skip_reason.empty()) skipped.push_back(job.link + " (" + job.skip_reason + ")");
   std::ostringstream note;
   if (options.mirror) planMirroring(model, options, jobs, note);
+  if (options.share_copies) findCopies(jobs);
   const std::vector<LinkJob*> fitted = prepareFitters(options, jobs);
   allocateCounts(options, fitted);
 
@@ -460,10 +494,23 @@ SphereSet fitRobot(const robot::RobotModel& model, const RobotFitOptions& option
       progress(finished[index]);
     }
   };
-  parallelFor(fitted.size(), options.threads, [&](size_t i) {
-    LinkJob& job = *fitted[i];
+  // A copy with its source's count takes the source's fit, moved; the certification and the
+  // metrics are its own.
+  std::vector<LinkJob*> originals, copies;
+  for (auto* job : fitted)
+    (job->copy_of >= 0 && jobs[static_cast<size_t>(job->copy_of)].count == job->count ? copies : originals).push_back(job);
+  parallelFor(originals.size(), options.threads, [&](size_t i) {
+    LinkJob& job = *originals[i];
     const LinkFit& fit = job.bestFitUpTo(job.count);
     finish(job, fit.spheres, fit.method);
+  });
+  parallelFor(copies.size(), options.threads, [&](size_t i) {
+    LinkJob& job = *copies[i];
+    LinkJob& source = jobs[static_cast<size_t>(job.copy_of)];
+    const LinkFit& fit = source.bestFitUpTo(job.count);
+    std::vector<Sphere> moved = fit.spheres;
+    for (Sphere& sphere : moved) sphere.center = job.from_copied * sphere.center;
+    finish(job, std::move(moved), fit.method + ", the same mesh as " + source.link);
   });
   std::vector<LinkJob*> mirrored;
   for (auto& job : jobs)

@@ -34,6 +34,7 @@ struct RobotFitOptions {
   uint64_t seed = 1;
   int threads = 0;                // 0: hardware concurrency
   bool mirror = false;            // fit arms[0] and mirror it onto arms[1] when they are mirror images
+  bool share_copies = true;       // a body that is another's mesh moved takes its fit (same count); false: fit v1
   double mirror_tolerance = 2e-3; // [m] largest residual accepted for mirroring
   std::vector<ArmLinks> arms;
   std::vector<std::string> body_links;  // fitted links outside the arms

@@ -429,6 +429,15 @@ Eigen::Vector3d MeshShape::closestPoint(const Eigen::Vector3d& p) const {
   return impl_->surface_bvh.nearest(p).point;
 }
 
+double MeshShape::signedDistance(const Eigen::Vector3d& p, Eigen::Vector3d& gradient) const {
+  const TriangleBvh& boundary = impl_->hull_bvh.empty() ? impl_->surface_bvh : impl_->hull_bvh;
+  const TriangleBvh::Nearest nearest = boundary.nearest(p);
+  const double distance = std::sqrt(nearest.squared_distance);
+  const double sign = impl_->inside(p) ? -1.0 : 1.0;
+  gradient = distance > 0 ? Eigen::Vector3d(sign * (p - nearest.point) / distance) : Eigen::Vector3d::Zero();
+  return sign * distance;
+}
+
 double MeshShape::signedDistance(const Eigen::Vector3d& p) const {
   const TriangleBvh& boundary = impl_->hull_bvh.empty() ? impl_->surface_bvh : impl_->hull_bvh;
   const double distance = std::sqrt(boundary.nearest(p).squared_distance);

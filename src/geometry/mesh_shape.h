@@ -60,6 +60,9 @@ class MeshShape {
   // Distance to solid()'s boundary, negative inside. Outside it is exact; inside a solid made of
   // overlapping shells it is the distance to the nearest shell wall, which may lie inside the union.
   double signedDistance(const Eigen::Vector3d& p) const;
+  // signedDistance(p), and in `gradient` the unit direction in which it grows fastest (away
+  // from the nearest boundary point outside, towards it inside; zero on the boundary).
+  double signedDistance(const Eigen::Vector3d& p, Eigen::Vector3d& gradient) const;
 
   // Area-uniform samples on surface(), deterministic for a seed.
   std::vector<Eigen::Vector3d> sampleSurface(size_t count, uint64_t seed) const;

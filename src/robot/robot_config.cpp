@@ -24,6 +24,20 @@ FitMethod parseFitMethod(const std::string& name) {
   throw Error(ErrorKind::Usage, "--method", name, "unknown fit method (expected optimized or cylinder)");
 }
 
+const char* fitObjectiveName(FitObjective objective) {
+  switch (objective) {
+    case FitObjective::Volume: return "volume";
+    case FitObjective::Protrusion: return "protrusion";
+    case FitObjective::Balanced: return "balanced";
+  }
+  return "?";
+}
+
+FitObjective parseFitObjective(const std::string& name) {
+  for (const FitObjective o : {FitObjective::Volume, FitObjective::Protrusion, FitObjective::Balanced})
+    if (name == fitObjectiveName(o)) return o;
+  throw Error(ErrorKind::Usage, "--objective", name, "unknown fit objective (expected volume, protrusion or balanced)");
+}
 
 namespace {
 
@@ -146,7 +160,7 @@ std::vector<ArmSpec> parseArms(const Reader& r, const YAML::Node& arms) {
 FitSettings parseFitSettings(const Reader& r, const YAML::Node& fit, size_t arm_count) {
   r.requireMap(fit, "fit");
   r.allowOnly(fit, "fit.",
-              {"method", "spheres_per_arm", "spheres_per_link", "spheres_total", "tolerance", "link_spheres", "links",
+              {"method", "objective", "max_protrusion", "spheres_per_arm", "spheres_per_link", "spheres_total", "tolerance", "link_spheres", "links",
                "mirror", "seed"});
   FitSettings f;
   if (fit["method"]) {
@@ -154,6 +168,13 @@ FitSettings parseFitSettings(const Reader& r, const YAML::Node& fit, size_t arm_
     if (m != "optimized" && m != "cylinder") r.fail("fit.method", "must be 'optimized' or 'cylinder', not '" + m + "'");
     f.method = m == "optimized" ? FitMethod::Optimized : FitMethod::Cylinder;
   }
+  if (fit["objective"]) {
+    const std::string o = r.string(fit["objective"], "fit.objective");
+    if (o != "volume" && o != "protrusion" && o != "balanced")
+      r.fail("fit.objective", "must be 'volume', 'protrusion' or 'balanced', not '" + o + "'");
+    f.objective = parseFitObjective(o);
+  }
+  if (fit["max_protrusion"]) f.max_protrusion = r.positive(fit["max_protrusion"], "fit.max_protrusion");
   int budgets = 0;
   if (fit["spheres_per_arm"]) f.spheres_per_arm = r.positiveInteger(fit["spheres_per_arm"], "fit.spheres_per_arm"), ++budgets;
   if (fit["spheres_per_link"]) f.spheres_per_link = r.positiveInteger(fit["spheres_per_link"], "fit.spheres_per_link"), ++budgets;

@@ -73,8 +73,18 @@ enum class FitMethod { Optimized, Cylinder };
 const char* fitMethodName(FitMethod method);        // "optimized" | "cylinder"
 FitMethod parseFitMethod(const std::string& name);  // the same; throws sg::Error(Usage) naming --method
 
+// What the optimized fit minimizes (fit/link_fitter.h). Volume: the union's volume outside
+// the link. Protrusion: the same with a stiff price on whatever reaches past the protrusion
+// cap (a sphere that far proud of the surface sets repulsion off that much early). Balanced:
+// a milder price, trading a little volume for much less protrusion.
+enum class FitObjective { Volume, Protrusion, Balanced };
+const char* fitObjectiveName(FitObjective objective);        // "volume" | "protrusion" | "balanced"
+FitObjective parseFitObjective(const std::string& name);     // the same; throws sg::Error(Usage) naming --objective
+
 struct FitSettings {
   FitMethod method = FitMethod::Optimized;
+  FitObjective objective = FitObjective::Balanced;
+  std::optional<double> max_protrusion;     // [m] the protrusion cap; unset: per link, from its size
   // At most one of these four is set; none set leaves the choice to the fitter.
   std::optional<int> spheres_per_arm;
   std::optional<int> spheres_per_link;

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <numbers>
 #include <random>
@@ -141,6 +142,49 @@ TEST(LinkFit, OneSphereOnACapsuleIsItsCircumsphereAndMoreSpheresDoBetter) {
   EXPECT_EQ(m4.surface_coverage, 1.0);
   EXPECT_LT(m4.excess_ratio, 0.5 * m1.excess_ratio);
   EXPECT_LE(m4.excess_ratio, mc.excess_ratio);
+}
+
+// The protrusion cap on a square bar 0.2 × 0.06 × 0.06 m with 6 spheres. The bar is convex,
+// so a sphere's bound r + sd(c) is its true protrusion, and the metric's farthest point must
+// agree with the largest bound. The volume fit stands 28.8 mm proud; a sphere that covers
+// an end face's four corners alone stands at least a(√3 − 1) = 22.0 mm proud (a = 0.03 m,
+// centre on the axis at depth d: max(√(d² + 2a²) − d, √(d² + 2a²) − a), least at d = a),
+// so 25 mm is a cap the fit can meet, and must pay for in volume.
+TEST(LinkFit, ProtrusionCapHoldsOnASquareBarAndIsPaidInVolume) {
+  const MeshShape shape = MeshShape::build(test::boxMesh(Eigen::Vector3d(0.1, 0.03, 0.03)), "bar");
+  struct Result {
+    Metrics metrics;
+    double growth = 0, largest_bound = 0;
+  };
+  auto fitWith = [&](FitObjective objective, double cap) {
+    LinkFitOptions options = quickOptions();
+    options.objective = objective;
+    options.max_protrusion = cap;
+    const LinkFitter fitter(shape, options);
+    std::vector<Sphere> spheres = fitter.fit(6).spheres;
+    CertificationOptions certification;
+    certification.samples = 3000;
+    certification.seed = 99;
+    Result result;
+    result.growth = certifyCoverage(shape, spheres, certification).growth;
+    result.metrics = evaluate(shape, spheres, 5, quickEvaluation());
+    for (const auto& sphere : spheres)
+      result.largest_bound = std::max(result.largest_bound, sphere.radius + shape.signedDistance(sphere.center));
+    EXPECT_EQ(result.metrics.surface_coverage, 1.0) << fitObjectiveName(objective);
+    EXPECT_NEAR(result.metrics.protrusion_max, result.largest_bound, 1e-3) << fitObjectiveName(objective);
+    return result;
+  };
+  const double cap = 0.025;
+  const Result volume = fitWith(FitObjective::Volume, 0);
+  const Result capped = fitWith(FitObjective::Protrusion, cap);
+  const Result balanced = fitWith(FitObjective::Balanced, 0);
+  EXPECT_GT(volume.metrics.protrusion_max, cap + 2e-3);  // the cap has work to do
+  EXPECT_LE(capped.metrics.protrusion_max, cap + capped.growth + 5e-4);
+  EXPECT_GE(capped.metrics.protrusion_max, 0.022 - 1e-3);  // and cannot beat the end faces' floor by much
+  EXPECT_GT(capped.metrics.excess_ratio, volume.metrics.excess_ratio);  // paid in volume
+  // Balanced prices the protrusion lightly: never above the volume fit's, never dearer than the cap's.
+  EXPECT_LE(balanced.metrics.protrusion_max, volume.metrics.protrusion_max + 5e-4);
+  EXPECT_LE(balanced.metrics.excess_ratio, capped.metrics.excess_ratio);
 }
 
 TEST(CoverageSamples, LatticeLeavesNoHoleWiderThanItsSpacing) {

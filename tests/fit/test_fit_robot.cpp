@@ -342,6 +342,43 @@ TEST(RealRobots, PandaEightPerLinkCertifiedAndBeatsTheCylinderModel) {
   // foam's engine reaches 0.54 at 8 per link on these meshes; even the lighter test
   // settings must do better.
   EXPECT_LT(fits.optimized.total.excess_ratio, 0.5);
+  // The right finger is the left one's mesh turned half a turn: it takes that fit, turned,
+  // and is certified on its own mesh (expectCertified above).
+  const LinkSpheres* left = fits.optimized.find("panda_leftfinger");
+  const LinkSpheres* right = fits.optimized.find("panda_rightfinger");
+  ASSERT_NE(left, nullptr);
+  ASSERT_NE(right, nullptr);
+  EXPECT_NE(right->method.find("the same mesh as panda_leftfinger"), std::string::npos) << right->method;
+  EXPECT_EQ(right->spheres.size(), left->spheres.size());
+  EXPECT_NEAR(right->metrics.excess_ratio, left->metrics.excess_ratio, 0.02);
+}
+
+// The objectives on the Panda's base, the link that stands farthest proud: the balanced
+// default lowers its protrusion at a small price in volume, and a cap is met there (the
+// base's cylinder radius is 115 mm: 0.3 of it is 34.4 mm).
+TEST(RealRobots, PandaBaseProtrusionUnderEachObjective) {
+  SG_REQUIRE_ROBOT_FILE(urdf, "panda/franka_panda.urdf");
+  const auto model = robot::RobotModel::load(urdf);
+  const std::string base = model.movingAncestor("panda_link0").first;
+  auto fitBase = [&](FitObjective objective) {
+    RobotFitOptions options;
+    options.body_links = {base};
+    options.budget = SphereBudget::PerLink;
+    options.count = 8;
+    options.link.objective = objective;
+    const SphereSet set = fitRobot(model, options);
+    expectCertified(set);
+    EXPECT_EQ(set.links.size(), 1u);
+    std::cout << "  " << fitObjectiveName(objective) << ": excess " << set.total.excess_ratio << ", protrusion "
+              << set.total.protrusion_max * 1000 << " mm\n";
+    return set.total;
+  };
+  const Metrics volume = fitBase(FitObjective::Volume);
+  const Metrics balanced = fitBase(FitObjective::Balanced);
+  const Metrics capped = fitBase(FitObjective::Protrusion);
+  EXPECT_LT(balanced.protrusion_max, volume.protrusion_max - 3e-3);
+  EXPECT_LT(balanced.excess_ratio, volume.excess_ratio + 0.05);
+  EXPECT_LE(capped.protrusion_max, volume.protrusion_max - 5e-3);
 }
 
 // One robot, one budget (the paper's 10 per arm; the body links share as many): certified

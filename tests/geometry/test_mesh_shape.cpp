@@ -53,6 +53,31 @@ TEST(MeshShape, UnitCubeInsideAndDistances) {
   EXPECT_NEAR(cube.signedDistance({0.5, 0.5, 1.25}), 0.25, 1e-12);
 }
 
+// The gradient the fit's protrusion bound follows: towards the nearest face inside (the
+// depth falls fastest there), away from the nearest boundary point outside, and a finite
+// difference of the value agrees with it.
+TEST(MeshShape, SignedDistanceGradientOfTheUnitCube) {
+  const MeshShape cube = MeshShape::build(unitCube(), "cube");
+  Eigen::Vector3d gradient;
+  EXPECT_NEAR(cube.signedDistance({0.5, 0.5, 0.9}, gradient), -0.1, 1e-12);
+  EXPECT_TRUE(gradient.isApprox(Eigen::Vector3d(0, 0, 1), 1e-12));
+  EXPECT_NEAR(cube.signedDistance({0.2, 0.5, 0.5}, gradient), -0.2, 1e-12);
+  EXPECT_TRUE(gradient.isApprox(Eigen::Vector3d(-1, 0, 0), 1e-12));
+  EXPECT_NEAR(cube.signedDistance({2, 2, 0.5}, gradient), std::sqrt(2.0), 1e-12);
+  EXPECT_TRUE(gradient.isApprox(Eigen::Vector3d(1, 1, 0).normalized(), 1e-12));
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-0.5, 1.5);
+  const double h = 1e-7;
+  for (int i = 0; i < 200; ++i) {
+    const Eigen::Vector3d p(u(rng), u(rng), u(rng));
+    const double value = cube.signedDistance(p, gradient);
+    EXPECT_NEAR(value, cube.signedDistance(p), 1e-15);
+    EXPECT_NEAR(gradient.norm(), 1.0, 1e-9);
+    const double along = (cube.signedDistance(p + h * gradient) - cube.signedDistance(p - h * gradient)) / (2 * h);
+    if (std::abs(value) > 1e-3) EXPECT_NEAR(along, 1.0, 1e-4) << p.transpose();  // off the medial planes' kinks
+  }
+}
+
 // Random points against the analytic membership of a rotated, shifted box: exercises both the
 // occupancy grid and the exact test near the faces.
 TEST(MeshShape, RotatedBoxInsideMatchesAnalytic) {

@@ -25,6 +25,8 @@ repulsion_threshold: 0.06
 link_margins: {left_hand: 0.03}
 fit:
   method: cylinder
+  objective: protrusion
+  max_protrusion: 0.015
   spheres_per_link: 8
   link_spheres: {torso: 12}
   links: [left_hand, right_hand]
@@ -54,6 +56,8 @@ TEST(RobotConfig, ParsesEveryKey) {
   EXPECT_DOUBLE_EQ(c.marginOf("left_hand"), 0.03);
   EXPECT_DOUBLE_EQ(c.marginOf("right_hand"), 0.03);
   EXPECT_EQ(c.fit.method, FitMethod::Cylinder);
+  EXPECT_EQ(c.fit.objective, FitObjective::Protrusion);
+  EXPECT_EQ(c.fit.max_protrusion, std::optional<double>(0.015));
   EXPECT_EQ(c.fit.spheres_per_link, 8);
   EXPECT_FALSE(c.fit.spheres_per_arm.has_value());
   EXPECT_EQ(c.fit.link_spheres.at("torso"), 12);
@@ -80,6 +84,8 @@ TEST(RobotConfig, MinimalConfigHasDefaults) {
   EXPECT_DOUBLE_EQ(c.repulsion_threshold, 0.05);
   EXPECT_DOUBLE_EQ(c.defaultMargin(), 0.025);
   EXPECT_EQ(c.fit.method, FitMethod::Optimized);
+  EXPECT_EQ(c.fit.objective, FitObjective::Balanced);
+  EXPECT_FALSE(c.fit.max_protrusion.has_value());
   const config::ControllerParameters defaults;
   EXPECT_EQ(c.controller.mode, config::ControllerMode::Guarded);
   EXPECT_DOUBLE_EQ(c.controller.rho, 0.05);
@@ -118,6 +124,9 @@ TEST(RobotConfig, StrictAboutKeysTypesAndValues) {
   expectConfigError(arms + "fit: {spheres_per_arm: 0}", "fit.spheres_per_arm", "positive");
   expectConfigError(arms + "fit: {spheres_per_arm: 10, tolerance: 0.3}", "fit", "at most one");
   expectConfigError(arms + "fit: {method: magic}", "fit.method");
+  expectConfigError(arms + "fit: {objective: smallest}", "fit.objective", "'volume', 'protrusion' or 'balanced'");
+  expectConfigError(arms + "fit: {max_protrusion: 0}", "fit.max_protrusion", "> 0");
+  expectConfigError(arms + "fit: {max_protrusion: 2 cm}", "fit.max_protrusion");
   expectConfigError(arms + "fit: {mirror: true}", "fit.mirror", "two arms");
   expectConfigError(arms + "fit: {mirror: perhaps}", "fit.mirror", "true or false");
   expectConfigError(arms + "fit: {links: head}", "fit.links", "list");
