@@ -79,6 +79,7 @@ sg::fit::RobotFitOptions optionsFor(const sg::robot::RobotModel& model, Geometry
   if (const char* e = std::getenv("SG_BENCH_LATTICE")) options.link.refine_samples = std::atoi(e);
   if (const char* e = std::getenv("SG_BENCH_VOLUME")) options.link.volume_points = std::atoi(e);
   if (const char* e = std::getenv("SG_BENCH_OBJECTIVE")) options.link.objective = sg::fit::parseFitObjective(e);
+  if (const char* e = std::getenv("SG_BENCH_PRICE")) options.link.protrusion_price = std::atof(e);
   if (std::getenv("SG_BENCH_V1") != nullptr) useFitV1(options);
   std::set<std::string> in_arms;
   int index = 0;

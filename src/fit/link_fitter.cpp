@@ -22,16 +22,14 @@
 namespace sg::fit {
 
 namespace {
-// Balanced's price of the largest protrusion bound, per square metre of the link's surface:
-// lowering the level by 1 mm is worth as much excess volume as a shell of 0.1 mm over the
-// link. The frontier that chose it: docs/fit_experiments.md.
-constexpr double kLevelPricePerArea = 0.1;
 // A set past the cap (the optimizer could not meet it, or the cover grew it) ranks as if a
 // shell of ten times the overshoot covered the link: behind every set that meets it.
 constexpr double kOverCapPricePerArea = 10;
 // The soft maximum of the spheres' protrusion bounds exceeds the largest by at most
 // ln(n)/this: 1 mm for 8 spheres.
 constexpr double kSoftMaxSharpness = 2000;  // [1/m]
+// Levels this far below the largest weigh less than e^-12 in the soft maximum.
+constexpr double kSoftMaxReach = 12 / kSoftMaxSharpness;  // [m]
 }  // namespace
 
 const char* centerOptimizerName(CenterOptimizer optimizer) {
@@ -400,11 +398,24 @@ struct JointObjective {
   double sample_area = 0;                // area each of them stands for
   std::vector<int> last_cover;           // per point, the sphere that covered it last (a hint)
   std::vector<ReachingSphere> reach;     // scratch: the spheres reaching into a block
-  std::vector<double> levels;              // scratch: the protrusion bound of each sphere
-  std::vector<Eigen::Vector3d> directions; // scratch: ∇sd at each center
+  // Per sphere (protrusionTerms): its protrusion bound; the center and signed distance last
+  // computed exactly, with ∇sd there; how far the center has moved since; whether this
+  // evaluation computed it.
+  std::vector<double> levels;
+  std::vector<Eigen::Vector3d> known_centers, directions;
+  std::vector<double> known_distances, moved;
+  std::vector<uint8_t> known, fresh;
   int evaluations = 0;
   JointObjective(const LinkFitter::Impl& i, int spheres)
-      : impl(i), k(spheres), levels(static_cast<size_t>(spheres)), directions(static_cast<size_t>(spheres)) {}
+      : impl(i),
+        k(spheres),
+        levels(static_cast<size_t>(spheres)),
+        known_centers(static_cast<size_t>(spheres)),
+        directions(static_cast<size_t>(spheres)),
+        known_distances(static_cast<size_t>(spheres), 0.0),
+        moved(static_cast<size_t>(spheres)),
+        known(static_cast<size_t>(spheres), 0),
+        fresh(static_cast<size_t>(spheres), 0) {}
 
   void use(const PointArrays& points, double area) {
     samples = &points;
@@ -418,19 +429,37 @@ struct JointObjective {
   // enters as a penalty like the cover's, μ/2 · A · Σ max(0, l_i − cap)², A the link's area;
   // Balanced adds its price of the largest l_i (a soft maximum within about a millimetre):
   // a weighted minimax of the excess volume and the protrusion.
+  //
+  // The signed distance is 1-Lipschitz: a center that moved by δ since its last exact
+  // distance is within ±δ of it. A sphere that can reach neither the cap nor, under
+  // Balanced, within kSoftMaxReach of the largest level weighs less than e^-12 in the soft
+  // maximum: its last distance stands in, without a gradient, and the query is saved.
   double protrusionTerms(const double* c, const double* r, double* grad) {
+    double lower_max = -std::numeric_limits<double>::infinity();
+    for (int i = 0; i < k; ++i) {
+      const size_t u = static_cast<size_t>(i);
+      moved[u] = known[u] ? (Eigen::Vector3d(c[3 * i], c[3 * i + 1], c[3 * i + 2]) - known_centers[u]).norm()
+                          : std::numeric_limits<double>::infinity();
+      lower_max = std::max(lower_max, r[i] + known_distances[u] - moved[u]);
+    }
     double level_max = -std::numeric_limits<double>::infinity();
     for (int i = 0; i < k; ++i) {
-      Eigen::Vector3d direction;
-      levels[static_cast<size_t>(i)] = r[i] + impl.shape->signedDistance({c[3 * i], c[3 * i + 1], c[3 * i + 2]}, direction);
-      directions[static_cast<size_t>(i)] = direction;
-      level_max = std::max(level_max, levels[static_cast<size_t>(i)]);
+      const size_t u = static_cast<size_t>(i);
+      const double highest = r[i] + known_distances[u] + moved[u];
+      fresh[u] = !(highest <= impl.protrusion_cap && (impl.level_price == 0 || highest < lower_max - kSoftMaxReach));
+      if (fresh[u]) {
+        known_centers[u] = Eigen::Vector3d(c[3 * i], c[3 * i + 1], c[3 * i + 2]);
+        known_distances[u] = impl.shape->signedDistance(known_centers[u], directions[u]);
+        known[u] = true;
+      }
+      levels[u] = r[i] + known_distances[u];
+      level_max = std::max(level_max, levels[u]);
     }
     double value = 0;
     const double weight = mu * impl.shape->area();
     // ∂l_i/∂c_i = ∇sd(c_i), ∂l_i/∂r_i = 1; `slope` is ∂(term)/∂l_i.
     auto addSlope = [&](int i, double slope) {
-      if (grad == nullptr) return;
+      if (grad == nullptr || !fresh[static_cast<size_t>(i)]) return;
       for (int d = 0; d < 3; ++d) grad[3 * i + d] += slope * directions[static_cast<size_t>(i)][d];
       grad[3 * k + i] += slope;
     };
@@ -851,7 +880,7 @@ LinkFitter::LinkFitter(const geometry::MeshShape& shape, const LinkFitOptions& o
     impl.protrusion_cap = options.max_protrusion > 0                      ? options.max_protrusion
                           : options.objective == FitObjective::Protrusion ? options.protrusion_share * impl.cylinder.radius
                                                                           : impl.cylinder.radius;
-    if (options.objective == FitObjective::Balanced) impl.level_price = kLevelPricePerArea * shape.area();
+    if (options.objective == FitObjective::Balanced) impl.level_price = options.protrusion_price * shape.area();
   }
 }
 
@@ -940,6 +969,7 @@ LinkFit LinkFitter::fit(int n, const std::vector<Sphere>* warm_start, double eff
     for (const auto& start : from) runs.push_back(std::make_unique<JointRefinement>(impl, start, effort));
     // Successive halving: after each coarse round only the better half of the runs goes on
     // (never fewer than `keep`); a run far behind after one round seldom wins.
+    const bool halving = impl.options.halving;
     std::vector<size_t> alive(runs.size());
     for (size_t i = 0; i < alive.size(); ++i) alive[i] = i;
     std::vector<std::pair<double, size_t>> ranking;
@@ -952,7 +982,7 @@ LinkFit LinkFitter::fit(int n, const std::vector<Sphere>* warm_start, double eff
       std::sort(ranking.begin(), ranking.end());  // ties to the earlier start: deterministic
       const bool last = round + 1 == JointRefinement::kCoarseRounds;
       const size_t survivors = last                      ? std::min(keep, ranking.size())
-                               : impl.options.halving ? std::max(keep, (ranking.size() + 1) / 2)
+                               : halving ? std::max(keep, (ranking.size() + 1) / 2)
                                                        : ranking.size();
       alive.clear();
       for (size_t r = 0; r < std::min(survivors, ranking.size()); ++r) alive.push_back(ranking[r].second);

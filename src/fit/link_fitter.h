@@ -45,6 +45,10 @@ struct LinkFitOptions {
   // cylinder radius, under Balanced none.
   double max_protrusion = 0;
   double protrusion_share = kDefaultProtrusionShare;
+  // Balanced's price of the largest protrusion [m³ per m, per m² of the link's surface]:
+  // 0.1 trades 1 mm of the largest protrusion for a shell of 0.1 mm over the link. The
+  // frontier that chose it: docs/fit_experiments.md.
+  double protrusion_price = 0.1;
   CenterOptimizer optimizer = CenterOptimizer::None;
   JointOptimizer joint = JointOptimizer::Mma;
   uint64_t seed = 1;
