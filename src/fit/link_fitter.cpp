@@ -902,12 +902,11 @@ double LinkFitter::estimatedScore(const std::vector<Sphere>& spheres) const {
   const Impl& impl = *impl_;
   const double excess = estimatedExcess(spheres);
   if (!(impl.protrusion_cap > 0)) return excess;
-  // The largest protrusion bound r_i + sd(c_i) (ProtrusionBound) is the level.
+  // The level: the largest protrusion bound r_i + sd(c_i) (JointObjective::protrusionTerms).
   double level = 0;
   for (const auto& s : spheres) level = std::max(level, s.radius + impl.shape->signedDistance(s.center));
   return excess + impl.level_price * level + kOverCapPricePerArea * impl.shape->area() * std::max(0.0, level - impl.protrusion_cap);
 }
-double LinkFitter::protrusionCap() const { return impl_->protrusion_cap; }
 
 LinkFit LinkFitter::fit(int n, const std::vector<Sphere>* warm_start, double effort) const {
   const Impl& impl = *impl_;
@@ -969,7 +968,6 @@ LinkFit LinkFitter::fit(int n, const std::vector<Sphere>* warm_start, double eff
     for (const auto& start : from) runs.push_back(std::make_unique<JointRefinement>(impl, start, effort));
     // Successive halving: after each coarse round only the better half of the runs goes on
     // (never fewer than `keep`); a run far behind after one round seldom wins.
-    const bool halving = impl.options.halving;
     std::vector<size_t> alive(runs.size());
     for (size_t i = 0; i < alive.size(); ++i) alive[i] = i;
     std::vector<std::pair<double, size_t>> ranking;
@@ -980,12 +978,13 @@ LinkFit LinkFitter::fit(int n, const std::vector<Sphere>* warm_start, double eff
         ranking.emplace_back(estimatedScore(runs[i]->covered(false)), i);
       }
       std::sort(ranking.begin(), ranking.end());  // ties to the earlier start: deterministic
-      const bool last = round + 1 == JointRefinement::kCoarseRounds;
-      const size_t survivors = last                      ? std::min(keep, ranking.size())
-                               : halving ? std::max(keep, (ranking.size() + 1) / 2)
-                                                       : ranking.size();
+      size_t survivors = ranking.size();
+      if (round + 1 == JointRefinement::kCoarseRounds)
+        survivors = std::min(keep, survivors);
+      else if (impl.options.halving)
+        survivors = std::min(survivors, std::max(keep, (survivors + 1) / 2));
       alive.clear();
-      for (size_t r = 0; r < std::min(survivors, ranking.size()); ++r) alive.push_back(ranking[r].second);
+      for (size_t r = 0; r < survivors; ++r) alive.push_back(ranking[r].second);
     }
     for (const size_t i : alive) {
       JointRefinement& run = *runs[i];

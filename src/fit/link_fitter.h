@@ -98,8 +98,6 @@ class LinkFitter {
   double estimatedExcess(const std::vector<Sphere>& spheres) const;
   // The objective's value of any sphere set (LinkFit::score), m³.
   double estimatedScore(const std::vector<Sphere>& spheres) const;
-  // The protrusion cap this link is fitted under [m]; 0 under FitObjective::Volume.
-  double protrusionCap() const;
   const std::vector<Eigen::Vector3d>& samples() const;
   const geometry::MeshShape& shape() const;
 

@@ -39,7 +39,7 @@ struct LinkJob {
   std::string link;
   int arm = -1;                  // index into RobotFitOptions::arms; -1: a body link
   std::optional<geometry::MeshShape> shape;
-  LinkFitOptions fitter_options;        // set with the fitter's first use
+  LinkFitOptions fitter_options;        // set by prepareFitters
   std::unique_ptr<LinkFitter> fitter_;  // built on first use (a copy may never need one)
   std::map<int, LinkFit> fits;   // final fits by sphere count
   std::map<int, LinkFit> trials; // cheap fits by count, a chain 1, 2, ..., to allocate by need
@@ -83,7 +83,7 @@ struct LinkJob {
       if (k < n && fit.score < best->score) best = &fit;
     return *best;
   }
-  double fittedExcess(int n) { return bestFitUpTo(n).score; }
+  double fittedScore(int n) { return bestFitUpTo(n).score; }
   const LinkFit& trialFor(int n) {
     auto it = trials.find(n);
     if (it != trials.end()) return it->second;
@@ -94,15 +94,19 @@ struct LinkJob {
     return trials.emplace(n, std::move(fit)).first->second;
   }
   // Cheap fits are noisy: a count is credited with the best fit of any count up to it
-  // (n spheres can always do what n-1 did).
-  double excess(int n) {
-    double best = trialFor(n).score;
-    for (int k = 1; k < n; ++k) best = std::min(best, trialFor(k).score);
+  // (n spheres can always do what n-1 did), by the objective's score (allocation) or by
+  // excess volume alone (--tolerance, which bounds the excess ratio).
+  double trialBest(int n, double LinkFit::*value) {
+    double best = trialFor(n).*value;
+    for (int k = 1; k < n; ++k) best = std::min(best, trialFor(k).*value);
     return best;
   }
+  double trialScore(int n) { return trialBest(n, &LinkFit::score); }
   // What one more sphere is worth, looking two ahead so a count that gains only with the
   // next one is not starved.
-  double gain() { return std::max(excess(count) - excess(count + 1), 0.5 * (excess(count) - excess(count + 2))); }
+  double gain() {
+    return std::max(trialScore(count) - trialScore(count + 1), 0.5 * (trialScore(count) - trialScore(count + 2)));
+  }
 };
 
 std::string joinNames(const std::vector<std::string>& names) {
@@ -120,7 +124,7 @@ void exchangeByFullFits(const std::vector<LinkJob*>& free, int threads) {
   auto prefetch = [&](const std::vector<LinkJob*>& jobs) {
     parallelFor(jobs.size(), threads, [&](size_t i) {
       LinkJob& job = *jobs[i];
-      for (int n = std::max(1, job.count - 1); n <= job.count + 1; ++n) job.fittedExcess(n);
+      for (int n = std::max(1, job.count - 1); n <= job.count + 1; ++n) job.fittedScore(n);
     });
   };
   prefetch(free);
@@ -131,7 +135,7 @@ void exchangeByFullFits(const std::vector<LinkJob*>& free, int threads) {
     double gain = -1, loss = std::numeric_limits<double>::infinity();
     for (size_t i = 0; i < free.size(); ++i) {
       LinkJob& job = *free[i];
-      const double g = job.fittedExcess(job.count) - job.fittedExcess(job.count + 1);
+      const double g = job.fittedScore(job.count) - job.fittedScore(job.count + 1);
       if (g > gain) {
         gain = g;
         taker = i;
@@ -140,7 +144,7 @@ void exchangeByFullFits(const std::vector<LinkJob*>& free, int threads) {
     for (size_t i = 0; i < free.size(); ++i) {
       LinkJob& job = *free[i];
       if (i == taker || job.count <= 1) continue;
-      const double l = job.fittedExcess(job.count - 1) - job.fittedExcess(job.count);
+      const double l = job.fittedScore(job.count - 1) - job.fittedScore(job.count);
       if (l < loss) {
         loss = l;
         giver = i;
@@ -154,7 +158,8 @@ void exchangeByFullFits(const std::vector<LinkJob*>& free, int threads) {
 }
 
 // By need: each link starts with one sphere; the next spheres go, two at a time to two
-// different links (so both cores work), where they remove the most excess volume.
+// different links (so both cores work), where they lower the score most (LinkFit::score:
+// the excess volume, plus the protrusion price under FitObjective::Balanced).
 void allocateByNeed(std::vector<LinkJob*> group, int budget, int threads) {
   std::vector<LinkJob*> free;
   for (auto* job : group) {
@@ -164,7 +169,7 @@ void allocateByNeed(std::vector<LinkJob*> group, int budget, int threads) {
   }
   if (free.empty()) return;
   int left = budget - static_cast<int>(free.size());
-  parallelFor(free.size(), threads, [&](size_t i) { free[i]->excess(3); });
+  parallelFor(free.size(), threads, [&](size_t i) { free[i]->trialScore(3); });
   while (left > 0) {
     std::vector<std::pair<double, size_t>> gains;
     for (size_t i = 0; i < free.size(); ++i) {
@@ -182,7 +187,7 @@ void allocateByNeed(std::vector<LinkJob*> group, int budget, int threads) {
       chosen.push_back(free[gains[t].second]);
     }
     left -= static_cast<int>(take);
-    if (left > 0) parallelFor(chosen.size(), threads, [&](size_t i) { chosen[i]->excess(chosen[i]->count + 2); });
+    if (left > 0) parallelFor(chosen.size(), threads, [&](size_t i) { chosen[i]->trialScore(chosen[i]->count + 2); });
   }
   exchangeByFullFits(free, threads);
 }
@@ -413,7 +418,7 @@ void allocateCounts(const RobotFitOptions& options, const std::vector<LinkJob*>&
         if (job.fixed_count) return;
         const double volume = std::max(job.shape->volume(), 1e-18);
         int n = 1;
-        while (n < options.max_spheres_per_link && job.excess(n) / volume > options.tolerance) ++n;
+        while (n < options.max_spheres_per_link && job.trialBest(n, &LinkFit::excess_volume) / volume > options.tolerance) ++n;
         job.count = n;
       });
       break;
