@@ -77,6 +77,8 @@ void runUpdate(benchmark::State& state, sg::config::ControllerMode mode) {
   state.counters["checked"] = output.diagnostics.guard_pairs_checked;
   state.counters["acted"] = output.diagnostics.guard_acted;
   state.counters["pairs"] = model.pairCount();
+  state.counters["blocks"] = static_cast<double>(model.blocks().size());
+  state.counters["groups"] = static_cast<double>(model.groups().size());
 }
 
 void BM_Update(benchmark::State& state) { runUpdate(state, sg::config::ControllerMode::Guarded); }

@@ -62,8 +62,6 @@ YAML::Node parseYaml(const std::string& text, const std::string& file) {
   }
 }
 
-YAML::Node loadYaml(const std::filesystem::path& path) { return parseYaml(readFile(path), path.string()); }
-
 // metrics.json's names (DESIGN.md §2.2) for the real-valued fields of Metrics, in the order
 // they are written; `n` is written first and read as an integer.
 constexpr std::pair<const char*, double Metrics::*> kMetricFields[] = {

@@ -19,6 +19,7 @@ void ChainPose::resize(int dof) {
   frames.assign(static_cast<size_t>(dof) + 1, Eigen::Isometry3d::Identity());
   axes.setZero(3, dof);
   origins.setZero(3, dof);
+  moments.setZero(3, dof);
 }
 
 Chain::Chain(std::string base_link, Eigen::Isometry3d mount, std::vector<ChainJoint> joints, std::string tip_link,
@@ -79,10 +80,15 @@ void Chain::forward(const Eigen::Ref<const Eigen::VectorXd>& q, ChainPose& pose)
   for (int k = 0; k < dof(); ++k) {
     const ChainJoint& joint = joints_[static_cast<size_t>(k)];
     const JointShape& shape = shapes_[static_cast<size_t>(k)];
-    position += rotation * joint.origin.translation();
+    position.noalias() += rotation * joint.origin.translation();
     if (!shape.origin_unrotated) rotation = (rotation * joint.origin.linear()).eval();
     pose.origins.col(k) = position;
-    pose.axes.col(k) = rotation * joint.axis;
+    // R·e_a is R's column a, exactly: no product for a coordinate axis.
+    if (shape.coordinate_axis >= 0)
+      pose.axes.col(k) = shape.axis_sign * rotation.col(shape.coordinate_axis);
+    else
+      pose.axes.col(k).noalias() = rotation * joint.axis;
+    pose.moments.col(k) = pose.axes.col(k).cross(position);
     if (joint.type == JointType::Prismatic) {
       position += pose.axes.col(k) * q[k];
     } else {

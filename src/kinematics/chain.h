@@ -60,6 +60,9 @@ struct ChainPose {
   Eigen::Isometry3d tip = Eigen::Isometry3d::Identity();  ///< tool frame
   Eigen::Matrix3Xd axes;                  ///< joint axes (unit), one column per joint
   Eigen::Matrix3Xd origins;               ///< points on each joint axis
+  /// axes × origins, column by column: the moment of each joint axis about the root origin
+  /// (a revolute joint turning at ω moves the root-frame origin, carried along, at −ω·moment).
+  Eigen::Matrix3Xd moments;
 };
 
 /// A serial chain from a base link through its moving joints to a tool frame.

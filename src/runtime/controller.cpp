@@ -38,10 +38,13 @@ void setSafeCommand(const ControllerModel& model, Output& output) {
   for (int a = 0; a < kArmCount; ++a) output.qdot[static_cast<size_t>(a)].setZero(model.dof(a));
 }
 
-// Linear Jacobian of sphere `sphere_index`'s center into arm.point_jacobian (3 × frame).
+// Linear Jacobian of sphere `sphere_index`'s center into arm.point_jacobian (3 × frame),
+// kept while the same sphere is asked for again within the tick.
 int computePointJacobian(const ControllerModel& model, Workspace& workspace, int arm_index, int sphere_index) {
   const ModelSphere& sphere = model.arm(arm_index).spheres[static_cast<size_t>(sphere_index)];
   ArmWorkspace& arm = workspace.arms[static_cast<size_t>(arm_index)];
+  if (arm.point_jacobian_sphere == sphere_index) return sphere.frame;
+  arm.point_jacobian_sphere = sphere_index;
   arm.point_jacobian.resize(3, sphere.frame);
   if (sphere.frame > 0)
     model.arm(arm_index).chain.pointJacobian(arm.pose, sphere.frame, arm.centers.col(sphere_index),
@@ -479,6 +482,7 @@ Status update(const ControllerModel& model, Workspace& workspace, const Input& i
     const ModelArm& arm = model.arm(a);
     ArmWorkspace& arm_workspace = workspace.arms[static_cast<size_t>(a)];
     arm.chain.forward(input.arms[static_cast<size_t>(a)].q, arm_workspace.pose);
+    arm_workspace.point_jacobian_sphere = -1;  // of the last tick's pose
     arm.chain.tipJacobian(arm_workspace.pose, arm_workspace.tip_jacobian);
     factorDampedGram<6>(arm_workspace.tip_jacobian, parameters.damping, arm_workspace.llt6);
     for (size_t i = 0; i < arm.spheres.size(); ++i)

@@ -94,6 +94,7 @@ ControllerModel::ControllerModel(const config::ControlModel& model, RuntimeOptio
       arm.lower[k] = joint.type == kin::JointType::Continuous ? -std::numeric_limits<double>::infinity() : joint.lower;
       arm.upper[k] = joint.type == kin::JointType::Continuous ? std::numeric_limits<double>::infinity() : joint.upper;
       arm.max_velocity[k] = joint.max_velocity;
+      arm.prismatic[static_cast<size_t>(k)] = joint.type == kin::JointType::Prismatic;
       if (!(joint.max_velocity > 0.0) || !std::isfinite(joint.max_velocity))
         fail(element + ".joints." + joint.name, "velocity limit must be > 0 and finite");
       if (!(joint.max_acceleration >= 0.0))
@@ -262,6 +263,10 @@ void ControllerModel::buildPairs(const config::ControlModel& model, const std::s
       }
     }
     block.end = static_cast<int>(pairs_.size());
+    block.inverse_min_weight = 1.0 / block.min_weight;
+    block.radius_sum = groups_[static_cast<size_t>(ga)].radius + groups_[static_cast<size_t>(gb)].radius;
+    block.capsule_radius_sum =
+        groups_[static_cast<size_t>(ga)].capsule_radius + groups_[static_cast<size_t>(gb)].capsule_radius;
     if (block.end > block.begin) blocks_.push_back(block);
   };
   const int left_count = static_cast<int>(arms_[kLeft].spheres.size());

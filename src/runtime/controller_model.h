@@ -85,6 +85,7 @@ struct ModelArm {
   JointVector upper;                                 ///< position limits, from the chain's joints
   JointVector max_velocity;                          ///< velocity limits, from the chain's joints
   JointVector max_acceleration;                      ///< from the chain's joints; +inf where none is given
+  std::array<bool, kMaxDof> prismatic{};             ///< per joint: prismatic (else revolute or continuous)
 };
 
 /// Spheres that move together (one frame of one arm, or one body link): the broad phase
@@ -130,6 +131,9 @@ struct PairBlock {
   int end = 0;                                       ///< (see begin)
   PairKind kind = PairKind::Cross;                   ///< what its pairs compare
   double min_weight = 0;                             ///< smallest weight of its pairs
+  double inverse_min_weight = 0;                     ///< 1 / min_weight (a gap per unit of β)
+  double radius_sum = 0;                             ///< the two groups' bounding-sphere radii
+  double capsule_radius_sum = 0;                     ///< the two groups' capsule radii
 };
 
 /// The immutable half of the runtime controller (Pinocchio's Model): the arms, spheres,

@@ -44,58 +44,124 @@ Twist projectedTwist(const Twist& plan, double s);
 
 /// J⁺y = Jᵀ(JJᵀ + λ²I)⁻¹y, the damped least-squares pseudo-inverse, for a Rows × n Jacobian
 /// (Rows = 3 or 6), in two steps so that one factorization serves several right-hand sides.
-/// The Rows × Rows Cholesky factor is fixed-size, written out with plain loops (Eigen's LLT
-/// took a fifth of a tick on its 6 × 6 solves), and lives in the caller's workspace: no heap
-/// allocation.
+/// The factor is fixed-size (Eigen's LLT took a fifth of a tick on its 6 × 6 solves) and
+/// lives in the caller's workspace: no heap allocation.
 template <int Rows>
 using RowsJacobian = Eigen::Matrix<double, Rows, Eigen::Dynamic, Eigen::ColMajor, Rows, kMaxDof>;
 
-/// L·Lᵀ = G for a symmetric G (lower triangle read). A pivot that is not positive (λ = 0 and
-/// a singular J) gives that direction a zero inverse instead of a NaN, so the solve stays
-/// finite and leaves that direction out.
+/// The inverse of a symmetric 3 × 3 matrix by its cofactors, when it is well conditioned:
+/// det > 1e-4·trace³, which bounds its condition number below 1e4 (det/trace³ ≤ λ_min/λ_max).
+/// False otherwise, and `inverse` is then left unspecified. Cofactors lose accuracy as the
+/// condition number grows; below that bound they keep a 6 × 6 solve to 1e-10 or better.
+inline bool invertWellConditioned3(const Eigen::Matrix3d& g, Eigen::Matrix3d& inverse) {
+  const double c00 = g(1, 1) * g(2, 2) - g(1, 2) * g(1, 2);
+  const double c01 = g(0, 2) * g(1, 2) - g(0, 1) * g(2, 2);
+  const double c02 = g(0, 1) * g(1, 2) - g(0, 2) * g(1, 1);
+  const double det = g(0, 0) * c00 + g(0, 1) * c01 + g(0, 2) * c02;
+  const double trace = g(0, 0) + g(1, 1) + g(2, 2);
+  if (!(det > 1e-4 * trace * trace * trace) || !(g(0, 0) > 0.0) || !(g(1, 1) > 0.0) || !(g(2, 2) > 0.0)) return false;
+  const double r = 1.0 / det;
+  inverse(0, 0) = c00 * r;
+  inverse(0, 1) = inverse(1, 0) = c01 * r;
+  inverse(0, 2) = inverse(2, 0) = c02 * r;
+  inverse(1, 1) = (g(0, 0) * g(2, 2) - g(0, 2) * g(0, 2)) * r;
+  inverse(1, 2) = inverse(2, 1) = (g(0, 1) * g(0, 2) - g(0, 0) * g(1, 2)) * r;
+  inverse(2, 2) = (g(0, 0) * g(1, 1) - g(0, 1) * g(0, 1)) * r;
+  return true;
+}
+
+/// G⁻¹ of a symmetric positive semi-definite G (Rows = 3 or 6).
+///
+/// The inverse is formed once per factorization, so that each solve is one small product
+/// instead of two triangular substitutions. When G is well conditioned (the usual case with
+/// damping), it comes in closed form: by cofactors for 3 × 3, and for 6 × 6 by the Schur
+/// complement of its 3 × 3 blocks. These take two divisions where a factorization takes six
+/// in one chain of dependent steps, which made the factorization the slowest part of a
+/// tick's solves. Otherwise (near a singularity, or λ = 0 on a singular J) a factorization
+/// G = L·D·Lᵀ, whose pivots that are not positive give their direction a zero inverse
+/// instead of a NaN, so the solve stays finite and leaves that direction out.
 template <int Rows>
 struct GramFactor {
-  double lower[Rows][Rows] = {};        ///< L, lower triangle (row, column)
-  double inverse_diagonal[Rows] = {};   ///< 1 / L(j, j), 0 for a pivot that is not positive
+  static_assert(Rows == 3 || Rows == 6, "a Gram matrix of 3 or 6 rows");
+  Eigen::Matrix<double, Rows, Rows> inverse = Eigen::Matrix<double, Rows, Rows>::Zero();  ///< G⁻¹ (pivots as above)
 
-  /// Factors G (its lower triangle is read).
+  /// Forms G⁻¹ (G symmetric).
   void compute(const Eigen::Matrix<double, Rows, Rows>& gram) {
-    for (int j = 0; j < Rows; ++j) {
-      double pivot = gram(j, j);
-      for (int k = 0; k < j; ++k) pivot -= lower[j][k] * lower[j][k];
-      const double root = pivot > 0.0 ? std::sqrt(pivot) : 0.0;
-      lower[j][j] = root;
-      inverse_diagonal[j] = root > 0.0 ? 1.0 / root : 0.0;
-      for (int i = j + 1; i < Rows; ++i) {
-        double value = gram(i, j);
-        for (int k = 0; k < j; ++k) value -= lower[i][k] * lower[j][k];
-        lower[i][j] = value * inverse_diagonal[j];
+    if constexpr (Rows == 3) {
+      if (invertWellConditioned3(gram, inverse)) return;
+    } else {
+      // G = [A B; Bᵀ C]: with X = A⁻¹B and S = C − BᵀX (the Schur complement),
+      // G⁻¹ = [A⁻¹ + X S⁻¹ Xᵀ, −X S⁻¹; −S⁻¹ Xᵀ, S⁻¹].
+      Eigen::Matrix3d a_inverse, s_inverse;
+      if (invertWellConditioned3(gram.template topLeftCorner<3, 3>(), a_inverse)) {
+        const Eigen::Matrix3d x = a_inverse * gram.template topRightCorner<3, 3>();
+        const Eigen::Matrix3d schur =
+            gram.template bottomRightCorner<3, 3>() - gram.template topRightCorner<3, 3>().transpose() * x;
+        if (invertWellConditioned3(schur, s_inverse)) {
+          const Eigen::Matrix3d x_s = x * s_inverse;
+          inverse.template topLeftCorner<3, 3>() = a_inverse + x_s * x.transpose();
+          inverse.template topRightCorner<3, 3>() = -x_s;
+          inverse.template bottomLeftCorner<3, 3>() = -x_s.transpose();
+          inverse.template bottomRightCorner<3, 3>() = s_inverse;
+          return;
+        }
       }
     }
+    factoredInverse(gram);
   }
 
-  /// G⁻¹y: L z = y forward, then Lᵀ w = z backward.
-  Eigen::Matrix<double, Rows, 1> solve(const Eigen::Matrix<double, Rows, 1>& y) const {
-    Eigen::Matrix<double, Rows, 1> w;
-    for (int i = 0; i < Rows; ++i) {
-      double value = y[i];
-      for (int k = 0; k < i; ++k) value -= lower[i][k] * w[k];
-      w[i] = value * inverse_diagonal[i];
+  /// G⁻¹y.
+  Eigen::Matrix<double, Rows, 1> solve(const Eigen::Matrix<double, Rows, 1>& y) const { return inverse * y; }
+
+ private:
+  // G = L·D·Lᵀ (L unit lower triangular, D diagonal), then G⁻¹ = L⁻ᵀD⁻¹L⁻¹: as accurate as
+  // Cholesky, without its square roots.
+  void factoredInverse(const Eigen::Matrix<double, Rows, Rows>& gram) {
+    double lower[Rows][Rows] = {};   // L below the diagonal (row, column)
+    double scaled[Rows][Rows] = {};  // L(i, k)·d_k
+    double inverse_pivot[Rows] = {};
+    for (int j = 0; j < Rows; ++j) {
+      for (int i = j; i < Rows; ++i) {
+        double value = gram(i, j);
+        for (int k = 0; k < j; ++k) value -= scaled[i][k] * lower[j][k];
+        scaled[i][j] = value;
+      }
+      const double pivot = scaled[j][j];
+      inverse_pivot[j] = pivot > 0.0 ? 1.0 / pivot : 0.0;
+      for (int i = j + 1; i < Rows; ++i) lower[i][j] = scaled[i][j] * inverse_pivot[j];
+      if (!(pivot > 0.0))
+        for (int i = j + 1; i < Rows; ++i) scaled[i][j] = 0.0;
     }
-    for (int i = Rows - 1; i >= 0; --i) {
-      double value = w[i];
-      for (int k = i + 1; k < Rows; ++k) value -= lower[k][i] * w[k];
-      w[i] = value * inverse_diagonal[i];
+    // M = L⁻¹ (unit lower triangular), then G⁻¹ = Mᵀ·D⁻¹·M.
+    double m[Rows][Rows] = {};
+    for (int c = 0; c < Rows; ++c) {
+      m[c][c] = 1.0;
+      for (int i = c + 1; i < Rows; ++i) {
+        double value = 0.0;
+        for (int k = c; k < i; ++k) value -= lower[i][k] * m[k][c];
+        m[i][c] = value;
+      }
     }
-    return w;
+    for (int r = 0; r < Rows; ++r)
+      for (int c = 0; c <= r; ++c) {
+        double value = 0.0;
+        for (int k = r; k < Rows; ++k) value += m[k][r] * inverse_pivot[k] * m[k][c];
+        inverse(r, c) = value;
+        inverse(c, r) = value;
+      }
   }
 };
 
-/// Factors JJᵀ + λ²I into `factor`: the first step of J⁺y.
+/// Factors JJᵀ + λ²I into `factor`: the first step of J⁺y. The Gram matrix is summed one
+/// column of J at a time (fixed-size outer products, which vectorize; a product over the
+/// dynamic inner dimension did not).
 template <int Rows>
 void factorDampedGram(const RowsJacobian<Rows>& jacobian, double lambda, GramFactor<Rows>& factor) {
-  Eigen::Matrix<double, Rows, Rows> gram = jacobian.lazyProduct(jacobian.transpose());
-  gram.diagonal().array() += lambda * lambda;
+  Eigen::Matrix<double, Rows, Rows> gram = Eigen::Matrix<double, Rows, Rows>::Identity() * (lambda * lambda);
+  for (Eigen::Index k = 0; k < jacobian.cols(); ++k) {
+    const Eigen::Matrix<double, Rows, 1> column = jacobian.col(k);
+    gram.noalias() += column * column.transpose();
+  }
   factor.compute(gram);
 }
 

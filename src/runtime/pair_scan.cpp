@@ -51,26 +51,25 @@ bool pairMarkedSafe(const Workspace& workspace, const SpherePair& pair) {
          workspace.sphere_safe[safeSlot(pair.arm_b)][pair.sphere_b];
 }
 
-// Bounds of every group's sphere speeds and curvature terms under the command in
-// workspace.arms[·].motion: a sphere of the group at p moves at V + Ω × p, and
-// ‖p − C‖ ≤ spread, so its speed is at most ‖V + Ω × C‖ + ‖Ω‖·spread.
+// Bounds of how far any sphere of each group can close a gap over the horizon under the
+// command in workspace.arms[·].motion: H·U + E, with U the group's speed bound and E its
+// curvature term. A sphere of the group at p moves at V + Ω × p, and ‖p − C‖ ≤ spread, so
+// its speed is at most ‖V + Ω × C‖ + ‖Ω‖·spread.
 void updateGroupMotionBounds(const ControllerModel& model, Workspace& workspace) {
   const double horizon = workspace.guard.horizon;  // the tick's (braking) horizon
   for (size_t g = 0; g < model.groups().size(); ++g) {
     const SphereGroup& group = model.groups()[g];
     const auto index = static_cast<Eigen::Index>(g);
     if (group.arm == kBodyArm) {
-      workspace.group_speeds[index] = 0.0;
-      workspace.group_curvatures[index] = 0.0;
+      workspace.group_closing[index] = 0.0;
       continue;
     }
     const ArmMotion& motion = workspace.arms[static_cast<size_t>(group.arm)].motion;
     const auto frame = static_cast<size_t>(group.frame);
     const Eigen::Vector3d center = workspace.group_centers.col(index);
-    workspace.group_speeds[index] =
-        motion.pointVelocity(group.frame, center).norm() + motion.angular[frame].norm() * group.spread;
+    const double speed = motion.pointVelocity(group.frame, center).norm() + motion.angular[frame].norm() * group.spread;
     const double travel = motion.travel[frame];
-    workspace.group_curvatures[index] = 0.5 * horizon * horizon * group.reach * travel * travel;
+    workspace.group_closing[index] = horizon * speed + 0.5 * horizon * horizon * group.reach * travel * travel;
   }
 }
 
@@ -127,17 +126,23 @@ double groupCapsuleGapBound(const ControllerModel& model, const Workspace& works
 }
 
 void updateBlockGaps(const ControllerModel& model, Workspace& workspace) {
-  for (size_t b = 0; b < model.blocks().size(); ++b) {
+  const auto& blocks = model.blocks();
+  const Eigen::Matrix3Xd& centers = workspace.group_centers;
+  double nearest_bound = std::numeric_limits<double>::infinity();
+  workspace.nearest_block = 0;
+  for (size_t b = 0; b < blocks.size(); ++b) {
     const auto index = static_cast<Eigen::Index>(b);
-    workspace.block_gaps[index] =
-        groupSphereGapBound(model, workspace, model.blocks()[b].group_a, model.blocks()[b].group_b);
+    const double gap = (centers.col(blocks[b].group_a) - centers.col(blocks[b].group_b)).norm() - blocks[b].radius_sum;
+    workspace.block_gaps[index] = gap;
     workspace.block_capsule_gaps[index] = std::numeric_limits<double>::quiet_NaN();
+    if (gap * blocks[b].min_weight < nearest_bound) {
+      nearest_bound = gap * blocks[b].min_weight;
+      workspace.nearest_block = static_cast<int>(b);
+    }
   }
 }
 
-double blockGap(const ControllerModel& model, Workspace& workspace, int index, double enough) {
-  const double sphere_gap = workspace.block_gaps[index];
-  if (sphere_gap > enough) return sphere_gap;
+double blockCapsuleGap(const ControllerModel& model, Workspace& workspace, int index, double sphere_gap) {
   double& capsule_gap = workspace.block_capsule_gaps[index];
   if (std::isnan(capsule_gap)) {
     const PairBlock& block = model.blocks()[static_cast<size_t>(index)];
@@ -210,13 +215,13 @@ struct ClosestSearch {
 
   // Below what β a pair of `block` could still change the result: the largest of the
   // thresholds it competes for (each at most 1, since only β < 1 is reported exactly).
-  double limitFor(const ControllerModel& model, const PairBlock& block) const {
+  double limitFor(const ControllerModel& model, PairKind kind) const {
     double limit = result.near_count == ClosestPair::kNearPairs ? result.near_beta[ClosestPair::kNearPairs - 1] : 1.0;
-    if (block.kind == PairKind::Cross) {
+    if (kind == PairKind::Cross) {
       limit = std::max(limit, std::min(cross.beta, 1.0));
       if (track_elbows)
         limit = std::max({limit, std::min(elbow[kLeft].beta, 1.0), std::min(elbow[kRight].beta, 1.0)});
-    } else if (track_elbows && model.armCount() == 1 && block.kind == PairKind::Body) {
+    } else if (track_elbows && model.armCount() == 1 && kind == PairKind::Body) {
       limit = std::max(limit, std::min(elbow[kLeft].beta, 1.0));
     }
     return limit;
@@ -281,7 +286,7 @@ void evaluateBlock(const ControllerModel& model, Workspace& workspace, const Pai
         if (movableByNullSpace(model, kRight, pair.pair.sphere_b)) search.offerElbow(kRight, pair.pair, ranked);
       }
     }
-    if (std::isfinite(limit)) limit = std::min(limit, search.limitFor(model, block));
+    if (std::isfinite(limit)) limit = std::min(limit, search.limitFor(model, block.kind));
   }
 }
 
@@ -296,28 +301,35 @@ ClosestPair findClosestPair(const ControllerModel& model, Workspace& workspace) 
   search.track_elbows = model.parameters().nullspace;
   const auto& blocks = model.blocks();
   if (blocks.empty()) return search.result;
-  // The bounding spheres' bounds of every block pick the one to start from; a block they
-  // do not rule out is tried against its capsules before its pairs.
-  size_t nearest = 0;
-  for (size_t b = 1; b < blocks.size(); ++b)
-    if (workspace.block_gaps[static_cast<Eigen::Index>(b)] * blocks[b].min_weight <
-        workspace.block_gaps[static_cast<Eigen::Index>(nearest)] * blocks[nearest].min_weight)
-      nearest = b;
-  evaluateBlock(model, workspace, blocks[nearest], std::numeric_limits<double>::infinity(), search);
+  // The bounding spheres' bounds of every block picked the one to start from (updateBlockGaps);
+  // a block they do not rule out is tried against its capsules before its pairs.
+  const int nearest = workspace.nearest_block;
+  evaluateBlock(model, workspace, blocks[static_cast<size_t>(nearest)], std::numeric_limits<double>::infinity(), search);
+  // The threshold of each kind of block, computed again only after a block's pairs were offered.
+  // A bound equals its pair's β for one-sphere groups, to rounding: skip only clearly above.
+  std::array<double, 3> limits{};
+  auto refreshLimits = [&] {
+    for (const PairKind kind : {PairKind::Cross, PairKind::IntraArm, PairKind::Body})
+      limits[static_cast<size_t>(kind)] = search.limitFor(model, kind) + kBoundTolerance;
+  };
+  refreshLimits();
   // Blocks left out keep the result a lower bound: their bounds are ≥ what they were compared with.
   double skipped_bound = std::numeric_limits<double>::infinity();
   double skipped_cross_bound = std::numeric_limits<double>::infinity();
-  for (size_t b = 0; b < blocks.size(); ++b) {
+  const double* sphere_gaps = workspace.block_gaps.data();
+  for (int b = 0; b < static_cast<int>(blocks.size()); ++b) {
     if (b == nearest) continue;
-    // A bound equals its pair's β for one-sphere groups, to rounding: skip only clearly above.
-    const double limit = search.limitFor(model, blocks[b]) + kBoundTolerance;
-    const double bound = blockBetaBound(model, workspace, static_cast<int>(b), limit);
+    const PairBlock& block = blocks[static_cast<size_t>(b)];
+    const double limit = limits[static_cast<size_t>(block.kind)];
+    double bound = sphere_gaps[b] * block.min_weight;
+    if (!(bound > limit)) bound = blockCapsuleGap(model, workspace, b, sphere_gaps[b]) * block.min_weight;
     if (!(bound > limit)) {
-      evaluateBlock(model, workspace, blocks[b], limit, search);
+      evaluateBlock(model, workspace, block, limit, search);
+      refreshLimits();
       continue;
     }
     skipped_bound = std::min(skipped_bound, bound);
-    if (blocks[b].kind == PairKind::Cross) skipped_cross_bound = std::min(skipped_cross_bound, bound);
+    if (block.kind == PairKind::Cross) skipped_cross_bound = std::min(skipped_cross_bound, bound);
   }
   ClosestPair& closest = search.result;
   closest.beta = std::min(search.best.beta, skipped_bound);
@@ -334,12 +346,12 @@ void computeArmMotion(const ModelArm& arm, const kin::ChainPose& pose, const Joi
     const Eigen::Vector3d axis = pose.axes.col(k);
     motion.angular[next] = motion.angular[next - 1];
     motion.linear[next] = motion.linear[next - 1];
-    if (arm.chain.joints()[static_cast<size_t>(k)].type == kin::JointType::Prismatic) {
+    if (arm.prismatic[static_cast<size_t>(k)]) {
       motion.linear[next] += qdot[k] * axis;
     } else {
       // ω × (p − o) = ω × p − ω × o: the field's linear part at the root origin.
       motion.angular[next] += qdot[k] * axis;
-      motion.linear[next] -= qdot[k] * axis.cross(pose.origins.col(k));
+      motion.linear[next] -= qdot[k] * pose.moments.col(k);
     }
     motion.travel[next] = motion.travel[next - 1] + std::abs(qdot[k]);
   }
@@ -397,29 +409,36 @@ ScanResult scanGuardPairs(const ControllerModel& model, Workspace& workspace, Sc
   const double clearance = parameters.guard_clearance;
   const bool select = purpose == ScanPurpose::Select;
   const double half_horizon2 = 0.5 * horizon * horizon;
+  const double inverse_gain = gain > 0.0 ? 1.0 / gain : 0.0;
   if (select) workspace.guard_pair_count = 0;
   ScanResult result;
-  for (int index = 0; index < static_cast<int>(model.blocks().size()); ++index) {
-    const PairBlock& block = model.blocks()[static_cast<size_t>(index)];
-    const SphereGroup& group_a = groupOf(model, block.group_a);
-    const SphereGroup& group_b = groupOf(model, block.group_b);
+  // Per block, plain arrays and no branch but the skip: most blocks end at that comparison.
+  const PairBlock* blocks = model.blocks().data();
+  const int block_count = static_cast<int>(model.blocks().size());
+  const double* group_closing = workspace.group_closing.data();
+  const double* sphere_gaps = workspace.block_gaps.data();
+  const double no_gain_need = gain > 0.0 ? 0.0 : std::numeric_limits<double>::infinity();
+  const double guard_zone = parameters.beta_guard;
+  for (int index = 0; index < block_count; ++index) {
+    const PairBlock& block = blocks[index];
     // Broad phase: every pair of the block has g ≥ bound_gap, ḋ ≥ −(U_a + U_b), E ≤ E_a + E_b,
     // so all keep the promise (and, for Select, stay out of the guard zone) when bound_gap > 0,
     // k·bound_gap ≥ closing and (Select) bound_gap − closing ≥ β_guard/w_min: when the block's
     // gap bound (this tick's, shared by every scan) is above c + need.
-    const double closing = horizon * (workspace.group_speeds[block.group_a] + workspace.group_speeds[block.group_b]) +
-                           workspace.group_curvatures[block.group_a] + workspace.group_curvatures[block.group_b];
-    double need = gain > 0.0 ? closing / gain : std::numeric_limits<double>::infinity();
-    if (select) need = std::max(need, closing + parameters.beta_guard / block.min_weight);
+    const double closing = group_closing[block.group_a] + group_closing[block.group_b];
+    double need = closing * inverse_gain + no_gain_need;  // closing/k, or +inf without a gain
+    if (select) need = std::max(need, closing + guard_zone * block.inverse_min_weight);
     const double margin = clearance + std::max(need, 0.0);
-    if (blockGap(model, workspace, index, margin) > margin) continue;
+    if (sphere_gaps[index] > margin) continue;
+    if (blockCapsuleGap(model, workspace, index, sphere_gaps[index]) > margin) continue;
+    const SphereGroup& group_a = groupOf(model, block.group_a);
+    const SphereGroup& group_b = groupOf(model, block.group_b);
     const bool sphere_level = sphereLevelPays(group_a, group_b);
     if (sphere_level) {
       // The same test, one sphere against the other group: its speed and curvature term
       // instead of its group's.
       auto markAgainst = [&](const SphereGroup& group, int other) {
-        const double other_closing =
-            horizon * workspace.group_speeds[other] + workspace.group_curvatures[other];
+        const double other_closing = workspace.group_closing[other];
         markSafeSpheres(model, workspace, group, other, [&](int sphere, double gap) {
           double closing = other_closing;
           if (group.arm != kBodyArm) {

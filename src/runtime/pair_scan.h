@@ -56,19 +56,28 @@ double groupSphereGapBound(const ControllerModel& model, const Workspace& worksp
 double groupCapsuleGapBound(const ControllerModel& model, const Workspace& workspace, int group_a, int group_b);
 
 // This tick's gap bound of every block from its groups' bounding spheres (after
-// updateGroupCenters); the capsule bounds are left to blockGap. The positions do not change
+// updateGroupCenters), and the block whose bound of β is smallest (findClosestPair starts
+// there); the capsule bounds are left to blockGap. The positions do not change
 // within a tick, so every scan of the tick shares them.
 void updateBlockGaps(const ControllerModel& model, Workspace& workspace);
 
+// The capsules' bound of block `index` (computed at most once a tick), or `sphere_gap` when
+// that is larger.
+double blockCapsuleGap(const ControllerModel& model, Workspace& workspace, int index, double sphere_gap);
+
 // Lower bound of the gap between the spheres of block `index`: the bounding spheres' when it
-// is already above `enough` (strictly), else the larger of it and the capsules' (computed at
-// most once a tick).
-double blockGap(const ControllerModel& model, Workspace& workspace, int index, double enough);
+// is already above `enough` (strictly), else the larger of it and the capsules'. Inline: the
+// scans ask it of every block, and most answer with the first comparison.
+inline double blockGap(const ControllerModel& model, Workspace& workspace, int index, double enough) {
+  const double sphere_gap = workspace.block_gaps[index];
+  if (sphere_gap > enough) return sphere_gap;
+  return blockCapsuleGap(model, workspace, index, sphere_gap);
+}
 
 // The same as a bound of β over the block's pairs.
 inline double blockBetaBound(const ControllerModel& model, Workspace& workspace, int index, double enough = 1.0) {
   const PairBlock& block = model.blocks()[static_cast<size_t>(index)];
-  return blockGap(model, workspace, index, enough / block.min_weight) * block.min_weight;
+  return blockGap(model, workspace, index, enough * block.inverse_min_weight) * block.min_weight;
 }
 
 inline double pairBeta(const ControllerModel& model, const Workspace& workspace, const EvaluatedPair& pair) {

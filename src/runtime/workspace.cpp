@@ -35,8 +35,7 @@ Workspace::Workspace(const ControllerModel& model) {
   group_centers.setZero(3, groups);
   group_starts.setZero(3, groups);
   group_ends.setZero(3, groups);
-  group_speeds.setZero(groups);
-  group_curvatures.setZero(groups);
+  group_closing.setZero(groups);
   block_gaps.setZero(static_cast<Eigen::Index>(model.blocks().size()));
   block_capsule_gaps.setZero(static_cast<Eigen::Index>(model.blocks().size()));
   guard.size = model.dof(kLeft) + model.dof(kRight);

@@ -33,6 +33,9 @@ struct ArmWorkspace {
   kin::ChainPose pose;                 ///< forward kinematics of the current q
   TipJacobian tip_jacobian;            ///< J_e, 6 × n
   PointJacobian point_jacobian;        ///< J_c of the control point being processed, 3 × frame
+  /// The sphere point_jacobian belongs to (−1: none yet this tick). The repulsion, the
+  /// floor and the guard's constraint of one tick mostly ask for the same sphere.
+  int point_jacobian_sphere = -1;
   Eigen::Matrix3Xd centers;            ///< world sphere centers p_i, one column per sphere
   JointVector qdot_repulsion;          ///< q̇_rep
   JointVector qdot_plan;               ///< J_e⁺ẋ_o: the plan alone
@@ -116,12 +119,14 @@ class Workspace {
   Eigen::Matrix3Xd group_centers;      ///< world center of each SphereGroup
   Eigen::Matrix3Xd group_starts;       ///< world start of each SphereGroup's capsule axis
   Eigen::Matrix3Xd group_ends;         ///< world end of each SphereGroup's capsule axis
-  Eigen::VectorXd group_speeds;        ///< bound of the speed of every sphere of each group (guard scan)
-  Eigen::VectorXd group_curvatures;    ///< ½H²·reach·travel² of each group (guard scan)
+  /// H·U + ½H²·reach·travel² of each group under the command being checked (guard scan): how
+  /// far any of its spheres can close a gap over the horizon, U bounding their speeds.
+  Eigen::VectorXd group_closing;
   /// This tick's lower bound of the gap within each PairBlock, from the bounding spheres.
   Eigen::VectorXd block_gaps;
   /// The same from the capsules (NaN until a scan needs it).
   Eigen::VectorXd block_capsule_gaps;
+  int nearest_block = 0;               ///< the block of smallest β bound from the bounding spheres
   std::uint64_t scan_stamp = 0;        ///< counts the guard's scans (see ArmWorkspace::sphere_motion_stamps)
   /// Scratch of the broad phase's second level: spheres of a block that its other group's
   /// bounding sphere already proves safe, per arm and for the body (index kArmCount).

@@ -357,7 +357,7 @@ INSTANTIATE_TEST_SUITE_P(Table, BadInput, ::testing::ValuesIn(badInputs()),
 
 TEST(ExitCodes, HelpListsTheDocumentedCodeOfEveryKind) {
   TempDir dir;
-  const CliResult result = runCli({"--help"}, dir.path());
+  const CliResult result = runCli({"--help"}, dir.path() / "help");  // logs inside the folder it removes
   EXPECT_EQ(result.exit_code, 0);
   for (const ErrorKind kind : allErrorKinds()) {
     const std::string code = std::to_string(documentedExitCode(kind));

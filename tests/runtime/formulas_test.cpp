@@ -4,6 +4,7 @@
 #include <Eigen/Dense>
 #include <cmath>
 #include <limits>
+#include <random>
 
 #include "sphereguard/runtime/formulas.h"
 #include "sphereguard/runtime/joint_limits.h"
@@ -204,3 +205,35 @@ TEST(RuntimeFormulas, ProportionalBrakingReachesZeroTogether) {
 
 }  // namespace
 }  // namespace sg::runtime
+
+// The Gram inverse against a dense inverse, over condition numbers from 1 to 1e8: the
+// closed forms (cofactors, Schur complement) where they are accurate, the factorization
+// elsewhere. Its error must stay within rounding of the condition number: cofactors alone on
+// the ill-conditioned matrices miss this by orders of magnitude.
+template <int Rows>
+void checkGramInverseAccuracy() {
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> normal;
+  for (const double condition : {1.0, 3.0, 1e2, 1e4, 5e4, 1e6, 1e8}) {
+    for (int trial = 0; trial < 20; ++trial) {
+      Eigen::Matrix<double, Rows, Rows> random;
+      for (int r = 0; r < Rows; ++r)
+        for (int c = 0; c < Rows; ++c) random(r, c) = normal(rng);
+      const Eigen::HouseholderQR<Eigen::Matrix<double, Rows, Rows>> qr(random);
+      const Eigen::Matrix<double, Rows, Rows> q = qr.householderQ();
+      Eigen::Matrix<double, Rows, 1> eigenvalues;
+      for (int i = 0; i < Rows; ++i) eigenvalues[i] = std::pow(condition, -double(i) / (Rows - 1));
+      const Eigen::Matrix<double, Rows, Rows> gram = q * eigenvalues.asDiagonal() * q.transpose();
+      sg::runtime::GramFactor<Rows> factor;
+      factor.compute(gram);
+      const Eigen::Matrix<double, Rows, Rows> expected = q * eigenvalues.cwiseInverse().asDiagonal() * q.transpose();
+      const double error = (factor.inverse - expected).norm() / expected.norm();
+      EXPECT_LT(error, 1e-13 * condition + 1e-14) << Rows << " rows, condition " << condition << ", trial " << trial;
+    }
+  }
+}
+
+TEST(RuntimeFormulas, GramInverseIsAccurateAtEveryConditionNumber) {
+  checkGramInverseAccuracy<3>();
+  checkGramInverseAccuracy<6>();
+}
