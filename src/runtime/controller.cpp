@@ -354,9 +354,7 @@ void prepareBraking(const ControllerModel& model, Workspace& workspace) {
     const ModelArm& arm = model.arm(a);
     previous_stop = std::max(previous_stop, proportionalStopTime(workspace.memory[static_cast<size_t>(a)].previous_command,
                                                                  arm.max_acceleration));
-    for (Eigen::Index k = 0; k < arm.max_acceleration.size(); ++k)
-      if (std::isfinite(arm.max_acceleration[k]))
-        longest_stop = std::max(longest_stop, arm.max_velocity[k] / arm.max_acceleration[k]);
+    longest_stop = std::max(longest_stop, arm.longest_stop_time);
   }
   workspace.stop_time = std::min(previous_stop + model.dt(), longest_stop);
   workspace.guard.horizon = model.horizon() + 0.5 * workspace.stop_time;

@@ -102,6 +102,8 @@ ControllerModel::ControllerModel(const config::ControlModel& model, RuntimeOptio
       arm.max_acceleration[k] =
           joint.max_acceleration > 0.0 ? joint.max_acceleration : std::numeric_limits<double>::infinity();
       if (!(arm.lower[k] <= arm.upper[k])) fail(element + ".joints." + joint.name, "lower limit above upper limit");
+      if (std::isfinite(arm.max_acceleration[k]))
+        arm.longest_stop_time = std::max(arm.longest_stop_time, arm.max_velocity[k] / arm.max_acceleration[k]);
     }
     for (size_t s = 0; s < source_arm->spheres.size(); ++s) {
       const config::ControlSphere& sphere = source_arm->spheres[s];

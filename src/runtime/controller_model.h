@@ -86,6 +86,9 @@ struct ModelArm {
   JointVector max_velocity;                          ///< velocity limits, from the chain's joints
   JointVector max_acceleration;                      ///< from the chain's joints; +inf where none is given
   std::array<bool, kMaxDof> prismatic{};             ///< per joint: prismatic (else revolute or continuous)
+  /// [s] the longest any joint with an acceleration limit takes to stop from its velocity
+  /// limit, max v/a (0 without acceleration limits).
+  double longest_stop_time = 0;
 };
 
 /// Spheres that move together (one frame of one arm, or one body link): the broad phase
