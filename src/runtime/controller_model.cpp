@@ -67,6 +67,7 @@ ControllerModel::ControllerModel(const config::ControlModel& model, RuntimeOptio
   if (!(options_.blend_speed > 0.0)) fail("blend_speed", "must be > 0");
   if (!(options_.projection_scale_limit >= 1.0)) fail("projection_scale_limit", "must be >= 1");
   if (!(options_.pair_blend >= 0.0)) fail("pair_blend", "must be >= 0");
+  if (options_.yield_episodes < 0) fail("yield_episodes", "must be >= 0 (0: no limit)");
   if (options_.history_capacity < 2) fail("history_capacity", "must be >= 2");
 
   // Left is the arm named "left" when there is one, otherwise the first arm. A one-arm

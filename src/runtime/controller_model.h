@@ -47,6 +47,11 @@ struct RuntimeOptions {
   /// so that the command changes continuously when the closest pair changes. 0: the closest
   /// pair alone (paper mode always).
   double pair_blend = 0.1;
+  /// Yield episodes one conflict may use: after that many yields the arms still interact,
+  /// none starts again until they have stood apart (not interacting) for a block time
+  /// (yield_after). An episode that frees nobody would otherwise repeat every block time,
+  /// each a back-and-forth of both arms. 2: each arm may yield once. 0: no limit.
+  int yield_episodes = 2;
   /// Yielding (DESIGN 2.6b): an arm whose planned linear speed is below idle_speed [m/s]
   /// counts as idle (at its goal); an arm that wants to move makes no progress while its
   /// tool's speed along the plan (averaged over progress_window [s]) stays below

@@ -4,9 +4,6 @@
 #include <cmath>
 
 #include "sphereguard/runtime/joint_limits.h"
-#include <cstdio>
-#include <cstdlib>
-
 
 namespace sg::runtime {
 namespace {
@@ -172,6 +169,13 @@ int updateYielding(const ControllerModel& model, Workspace& workspace, const Inp
   const ArmMemory& right = workspace.memory[kRight];
 
   if (yield.phase == YieldPhase::Free) {
+    // A conflict ends when the arms have not interacted for a block time; only then may the
+    // yield episodes it used up start again (an episode that freed nobody would otherwise
+    // repeat every block time, each a back-and-forth of both arms).
+    yield.apart_ticks = interacting ? 0 : yield.apart_ticks + 1;
+    if (yield.apart_ticks >= after_ticks) yield.conflict_episodes = 0;
+    const int cap = model.options().yield_episodes;
+    if (cap > 0 && yield.conflict_episodes >= cap) return -1;
     const bool someone_wants_to_move = !left.idle || !right.idle;
     const bool nobody_progresses = (left.idle || left.blocked) && (right.idle || right.blocked);
     yield.blocked_ticks = interacting && someone_wants_to_move && nobody_progresses ? yield.blocked_ticks + 1 : 0;
@@ -191,6 +195,7 @@ int updateYielding(const ControllerModel& model, Workspace& workspace, const Inp
     yield.phase_ticks = 0;
     yield.blocked_ticks = 0;
     ++yield.episodes;
+    ++yield.conflict_episodes;
     return yielder;
   }
 

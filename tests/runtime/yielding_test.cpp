@@ -18,6 +18,7 @@ struct CrossingRun {
   int first_yielder = -1;
   double first_yield_time = -1;
   int yield_ticks = 0;
+  int yield_episodes = 0;                 // runs of consecutive yielding ticks
   double min_gap = 1e9;
   std::vector<double> trace;              // both joint positions per tick (determinism)
 };
@@ -26,17 +27,19 @@ struct CrossingRun {
 // loop would; the controller's command is integrated exactly.
 // `goal_offset` is added to the goal distances the arms report (when they report them).
 CrossingRun runCrossing(const config::ControlModel& source, bool give_goal_distances = false,
-                        std::array<double, 2> goal_offset = {0.0, 0.0}) {
-  const ControllerModel model(source);
+                        std::array<double, 2> goal_offset = {0.0, 0.0}, RuntimeOptions options = {},
+                        double goal = 0.8) {
+  const ControllerModel model(source, options);
   Controller controller(model);
   Input input = controller.makeInput();
   Output output = controller.makeOutput();
   std::array<double, 2> q = {0.0, 0.0};
   CrossingRun run;
+  bool yielded_last_tick = false;
   const double dt = model.dt();
   for (int tick = 0; tick < 1000; ++tick) {
     for (int a = 0; a < 2; ++a) {
-      const double error = 0.8 - q[static_cast<size_t>(a)];
+      const double error = goal - q[static_cast<size_t>(a)];
       double speed = 1.5 * error;
       speed = std::clamp(speed, -0.2, 0.2);
       input.arms[static_cast<size_t>(a)].q[0] = q[static_cast<size_t>(a)];
@@ -48,6 +51,8 @@ CrossingRun runCrossing(const config::ControlModel& source, bool give_goal_dista
       if (std::abs(error) < 0.01 && run.arrival[static_cast<size_t>(a)] < 0) run.arrival[static_cast<size_t>(a)] = tick * dt;
     }
     controller.update(input, output);
+    if (output.diagnostics.yielding_arm >= 0 && !yielded_last_tick) ++run.yield_episodes;
+    yielded_last_tick = output.diagnostics.yielding_arm >= 0;
     if (output.diagnostics.yielding_arm >= 0) {
       ++run.yield_ticks;
       if (run.first_yielder < 0) {
@@ -61,7 +66,7 @@ CrossingRun runCrossing(const config::ControlModel& source, bool give_goal_dista
     run.trace.push_back(q[0]);
     run.trace.push_back(q[1]);
   }
-  for (int a = 0; a < 2; ++a) run.final_error[static_cast<size_t>(a)] = std::abs(0.8 - q[static_cast<size_t>(a)]);
+  for (int a = 0; a < 2; ++a) run.final_error[static_cast<size_t>(a)] = std::abs(goal - q[static_cast<size_t>(a)]);
   return run;
 }
 
@@ -86,6 +91,25 @@ TEST(RuntimeYielding, CrossingArmsDeadlockWithoutItAndPassWithIt) {
   EXPECT_GE(passed.min_gap, 0.01 - 1e-9);
   // Deterministic.
   EXPECT_EQ(runCrossing(test::makeCrossingSlidersModel()).trace, passed.trace);
+}
+
+// Both tools sent to the crossing point itself: no order gets both there, and yielding cannot
+// help. Each arm yields once (RuntimeOptions::yield_episodes = 2), then the arms hold; without
+// the limit a fresh episode starts every block time, each a back-and-forth of both arms.
+TEST(RuntimeYielding, AConflictYieldingCannotSolveStopsAfterTheEpisodesItMayUse) {
+  const CrossingRun limited = runCrossing(test::makeCrossingSlidersModel(), false, {0.0, 0.0}, RuntimeOptions{}, 0.4);
+  RuntimeOptions unlimited_options;
+  unlimited_options.yield_episodes = 0;
+  const CrossingRun unlimited = runCrossing(test::makeCrossingSlidersModel(), false, {0.0, 0.0}, unlimited_options, 0.4);
+  std::printf("same crossing point: %d yield episodes with the limit, %d without\n", limited.yield_episodes,
+              unlimited.yield_episodes);
+  EXPECT_GE(limited.yield_episodes, 1);
+  EXPECT_LE(limited.yield_episodes, 2);
+  EXPECT_GT(unlimited.yield_episodes, 2);
+  EXPECT_GE(limited.min_gap, 0.01 - 1e-9);
+  // A conflict that yielding does solve is not cut short: the crossing still passes.
+  const CrossingRun passed = runCrossing(test::makeCrossingSlidersModel());
+  EXPECT_LT(std::max(passed.final_error[0], passed.final_error[1]), 0.01);
 }
 
 TEST(RuntimeYielding, RulesPickTheArmTheySay) {
