@@ -40,14 +40,25 @@ bool velocityAlongPath(const ControllerModel& model, Workspace& workspace, int a
   const int dof = model.dof(arm);
   qdot.setZero(dof);
   int size = memory.path_size;
+  const int capacity = static_cast<int>(memory.path.cols());
   while (size > 0) {
-    const int column = (memory.path_first + size - 1) % static_cast<int>(memory.path.cols());
-    if (dof > 0 && (memory.path.col(column).head(dof) - q).cwiseAbs().maxCoeff() >= kPathPointReached) break;
+    const int column = (memory.path_first + size - 1) % capacity;
+    const auto newest = memory.path.col(column).head(dof);
+    const bool reached = dof == 0 || (newest - q).cwiseAbs().maxCoeff() < kPathPointReached;
+    // Passed: at least as close to the point before it as the point itself is. Something
+    // else (the guard, the repulsion) carried the arm past it, and heading back to it would
+    // turn the retreat into an advance.
+    bool passed = false;
+    if (!reached && size >= 2) {
+      const auto older = memory.path.col((memory.path_first + size - 2) % capacity).head(dof);
+      passed = (q - older).squaredNorm() <= (newest - older).squaredNorm();
+    }
+    if (!reached && !passed) break;
     --size;
   }
   if (pop) memory.path_size = size;
   if (size == 0) return false;
-  const int column = (memory.path_first + size - 1) % static_cast<int>(memory.path.cols());
+  const int column = (memory.path_first + size - 1) % capacity;
   const JointVector step = memory.path.col(column).head(dof) - q;
   const double tool_step = (workspace.arms[static_cast<size_t>(arm)].tip_jacobian.topRows<3>() * step).norm();
   const double dt = model.dt();

@@ -31,7 +31,9 @@ void observeArms(const ControllerModel& model, Workspace& workspace, const Input
 int updateYielding(const ControllerModel& model, Workspace& workspace, const Input& input, const ClosestPair& closest);
 
 // The yielding arm's retreat: joint velocities back along its recorded path (zero in Hold or
-// when the path is used up). Pops the points it has reached.
+// when the path is used up). Pops the points it has reached, and those it has been carried
+// past (it is at least as close to the point before as the point itself is): heading back to
+// one of those would be an advance.
 void retreatVelocity(const ControllerModel& model, Workspace& workspace, int arm, const JointVector& q,
                      JointVector& qdot);
 

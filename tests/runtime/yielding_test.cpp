@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "sphereguard/runtime/controller.h"
+#include "sphereguard/runtime/yielding.h"
 #include "runtime/test_models.h"
 
 namespace sg::runtime {
@@ -131,6 +132,40 @@ TEST(RuntimeYielding, RulesPickTheArmTheySay) {
   EXPECT_EQ(runCrossing(nearer, false).first_yielder, kLeft);
   nearer.controller.yield_arm = "right";
   EXPECT_EQ(runCrossing(nearer, false).first_yielder, kRight);
+}
+
+// The guard or the repulsion can carry a retreating arm past a point of its recorded path
+// without it coming within reach of it; the retreat must then go on backwards, not turn back
+// to that point (which made the yielder of the demo's crossings advance and retreat by turns).
+TEST(RuntimeYielding, RetreatGoesOnPastPointsItWasCarriedBeyond) {
+  const ControllerModel model(test::makeCrossingSlidersModel());
+  Workspace workspace(model);
+  Input input;
+  Output output;
+  for (int a = 0; a < kArmCount; ++a) {
+    input.arms[static_cast<size_t>(a)].q = JointVector::Zero(1);
+    input.arms[static_cast<size_t>(a)].twist.setZero();
+  }
+  input.arms[kLeft].q[0] = 0.35;
+  update(model, workspace, input, output);  // this tick's kinematics
+  ArmMemory& memory = workspace.memory[kLeft];
+  memory.path_first = 0;
+  memory.path_size = 0;
+  for (int k = 0; k <= 5; ++k) {  // recorded on the way out: 0, 0.1, ..., 0.5 (newest)
+    memory.path(0, k) = 0.1 * k;
+    ++memory.path_size;
+  }
+  workspace.yield.phase = YieldPhase::Retreat;
+  JointVector qdot;
+  retreatVelocity(model, workspace, kLeft, input.arms[kLeft].q, qdot);
+  ASSERT_EQ(qdot.size(), 1);
+  EXPECT_LT(qdot[0], 0.0) << "the retreat heads back out to a point it has passed";
+  EXPECT_EQ(memory.path_size, 4);  // 0.5 and 0.4 passed; 0.3 is next
+  // An arm short of the newest point still heads for it.
+  input.arms[kLeft].q[0] = 0.25;
+  retreatVelocity(model, workspace, kLeft, input.arms[kLeft].q, qdot);
+  EXPECT_LT(qdot[0], 0.0);
+  EXPECT_EQ(memory.path_size, 3);  // 0.3 passed as well (0.25 is nearer 0.2 than 0.3 is)
 }
 
 TEST(RuntimeYielding, ResetForgetsThePath) {
