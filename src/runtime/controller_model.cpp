@@ -268,8 +268,6 @@ void ControllerModel::buildPairs(const config::ControlModel& model, const std::s
     block.end = static_cast<int>(pairs_.size());
     block.inverse_min_weight = 1.0 / block.min_weight;
     block.radius_sum = groups_[static_cast<size_t>(ga)].radius + groups_[static_cast<size_t>(gb)].radius;
-    block.capsule_radius_sum =
-        groups_[static_cast<size_t>(ga)].capsule_radius + groups_[static_cast<size_t>(gb)].capsule_radius;
     if (block.end > block.begin) blocks_.push_back(block);
   };
   const int left_count = static_cast<int>(arms_[kLeft].spheres.size());

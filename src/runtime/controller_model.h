@@ -141,7 +141,6 @@ struct PairBlock {
   double min_weight = 0;                             ///< smallest weight of its pairs
   double inverse_min_weight = 0;                     ///< 1 / min_weight (a gap per unit of β)
   double radius_sum = 0;                             ///< the two groups' bounding-sphere radii
-  double capsule_radius_sum = 0;                     ///< the two groups' capsule radii
 };
 
 /// The immutable half of the runtime controller (Pinocchio's Model): the arms, spheres,

@@ -114,11 +114,6 @@ void updateGroupCenters(const ControllerModel& model, Workspace& workspace) {
   }
 }
 
-double groupSphereGapBound(const ControllerModel& model, const Workspace& workspace, int group_a, int group_b) {
-  return (workspace.group_centers.col(group_a) - workspace.group_centers.col(group_b)).norm() -
-         groupOf(model, group_a).radius - groupOf(model, group_b).radius;
-}
-
 double groupCapsuleGapBound(const ControllerModel& model, const Workspace& workspace, int group_a, int group_b) {
   const double axes = std::sqrt(segmentSegmentDistance2(workspace.group_starts.col(group_a), workspace.group_ends.col(group_a),
                                                         workspace.group_starts.col(group_b), workspace.group_ends.col(group_b)));

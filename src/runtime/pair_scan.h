@@ -50,9 +50,8 @@ struct ClosestPair {
 
 ClosestPair findClosestPair(const ControllerModel& model, Workspace& workspace);
 
-// Lower bounds of the gap between any sphere of group a and any of group b: from their
-// bounding spheres (cheap), and from their capsules (tighter for elongated groups).
-double groupSphereGapBound(const ControllerModel& model, const Workspace& workspace, int group_a, int group_b);
+// Lower bound of the gap between any sphere of group a and any of group b from their
+// capsules (tighter than the bounding spheres of updateBlockGaps for elongated groups).
 double groupCapsuleGapBound(const ControllerModel& model, const Workspace& workspace, int group_a, int group_b);
 
 // This tick's gap bound of every block from its groups' bounding spheres (after

@@ -95,7 +95,7 @@ struct YieldMemory {
   int phase_ticks = 0;                 ///< ticks since the yield began (or the roles swapped)
   int hold_ticks = 0;                  ///< consecutive ticks in Hold
   int episodes = 0;                    ///< yield decisions since the last reset
-  int conflict_episodes = 0;           ///< yield decisions since the arms last stood apart
+  int conflict_episodes = 0;           ///< yields begun (from Free) since the arms last stood apart
   int apart_ticks = 0;                 ///< consecutive ticks the arms have not interacted
 };
 
