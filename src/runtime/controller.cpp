@@ -388,12 +388,26 @@ double anchoredScale(const ControllerModel& model, Workspace& workspace, const B
 // Step 7: every pair checked under the nominal command; when some would lose more than the
 // promise allows, the QP on the most urgent ones, then every pair checked again under its
 // solution (pairs it breaks join the QP while there is room), and a final scaling for the rest.
-void applyGuardStep(const ControllerModel& model, Workspace& workspace, Diagnostics& diagnostics) {
+// `carry`: add the faded last correction first (RuntimeOptions::guard_memory); not in a
+// predicted collision, which answers with the repulsion alone.
+void applyGuardStep(const ControllerModel& model, Workspace& workspace, bool carry, Diagnostics& diagnostics) {
   const int left_dof = model.dof(kLeft);
   const int right_dof = model.dof(kRight);
   BothArmsVector& command = workspace.joint_command;
   command.head(left_dof) = workspace.arms[kLeft].qdot_command;
   command.tail(right_dof) = workspace.arms[kRight].qdot_command;
+  const BothArmsVector unguarded = command;
+  const double memory = model.options().guard_memory;
+  if (carry && memory > 0.0) {
+    command += memory * workspace.guard_correction;
+    for (int a = 0; a < kArmCount; ++a) {
+      const ArmWorkspace& arm = workspace.arms[static_cast<size_t>(a)];
+      auto part = command.segment(a == kLeft ? 0 : left_dof, model.dof(a));
+      part = part.cwiseMax(arm.box_lower).cwiseMin(arm.box_upper);
+    }
+    workspace.arms[kLeft].qdot_command = command.head(left_dof);
+    workspace.arms[kRight].qdot_command = command.tail(right_dof);
+  }
   computeMotions(model, workspace, command);
   const ScanResult selection = scanGuardPairs(model, workspace, ScanPurpose::Select);
   diagnostics.guard_violations = selection.violations;
@@ -404,6 +418,14 @@ void applyGuardStep(const ControllerModel& model, Workspace& workspace, Diagnost
     problem.lower.tail(right_dof) = workspace.arms[kRight].box_lower;
     problem.upper.head(left_dof) = workspace.arms[kLeft].box_upper;
     problem.upper.tail(right_dof) = workspace.arms[kRight].box_upper;
+    // While an arm yields, the correction goes to it first (RuntimeOptions::passer_guard_share).
+    problem.inverse_weight.setOnes(left_dof + right_dof);
+    const int yielder = workspace.yield.phase == YieldPhase::Free ? -1 : workspace.yield.yielder;
+    if (yielder >= 0) {
+      const int passer = 1 - yielder;
+      problem.inverse_weight.segment(passer == kLeft ? 0 : left_dof, model.dof(passer))
+          .setConstant(model.options().passer_guard_share);
+    }
     const BothArmsVector nominal = command;
     int built = 0;
     double scale = 1.0;
@@ -437,6 +459,8 @@ void applyGuardStep(const ControllerModel& model, Workspace& workspace, Diagnost
     workspace.arms[kLeft].qdot_command = command.head(left_dof);
     workspace.arms[kRight].qdot_command = command.tail(right_dof);
   }
+  workspace.guard_correction.head(left_dof) = workspace.arms[kLeft].qdot_command - unguarded.head(left_dof);
+  workspace.guard_correction.tail(right_dof) = workspace.arms[kRight].qdot_command - unguarded.tail(right_dof);
   diagnostics.guard_pair_count = workspace.guard_pair_count;
   for (int c = 0; c < workspace.guard_pair_count; ++c) {
     const SpherePair& pair = workspace.guard_pairs[static_cast<size_t>(c)];
@@ -470,6 +494,7 @@ Status update(const ControllerModel& model, Workspace& workspace, const Input& i
   if (!inputIsValid(model, input)) {
     setSafeCommand(model, output);
     for (int a = 0; a < kArmCount; ++a) workspace.memory[static_cast<size_t>(a)].previous_command.setZero();
+    workspace.guard_correction.setZero();
     diagnostics.beta_min = std::numeric_limits<double>::quiet_NaN();  // not evaluated
     output.status = Status::InvalidInput;
     return output.status;
@@ -554,7 +579,8 @@ Status update(const ControllerModel& model, Workspace& workspace, const Input& i
                null_targets[static_cast<size_t>(a)], diagnostics);
 
   // 7. The guard.
-  if (parameters.mode == config::ControllerMode::Guarded) applyGuardStep(model, workspace, diagnostics);
+  if (parameters.mode == config::ControllerMode::Guarded)
+    applyGuardStep(model, workspace, !predicted_collision, diagnostics);
 
   for (int a = 0; a < kArmCount; ++a) {
     output.qdot[static_cast<size_t>(a)] = workspace.arms[static_cast<size_t>(a)].qdot_command;

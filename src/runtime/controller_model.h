@@ -52,6 +52,19 @@ struct RuntimeOptions {
   /// (yield_after). An episode that frees nobody would otherwise repeat every block time,
   /// each a back-and-forth of both arms. 2: each arm may yield once. 0: no limit.
   int yield_episodes = 2;
+  /// While one arm yields, the guard's least-squares correction (guard.h) weighs a change of
+  /// the passing arm's joint velocities 1/passer_guard_share times as much as the yielder's:
+  /// the yielder, already backing off, opens the gaps, and the passer is not pushed back
+  /// and forth along the path it is being let through. 1: both alike.
+  double passer_guard_share = 0.1;
+  /// Hysteresis of the guard: this share of the last tick's guard correction (guarded command
+  /// minus the command it was given) is added to this tick's command before the guard checks
+  /// it, so the correction fades out over a few ticks (0.85: to a fifth in 10) instead of
+  /// vanishing as soon as the slowed arms let the next nominal command pass. Without it a
+  /// nominal command on the edge of the promise is cut on one tick and let through on the
+  /// next, and the arm goes back and forth every other tick. The guard still checks the
+  /// result, so the promise does not depend on it. 0: no memory.
+  double guard_memory = 0.85;
   /// Yielding (DESIGN 2.6b): an arm whose planned linear speed is below idle_speed [m/s]
   /// counts as idle (at its goal); an arm that wants to move makes no progress while its
   /// tool's speed along the plan (averaged over progress_window [s]) stays below

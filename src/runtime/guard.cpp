@@ -80,7 +80,16 @@ GuardResult applyGuard(const GuardProblem& problem, BothArmsVector& command) {
     std::array<double, kMaxGuardPairs> lambda{};
     std::array<double, kMaxGuardPairs> bound{};
     std::array<double, kMaxGuardPairs> row_norm2{};
-    for (int c = 0; c < problem.count; ++c) row_norm2[static_cast<size_t>(c)] = problem.rows.row(c).head(n).squaredNorm();
+    // Hildreth in the metric W: each dual step moves x along W⁻¹a_c, and a_cᵀW⁻¹a_c stands
+    // for the row's squared norm.
+    const bool weighted = problem.inverse_weight.size() >= n;
+    BothArmsVector inverse_weight = weighted ? BothArmsVector(problem.inverse_weight.head(n)) : BothArmsVector::Ones(n);
+    std::array<BothArmsVector, kMaxGuardPairs> directions;
+    for (int c = 0; c < problem.count; ++c) {
+      const auto index = static_cast<size_t>(c);
+      directions[index] = problem.rows.row(c).head(n).transpose().cwiseProduct(inverse_weight);
+      row_norm2[index] = problem.rows.row(c).head(n).dot(directions[index].transpose());
+    }
     BothArmsVector unclipped = nominal;
     for (int pass = 0; pass < kPasses; ++pass) {
       for (int c = 0; c < problem.count; ++c) {
@@ -100,9 +109,9 @@ GuardResult applyGuard(const GuardProblem& problem, BothArmsVector& command) {
           const double step = updated - lambda[index];
           if (step == 0.0) continue;
           lambda[index] = updated;
-          unclipped.head(n) += step * problem.rows.row(c).head(n).transpose();
+          unclipped.head(n) += step * directions[index];
           x.head(n) = unclipped.head(n).cwiseMax(problem.lower.head(n)).cwiseMin(problem.upper.head(n));
-          largest_step = std::max(largest_step, std::abs(step) * std::sqrt(row_norm2[index]));
+          largest_step = std::max(largest_step, std::abs(step) * directions[index].norm());
         }
         if (largest_step < 1e-12) break;
       }

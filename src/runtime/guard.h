@@ -25,9 +25,10 @@
 /// first order).
 ///
 /// Solution. The quadratic term is frozen at the current estimate, giving the QP
-///     min ‖q̇ − q̇_nom‖²  s.t.  aᵀq̇ ≥ (E − k·g)/H (g > 0), aᵀq̇ ≥ E/H (g ≤ 0),  lo ≤ q̇ ≤ hi,
+///     min ‖q̇ − q̇_nom‖²_W  s.t.  aᵀq̇ ≥ (E − k·g)/H (g > 0), aᵀq̇ ≥ E/H (g ≤ 0),  lo ≤ q̇ ≤ hi,
 /// solved by dual coordinate ascent (Hildreth) with the box kept in the primal
-/// (q̇ = clip(q̇_nom + Σλ_c a_c)); it is re-solved once with E of the solution. A final
+/// (q̇ = clip(q̇_nom + W⁻¹Σλ_c a_c)); it is re-solved once with E of the solution. W is
+/// diagonal, the identity unless the controller weighs one arm's joints more (yielding). A final
 /// exact check scales the command toward zero by the largest s ∈ [0, 1] that satisfies
 /// every pair's quadratic inequality (k·g + s·H·aᵀq̇ − s²E is concave in s and positive at
 /// 0; s·(H·aᵀq̇ − s·E) ≥ 0 for s ≤ H·aᵀq̇/E): q̇ = 0 always does, and 0 lies in the box, so
@@ -75,6 +76,9 @@ struct GuardProblem {
   Eigen::Matrix<double, kMaxGuardPairs, Eigen::Dynamic, Eigen::RowMajor, kMaxGuardPairs, 2 * kMaxDof> rows;
   /// Every vector below has `size` entries.
   BothArmsVector lower, upper;    ///< joint command box (contains `anchor`)
+  /// W⁻¹: per joint, how much of the correction it takes (larger: cheaper to change). Empty
+  /// means the identity.
+  BothArmsVector inverse_weight;
   /// The command the safety net falls back to: zero, or with acceleration limits the braking
   /// command (every joint decelerating to reach zero together), which the previous tick's
   /// promise covers.

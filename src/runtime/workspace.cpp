@@ -47,6 +47,7 @@ Workspace::Workspace(const ControllerModel& model) {
   guard.gain = model.options().guard_gain;
   joint_command.setZero(guard.size);
   braking_command.setZero(guard.size);
+  guard_correction.setZero(guard.size);
   reset();
 }
 
@@ -62,6 +63,8 @@ void Workspace::reset() {
     arm_memory.previous_command.setZero();
   }
   yield = YieldMemory{};
+  guard_correction.setZero();
+  stop_time = 0;
 }
 
 bool Workspace::reset(const JointVector& left_velocity, const JointVector& right_velocity) {

@@ -139,6 +139,8 @@ class Workspace {
   /// guard's promise (every joint reaching zero together), and this tick's stop time bound.
   BothArmsVector braking_command;
   double stop_time = 0;                ///< [s] bound of the stop time of any command in the box
+  /// What the guard changed in the last tick's command (RuntimeOptions::guard_memory).
+  BothArmsVector guard_correction;
   /// The guard's pairs of this tick, most urgent first, and their urgency key.
   std::array<SpherePair, kMaxGuardPairs> guard_pairs{};
   std::array<double, kMaxGuardPairs> guard_keys{};  ///< urgency of each guard pair (smaller: sooner)

@@ -31,9 +31,15 @@ void forgetArm(ArmMemory& memory) {
   memory.blocked = false;
 }
 
-// Joint velocity from q toward the newest path point at the retreat speed (tool speed
-// yield_speed, never past the point within a tick); `pop` drops the points already reached.
-// Returns false when the path is used up.
+// Joint velocity back along the recorded path at the retreat speed (tool speed yield_speed);
+// `pop` drops the points already reached or passed. Returns false when the path is used up.
+//
+// The motion follows the path's direction, from the newest remaining point to the one before
+// it, not the way back onto the path: the guard and the repulsion carry a retreating arm off
+// its path, away from the other arm, and heading for the point itself would steer it back
+// toward what pushed it (the retreat and the guard then fight, and the tool moves back and
+// forth). Only toward the last point, the path's start, does it head for the point, and never
+// past it within a tick.
 bool velocityAlongPath(const ControllerModel& model, Workspace& workspace, int arm, const JointVector& q, bool pop,
                        JointVector& qdot) {
   ArmMemory& memory = workspace.memory[static_cast<size_t>(arm)];
@@ -41,29 +47,25 @@ bool velocityAlongPath(const ControllerModel& model, Workspace& workspace, int a
   qdot.setZero(dof);
   int size = memory.path_size;
   const int capacity = static_cast<int>(memory.path.cols());
+  auto point = [&](int index) { return memory.path.col((memory.path_first + index) % capacity).head(dof); };
   while (size > 0) {
-    const int column = (memory.path_first + size - 1) % capacity;
-    const auto newest = memory.path.col(column).head(dof);
+    const auto newest = point(size - 1);
     const bool reached = dof == 0 || (newest - q).cwiseAbs().maxCoeff() < kPathPointReached;
-    // Passed: at least as close to the point before it as the point itself is. Something
-    // else (the guard, the repulsion) carried the arm past it, and heading back to it would
-    // turn the retreat into an advance.
-    bool passed = false;
-    if (!reached && size >= 2) {
-      const auto older = memory.path.col((memory.path_first + size - 2) % capacity).head(dof);
-      passed = (q - older).squaredNorm() <= (newest - older).squaredNorm();
-    }
+    // Passed: beyond the point along the path's next stretch (toward the point before it).
+    // Something else (the guard, the repulsion) carried the arm past it, and heading back to
+    // it would turn the retreat into an advance.
+    const bool passed = !reached && size >= 2 && (q - newest).dot(point(size - 2) - newest) >= 0.0;
     if (!reached && !passed) break;
     --size;
   }
   if (pop) memory.path_size = size;
   if (size == 0) return false;
-  const int column = (memory.path_first + size - 1) % capacity;
-  const JointVector step = memory.path.col(column).head(dof) - q;
+  const bool last = size == 1;
+  const JointVector step = last ? JointVector(point(0) - q) : JointVector(point(size - 2) - point(size - 1));
   const double tool_step = (workspace.arms[static_cast<size_t>(arm)].tip_jacobian.topRows<3>() * step).norm();
   const double dt = model.dt();
-  double factor = tool_step > 1e-9 ? model.parameters().yield_speed / tool_step : 1.0 / dt;
-  factor = std::min(factor, 1.0 / dt);  // reach the point, do not pass it
+  double factor = tool_step > 1e-9 ? model.parameters().yield_speed / tool_step : (last ? 1.0 / dt : 0.0);
+  if (last) factor = std::min(factor, 1.0 / dt);  // reach the path's start, do not pass it
   qdot = factor * step;
   return true;
 }
@@ -137,6 +139,7 @@ void observeArms(const ControllerModel& model, Workspace& workspace, const Input
       if (q.size() > 0 && ((q - memory.previous_q).cwiseAbs() - allowed * arm.max_velocity).maxCoeff() > 1e-9) {
         forgetArm(memory);
         endYield(workspace.yield);
+        workspace.guard_correction.setZero();  // made for another posture
       }
     }
     memory.planned_speed = planned.norm();

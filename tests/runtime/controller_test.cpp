@@ -19,8 +19,8 @@ constexpr double kDamped = 1.0025;  // 1 + λ² for λ = 0.05: J⁺ of the slide
 
 struct Sliders {
   explicit Sliders(config::ControllerMode mode = config::ControllerMode::Paper) : Sliders(test::makeSliderModel(mode)) {}
-  explicit Sliders(const config::ControlModel& model)
-      : controller(ControllerModel(model)), input(controller.makeInput()), output(controller.makeOutput()) {}
+  explicit Sliders(const config::ControlModel& model, const RuntimeOptions& options = {})
+      : controller(ControllerModel(model, options)), input(controller.makeInput()), output(controller.makeOutput()) {}
   Status run(double q_left, double q_right, const Twist& left = Twist::Zero(), const Twist& right = Twist::Zero()) {
     input.arms[kLeft].q[0] = q_left;
     input.arms[kRight].q[0] = q_right;
@@ -285,6 +285,38 @@ TEST(RuntimeController, GuardKeepsTheGapOnSliders) {
   EXPECT_NEAR(guarded.left() - paper.left(), -(guarded.right() - paper.right()), 1e-9);
   const double curvature = 0.5 * horizon * horizon * (paper.left() * paper.left() + paper.right() * paper.right());
   EXPECT_LE(gap + horizon * rate, 0.5 * gap + 1.1 * curvature + 1e-9);
+}
+
+// The guard's hysteresis (RuntimeOptions::guard_memory): after a tick the guard cut, the
+// next commands carry the cut, fading by the memory factor per tick, even where the nominal
+// command would need none; without memory the command is the nominal one at once.
+TEST(RuntimeController, GuardCorrectionFadesOutOverTheNextTicks) {
+  const Twist approach_left = linear(0, -1, 0), approach_right = linear(0, 1, 0);
+  const Twist apart_left = linear(0, 0.2, 0), apart_right = linear(0, -0.2, 0);
+  const double q_left = -0.31;  // gap 0.04
+  Sliders fresh(config::ControllerMode::Guarded);
+  fresh.run(q_left, 0.0, apart_left, apart_right);  // opening: nothing to guard
+  ASSERT_FALSE(fresh.output.diagnostics.guard_acted);
+  const double nominal_left = fresh.left(), nominal_right = fresh.right();
+  for (const double memory : {0.85, 0.0}) {
+    RuntimeOptions options;
+    options.guard_memory = memory;
+    Sliders s(test::makeSliderModel(config::ControllerMode::Guarded), options);
+    s.run(q_left, 0, approach_left, approach_right);  // closing at 2 m/s: cut
+    ASSERT_TRUE(s.output.diagnostics.guard_acted);
+    const BothArmsVector cut = s.controller.workspace().guard_correction;
+    ASSERT_EQ(cut.size(), 2);
+    EXPECT_GT(cut[0], 0.1);  // the left arm was slowed (its plan is −1)
+    EXPECT_LT(cut[1], -0.1);
+    double carried = memory;
+    for (int tick = 0; tick < 30; ++tick) {  // the same place, the plans now opening the gap
+      s.run(q_left, 0, apart_left, apart_right);
+      EXPECT_FALSE(s.output.diagnostics.guard_acted);
+      EXPECT_NEAR(s.left(), nominal_left + carried * cut[0], 1e-12) << "memory " << memory << ", tick " << tick;
+      EXPECT_NEAR(s.right(), nominal_right + carried * cut[1], 1e-12) << "memory " << memory << ", tick " << tick;
+      carried *= memory;
+    }
+  }
 }
 
 // Both sliders driven into each other for 6 s: the sphere gap 0.35 + q_left − q_right

@@ -42,6 +42,28 @@ TEST(RuntimeGuard, ProjectsOntoTheHalfSpace) {
   EXPECT_EQ(command[0], 0.3);
 }
 
+// The weighted metric (GuardProblem::inverse_weight): min (x − x₀)ᵀW(x − x₀) on the same
+// half-space gives x = x₀ + λ·W⁻¹a with λ = (b − aᵀx₀)/(aᵀW⁻¹a). W⁻¹ = diag(1, 0.1):
+// λ = 3/1.1, so the first variable takes ten times the second one's change.
+TEST(RuntimeGuard, WeightsSendTheCorrectionToTheCheaperVariables) {
+  GuardProblem problem = twoVariableProblem();
+  problem.inverse_weight = BothArmsVector(2);
+  problem.inverse_weight << 1.0, 0.1;
+  BothArmsVector command(2);
+  command << -3.0, -1.0;
+  applyGuard(problem, command);
+  const double lambda = 3.0 / 1.1;
+  EXPECT_NEAR(command[0], -3.0 + lambda, 1e-8);
+  EXPECT_NEAR(command[1], -1.0 + 0.1 * lambda, 1e-8);
+  EXPECT_NEAR(command[0] + command[1], -1.0, 1e-8);  // on the constraint, as unweighted
+  // The identity weight is the unweighted projection.
+  problem.inverse_weight << 1.0, 1.0;
+  command << -3.0, -1.0;
+  applyGuard(problem, command);
+  EXPECT_NEAR(command[0], -1.5, 1e-9);
+  EXPECT_NEAR(command[1], 0.5, 1e-9);
+}
+
 TEST(RuntimeGuard, RespectsTheVelocityBox) {
   GuardProblem problem = twoVariableProblem();
   problem.upper[1] = 0.2;

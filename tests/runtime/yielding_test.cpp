@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 #include <vector>
 
 #include "sphereguard/runtime/controller.h"
@@ -166,6 +167,85 @@ TEST(RuntimeYielding, RetreatGoesOnPastPointsItWasCarriedBeyond) {
   retreatVelocity(model, workspace, kLeft, input.arms[kLeft].q, qdot);
   EXPECT_LT(qdot[0], 0.0);
   EXPECT_EQ(memory.path_size, 3);  // 0.3 passed as well (0.25 is nearer 0.2 than 0.3 is)
+}
+
+// The guard and the repulsion carry a retreating arm off its recorded path, away from the
+// other arm. The retreat then goes on parallel to the path (from the newest remaining point
+// to the one before it) at the retreat speed, and does not steer back toward the path, which
+// would lead it back toward what pushed it away. Only the path's start is headed for itself.
+TEST(RuntimeYielding, RetreatFollowsThePathDirectionWhenCarriedOffIt) {
+  const ControllerModel model(test::makeTwoArmModel(4));
+  Workspace workspace(model);
+  Input input;
+  Output output;
+  std::mt19937_64 rng(5);
+  for (int a = 0; a < kArmCount; ++a) {
+    input.arms[static_cast<size_t>(a)].q = test::randomConfiguration(model.arm(a), rng);
+    input.arms[static_cast<size_t>(a)].twist.setZero();
+  }
+  const int dof = model.dof(kLeft);
+  JointVector start = JointVector::Zero(dof), along = JointVector::Zero(dof), off = JointVector::Zero(dof);
+  start << 0.1, 0.5, -0.2, -1.2, 0.3, 0.8, 0.0;
+  along << 0.02, -0.01, 0.015, 0.0, 0.0, 0.0, 0.0;  // path direction (joints 1-3)
+  off[3] = 0.05;                                       // carried off it (joint 4)
+  ArmMemory& memory = workspace.memory[kLeft];
+  memory.path_first = 0;
+  memory.path_size = 0;
+  for (int k = 0; k <= 5; ++k) {  // recorded on the way out: start + k·along (5: newest)
+    memory.path.col(k).head(dof) = start + k * along;
+    ++memory.path_size;
+  }
+  // Between the two newest points on the way back, and off the path.
+  input.arms[kLeft].q = start + 4.7 * along + off;
+  update(model, workspace, input, output);  // this tick's kinematics and Jacobians
+  memory.path_size = 6;
+  workspace.yield.phase = YieldPhase::Retreat;
+  JointVector qdot;
+  retreatVelocity(model, workspace, kLeft, input.arms[kLeft].q, qdot);
+  ASSERT_EQ(qdot.size(), dof);
+  EXPECT_EQ(memory.path_size, 5);  // the newest point passed (beyond it along the path)
+  EXPECT_NEAR(qdot.dot(off), 0.0, 1e-12) << "the retreat steers back onto the path";
+  EXPECT_LT(qdot.dot(along), 0.0);
+  const double tool_speed = (workspace.arms[kLeft].tip_jacobian.topRows<3>() * qdot).norm();
+  EXPECT_NEAR(tool_speed, model.parameters().yield_speed, 1e-9);
+  // Only the path's start left: the arm heads for that point itself.
+  memory.path_size = 1;
+  input.arms[kLeft].q = start + 0.5 * along + off;
+  retreatVelocity(model, workspace, kLeft, input.arms[kLeft].q, qdot);
+  const JointVector toward = start - input.arms[kLeft].q;
+  EXPECT_NEAR(qdot.normalized().dot(toward.normalized()), 1.0, 1e-12);
+}
+
+// While one arm yields, the guard's correction goes to the yielder first
+// (RuntimeOptions::passer_guard_share): the passing arm keeps most of its command, the
+// yielder moves out of its way. The sliders 0.14 m apart, the left one driven at the
+// crossing point at 1 m/s, the right one yielding (holding, no path to retrace).
+TEST(RuntimeYielding, GuardCorrectsTheYielderBeforeThePasser) {
+  auto correction = [](double share) {
+    RuntimeOptions options;
+    options.passer_guard_share = share;
+    const ControllerModel model(test::makeCrossingSlidersModel(), options);
+    Workspace workspace(model);
+    Input input;
+    Output output;
+    for (int a = 0; a < kArmCount; ++a) {
+      input.arms[static_cast<size_t>(a)].q = JointVector::Constant(1, 0.3);
+      input.arms[static_cast<size_t>(a)].twist.setZero();
+    }
+    input.arms[kLeft].twist[0] = 1.0;
+    workspace.yield.phase = YieldPhase::Retreat;
+    workspace.yield.yielder = kRight;
+    update(model, workspace, input, output);
+    EXPECT_EQ(output.diagnostics.yielding_arm, kRight);
+    EXPECT_TRUE(output.diagnostics.guard_acted);
+    return workspace.guard_correction;
+  };
+  const BothArmsVector alike = correction(1.0), weighted = correction(0.1);
+  ASSERT_EQ(weighted.size(), 2);
+  EXPECT_LT(alike[0], -0.05);  // both slowed or pushed back
+  EXPECT_LT(alike[1], -0.05);
+  EXPECT_LT(std::abs(weighted[0]), 0.2 * std::abs(alike[0])) << "the passer still takes the correction";
+  EXPECT_LT(weighted[1], alike[1]);  // the yielder moves away faster instead
 }
 
 TEST(RuntimeYielding, ResetForgetsThePath) {
