@@ -43,7 +43,7 @@
 /// when nothing else keeps the promise the arms brake along a path already known to be clear.
 ///
 /// Which pairs are guarded, and the pairs that are not, is the controller's business (see
-/// guard_scan.h): it checks the promise on every evaluated pair, guards the ones the
+/// pair_scan.h): it checks the promise on every evaluated pair, guards the ones the
 /// command would break or that come into the guard zone, and scales the final command for
 /// any that the guarded set could not hold. It also hands the guard a nominal command that
 /// already carries a faded copy of the last tick's correction (RuntimeOptions::guard_memory),
