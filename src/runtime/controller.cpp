@@ -38,6 +38,9 @@ void setSafeCommand(const ControllerModel& model, Output& output) {
   for (int a = 0; a < kArmCount; ++a) output.qdot[static_cast<size_t>(a)].setZero(model.dof(a));
 }
 
+// Where arm `arm`'s joints start in the stacked command [q̇_L; q̇_R].
+int commandOffset(const ControllerModel& model, int arm) { return arm == kLeft ? 0 : model.dof(kLeft); }
+
 // Linear Jacobian of sphere `sphere_index`'s center into arm.point_jacobian (3 × frame),
 // kept while the same sphere is asked for again within the tick.
 int computePointJacobian(const ControllerModel& model, Workspace& workspace, int arm_index, int sphere_index) {
@@ -315,9 +318,8 @@ void setGuardConstraint(const ControllerModel& model, Workspace& workspace, int 
   constraint.gap = gap - model.parameters().guard_clearance;
   problem.rows.row(c).setZero();
 
-  auto offsetOf = [&](int arm) { return arm == kLeft ? 0 : model.dof(kLeft); };
   const int frame_a = computePointJacobian(model, workspace, pair.arm_a, pair.sphere_a);
-  constraint.offset_a = offsetOf(pair.arm_a);
+  constraint.offset_a = commandOffset(model, pair.arm_a);
   constraint.columns_a = frame_a;
   constraint.reach_a = sphere_a.reach;
   if (frame_a > 0)
@@ -325,7 +327,7 @@ void setGuardConstraint(const ControllerModel& model, Workspace& workspace, int 
         normal.transpose().lazyProduct(workspace.arms[static_cast<size_t>(pair.arm_a)].point_jacobian);
   if (pair.arm_b != kBodyArm) {
     const int frame_b = computePointJacobian(model, workspace, pair.arm_b, pair.sphere_b);
-    constraint.offset_b = offsetOf(pair.arm_b);
+    constraint.offset_b = commandOffset(model, pair.arm_b);
     constraint.columns_b = frame_b;
     constraint.reach_b = model.arm(pair.arm_b).spheres[static_cast<size_t>(pair.sphere_b)].reach;
     if (frame_b > 0)
@@ -358,12 +360,11 @@ void prepareBraking(const ControllerModel& model, Workspace& workspace) {
   }
   workspace.stop_time = std::min(previous_stop + model.dt(), longest_stop);
   workspace.guard.horizon = model.horizon() + 0.5 * workspace.stop_time;
-  const int left_dof = model.dof(kLeft);
   for (int a = 0; a < kArmCount; ++a) {
     ArmWorkspace& arm = workspace.arms[static_cast<size_t>(a)];
     brakingCommand(workspace.memory[static_cast<size_t>(a)].previous_command, previous_stop, model.dt(), arm.solve_result);
     clampToBox(arm.solve_result, arm.box_lower, arm.box_upper);
-    workspace.braking_command.segment(a == kLeft ? 0 : left_dof, model.dof(a)) = arm.solve_result;
+    workspace.braking_command.segment(commandOffset(model, a), model.dof(a)) = arm.solve_result;
   }
   workspace.guard.anchor = workspace.braking_command;
 }
@@ -394,20 +395,18 @@ void applyGuardStep(const ControllerModel& model, Workspace& workspace, bool car
   const int left_dof = model.dof(kLeft);
   const int right_dof = model.dof(kRight);
   BothArmsVector& command = workspace.joint_command;
-  command.head(left_dof) = workspace.arms[kLeft].qdot_command;
-  command.tail(right_dof) = workspace.arms[kRight].qdot_command;
-  const BothArmsVector unguarded = command;
+  BothArmsVector unguarded(left_dof + right_dof);
+  unguarded << workspace.arms[kLeft].qdot_command, workspace.arms[kRight].qdot_command;
   const double memory = model.options().guard_memory;
   if (carry && memory > 0.0) {
-    command += memory * workspace.guard_correction;
     for (int a = 0; a < kArmCount; ++a) {
-      const ArmWorkspace& arm = workspace.arms[static_cast<size_t>(a)];
-      auto part = command.segment(a == kLeft ? 0 : left_dof, model.dof(a));
-      part = part.cwiseMax(arm.box_lower).cwiseMin(arm.box_upper);
+      ArmWorkspace& arm = workspace.arms[static_cast<size_t>(a)];
+      arm.qdot_command += memory * workspace.guard_correction.segment(commandOffset(model, a), model.dof(a));
+      clampToBox(arm.qdot_command, arm.box_lower, arm.box_upper);
     }
-    workspace.arms[kLeft].qdot_command = command.head(left_dof);
-    workspace.arms[kRight].qdot_command = command.tail(right_dof);
   }
+  command.head(left_dof) = workspace.arms[kLeft].qdot_command;
+  command.tail(right_dof) = workspace.arms[kRight].qdot_command;
   computeMotions(model, workspace, command);
   const ScanResult selection = scanGuardPairs(model, workspace, ScanPurpose::Select);
   diagnostics.guard_violations = selection.violations;
@@ -423,7 +422,7 @@ void applyGuardStep(const ControllerModel& model, Workspace& workspace, bool car
     const int yielder = workspace.yield.phase == YieldPhase::Free ? -1 : workspace.yield.yielder;
     if (yielder >= 0) {
       const int passer = 1 - yielder;
-      problem.inverse_weight.segment(passer == kLeft ? 0 : left_dof, model.dof(passer))
+      problem.inverse_weight.segment(commandOffset(model, passer), model.dof(passer))
           .setConstant(model.options().passer_guard_share);
     }
     const BothArmsVector nominal = command;

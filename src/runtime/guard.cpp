@@ -82,13 +82,15 @@ GuardResult applyGuard(const GuardProblem& problem, BothArmsVector& command) {
     std::array<double, kMaxGuardPairs> row_norm2{};
     // Hildreth in the metric W: each dual step moves x along W⁻¹a_c, and a_cᵀW⁻¹a_c stands
     // for the row's squared norm.
-    const bool weighted = problem.inverse_weight.size() >= n;
-    BothArmsVector inverse_weight = weighted ? BothArmsVector(problem.inverse_weight.head(n)) : BothArmsVector::Ones(n);
+    const BothArmsVector inverse_weight =
+        problem.inverse_weight.size() >= n ? BothArmsVector(problem.inverse_weight.head(n)) : BothArmsVector::Ones(n);
     std::array<BothArmsVector, kMaxGuardPairs> directions;
+    std::array<double, kMaxGuardPairs> direction_norm{};  // for the convergence test
     for (int c = 0; c < problem.count; ++c) {
       const auto index = static_cast<size_t>(c);
       directions[index] = problem.rows.row(c).head(n).transpose().cwiseProduct(inverse_weight);
       row_norm2[index] = problem.rows.row(c).head(n).dot(directions[index].transpose());
+      direction_norm[index] = directions[index].norm();
     }
     BothArmsVector unclipped = nominal;
     for (int pass = 0; pass < kPasses; ++pass) {
@@ -111,7 +113,7 @@ GuardResult applyGuard(const GuardProblem& problem, BothArmsVector& command) {
           lambda[index] = updated;
           unclipped.head(n) += step * directions[index];
           x.head(n) = unclipped.head(n).cwiseMax(problem.lower.head(n)).cwiseMin(problem.upper.head(n));
-          largest_step = std::max(largest_step, std::abs(step) * directions[index].norm());
+          largest_step = std::max(largest_step, std::abs(step) * direction_norm[index]);
         }
         if (largest_step < 1e-12) break;
       }

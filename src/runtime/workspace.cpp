@@ -64,7 +64,6 @@ void Workspace::reset() {
   }
   yield = YieldMemory{};
   guard_correction.setZero();
-  stop_time = 0;
 }
 
 bool Workspace::reset(const JointVector& left_velocity, const JointVector& right_velocity) {

@@ -31,8 +31,8 @@ void observeArms(const ControllerModel& model, Workspace& workspace, const Input
 int updateYielding(const ControllerModel& model, Workspace& workspace, const Input& input, const ClosestPair& closest);
 
 // The yielding arm's retreat: joint velocities back along its recorded path (zero in Hold or
-// when the path is used up). Pops the points it has reached, and those it has been carried
-// past (it is at least as close to the point before as the point itself is): heading back to
+// when the path is used up), along the path's direction. Pops the points it has reached, and
+// those it has been carried beyond along the path (toward the point before): heading back to
 // one of those would be an advance.
 void retreatVelocity(const ControllerModel& model, Workspace& workspace, int arm, const JointVector& q,
                      JointVector& qdot);

@@ -166,7 +166,7 @@ TEST(RuntimeYielding, RetreatGoesOnPastPointsItWasCarriedBeyond) {
   input.arms[kLeft].q[0] = 0.25;
   retreatVelocity(model, workspace, kLeft, input.arms[kLeft].q, qdot);
   EXPECT_LT(qdot[0], 0.0);
-  EXPECT_EQ(memory.path_size, 3);  // 0.3 passed as well (0.25 is nearer 0.2 than 0.3 is)
+  EXPECT_EQ(memory.path_size, 3);  // 0.3 passed as well (0.25 is beyond it, toward 0.2)
 }
 
 // The guard and the repulsion carry a retreating arm off its recorded path, away from the
